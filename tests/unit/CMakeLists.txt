@@ -1,0 +1,1 @@
+# Unit tests, one subdirectory per area (frontend, runtime, ir, codegen, io).
