@@ -1,0 +1,16 @@
+// ObjectEmitter: writes a module as a relocatable ELF object for the system linker.
+#pragma once
+
+#include <llvm/IR/Module.h>
+#include <llvm/Support/Error.h>
+#include <llvm/Target/TargetMachine.h>
+
+#include <string>
+
+namespace vbox::codegen {
+
+/// Emits `module` (already retargeted to `machine`) as an object file at `path`.
+llvm::Error emitObjectFile(llvm::Module &module, llvm::TargetMachine &machine,
+                           const std::string &path);
+
+} // namespace vbox::codegen

@@ -1,0 +1,96 @@
+// TargetSelection: the one place that chooses the CPU and builds TargetMachines, so the
+// optimiser, the object emitter and the JIT agree on vector width and ABI (TOOLCHAIN.md).
+#include "codegen/TargetSelection.h"
+
+#include <llvm/ADT/StringMap.h>
+#include <llvm/MC/MCSubtargetInfo.h>
+#include <llvm/MC/TargetRegistry.h>
+#include <llvm/Support/TargetSelect.h>
+#include <llvm/TargetParser/Host.h>
+#include <llvm/TargetParser/SubtargetFeature.h>
+
+#include <mutex>
+
+namespace vbox::codegen {
+namespace {
+
+void initialiseNativeTarget() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    llvm::InitializeNativeTarget();
+    llvm::InitializeNativeTargetAsmPrinter();
+    llvm::InitializeNativeTargetAsmParser();
+  });
+}
+
+std::string hostFeatures() {
+  llvm::SubtargetFeatures features;
+  for (const auto &feature : llvm::sys::getHostCPUFeatures())
+    features.AddFeature(feature.first(), feature.second);
+  return features.getString();
+}
+
+} // namespace
+
+llvm::Expected<TargetChoice> chooseTarget(const std::string &cpuOverride) {
+  initialiseNativeTarget();
+  TargetChoice choice;
+  choice.triple = llvm::sys::getProcessTriple();
+  if (cpuOverride.empty() || cpuOverride == "native") {
+    choice.cpu = llvm::sys::getHostCPUName().str();
+    choice.features = hostFeatures();
+    return choice;
+  }
+  std::string error;
+  const llvm::Target *target = llvm::TargetRegistry::lookupTarget(choice.triple, error);
+  if (!target)
+    return llvm::createStringError(llvm::inconvertibleErrorCode(), "%s", error.c_str());
+  std::unique_ptr<llvm::MCSubtargetInfo> info(
+      target->createMCSubtargetInfo(choice.triple, "", ""));
+  if (!info || !info->isCPUStringValid(cpuOverride))
+    return llvm::createStringError(llvm::inconvertibleErrorCode(),
+                                   "unknown target CPU '%s' for %s (try e.g. x86-64-v3, "
+                                   "skylake-avx512, znver4)",
+                                   cpuOverride.c_str(), choice.triple.c_str());
+  choice.cpu = cpuOverride;
+  return choice;
+}
+
+llvm::Expected<std::unique_ptr<llvm::TargetMachine>> createTargetMachine(const TargetChoice &choice) {
+  initialiseNativeTarget();
+  std::string error;
+  const llvm::Target *target = llvm::TargetRegistry::lookupTarget(choice.triple, error);
+  if (!target)
+    return llvm::createStringError(llvm::inconvertibleErrorCode(), "%s", error.c_str());
+  llvm::TargetOptions options;
+  options.AllowFPOpFusion = llvm::FPOpFusion::Strict;
+  options.FunctionSections = true; // lets the linker's --gc-sections drop what is unused
+  options.DataSections = true;
+  std::unique_ptr<llvm::TargetMachine> machine(target->createTargetMachine(
+      choice.triple, choice.cpu, choice.features, options, llvm::Reloc::PIC_, std::nullopt,
+      llvm::CodeGenOptLevel::Aggressive));
+  if (!machine)
+    return llvm::createStringError(llvm::inconvertibleErrorCode(),
+                                   "cannot create a target machine for %s (cpu %s)",
+                                   choice.triple.c_str(), choice.cpu.c_str());
+  return machine;
+}
+
+void retargetModule(llvm::Module &module, const llvm::TargetMachine &machine) {
+  module.setTargetTriple(machine.getTargetTriple().str());
+  module.setDataLayout(machine.createDataLayout());
+  const std::string cpu = machine.getTargetCPU().str();
+  const std::string features = machine.getTargetFeatureString().str();
+  for (llvm::Function &function : module) {
+    if (function.isDeclaration())
+      continue;
+    function.addFnAttr("target-cpu", cpu);
+    function.addFnAttr("tune-cpu", cpu);
+    if (features.empty())
+      function.removeFnAttr("target-features");
+    else
+      function.addFnAttr("target-features", features);
+  }
+}
+
+} // namespace vbox::codegen
