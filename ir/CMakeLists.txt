@@ -1,1 +1,12 @@
-# ir: targets are added here by the work that fills this directory.
+# ir: the Scene IR (ops, values, selectors), its printer and verifier, and its analysis
+# passes (one per file, factories in Passes.h). No LLVM here.
+add_library(vboxc_ir STATIC
+  Analyses.cpp
+  FeatureSetPass.cpp
+  MaterialTablePass.cpp
+  Pass.cpp
+  Printer.cpp
+  Scene.cpp
+  Value.cpp
+  Verifier.cpp)
+target_include_directories(vboxc_ir PUBLIC "${PROJECT_SOURCE_DIR}")

@@ -1,2 +1,3 @@
 # Unit tests, one subdirectory per area (frontend, runtime, ir, codegen, io).
 add_subdirectory(codegen)
+add_subdirectory(ir)

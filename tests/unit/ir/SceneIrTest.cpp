@@ -1,0 +1,273 @@
+// Tests of the Scene IR: values, printer, verifier, and the material-table and feature-set
+// passes on the manual's push scene (chapter 3) built op by op as BuildScene does.
+#include "ir/Passes.h"
+#include "ir/Printer.h"
+#include "ir/Verifier.h"
+
+#include <gtest/gtest.h>
+
+namespace vbox::ir {
+namespace {
+
+Range span(double lo, double hi) { return {Value(lo), Value(hi)}; }
+
+Selector yBand(double lo, double hi) {
+  SelectorTerm term;
+  term.y = span(lo, hi);
+  return {{term}};
+}
+
+Selector groupOnly(int group) {
+  SelectorTerm term;
+  term.kind = SelectorTerm::Kind::Group;
+  term.group = group;
+  return {{term}};
+}
+
+SetParamOp param(SetParamOp::Key key, double value, double value2 = 0) {
+  return {key, value, value2};
+}
+
+/// The manual's push.py (seed lines 206-268), ops as the builder resolves them.
+Scene pushScene() {
+  Scene s;
+  s.name = "push.py";
+  using Key = SetParamOp::Key;
+  s.add(StartSceneOp{}, {206, 1});
+  s.add(param(Key::Disk, 0), {208, 1});
+  s.add(SetBoxOp{0, 41000, 0, 11000, 0, 0, 0}, {210, 1});
+  s.add(CreateWallOp{0, 0, 10, 40000, 10, 0, 0, 0, 5}, {212, 1});
+  s.add(CreateWallOp{1, 10, 10000, 10, 10, 0, 0, 0, 7}, {213, 1});
+  s.add(CreateWallOp{2, 40000, 10, 40000, 10000, 0, 0, 0, 3}, {214, 1});
+  s.add(GenerateOp{100000, {60, 80}, span(10, 40000), span(10, 10000), 5, s.group("ball_rand")},
+        {216, 1});
+  SetPropertiesOp hertz;
+  hertz.density = 2.5e3;
+  hertz.fric = 0.0;
+  hertz.shear = 2.9e9;
+  hertz.poiss = 0.2;
+  hertz.damp = 0.4;
+  hertz.model = ContactModel::Hertz;
+  s.add(hertz, {227, 1});
+  s.add(param(Key::Dt, 5e-2), {229, 1});
+  s.add(param(Key::Gravity, 0.0, -9.8), {229, 1});
+  s.add(param(Key::VtkInterval, 1000), {231, 1});
+  s.add(param(Key::PsInterval, 1000), {233, 1});
+  s.add(param(Key::PrintInterval, 1000), {235, 1});
+  s.add(RunOp{5000}, {237, 1});
+  s.add(DeleteOp{yBand(4000, 999000)}, {239, 1});
+  s.add(RunOp{1000}, {241, 1});
+  CreateBondsOp bonds;
+  bonds.ebmod = bonds.gbmod = 2e8;
+  bonds.tstrength = 2e7;
+  bonds.sstrength = 4e7;
+  s.add(bonds, {247, 1});
+  SetPropertiesOp bondFric;
+  bondFric.fric = 0.3;
+  s.add(bondFric, {247, 1});
+  for (int band = 0; band < 9; ++band) {
+    SetPropertiesOp colour;
+    colour.colour = band;
+    colour.selector = yBand(500.0 * band, 500.0 * (band + 1));
+    s.add(colour, {static_cast<std::uint32_t>(249 + band), 1});
+  }
+  for (int id = 0; id < 3; ++id) {
+    ModifyWallOp fric;
+    fric.id = id;
+    fric.fric = 0.3;
+    s.add(fric, {static_cast<std::uint32_t>(260 + id), 1});
+  }
+  ModifyWallOp push;
+  push.id = 1;
+  push.xv = 2.0;
+  s.add(push, {264, 1});
+  s.add(RunUntilWallMovedOp{1, 10000, 0, 2000.0, 1000.0, 1000.0, 1000.0}, {266, 1});
+  s.add(StopOp{}, {268, 1});
+  return s;
+}
+
+bool analyse(Scene &scene, std::vector<Issue> &issues) {
+  ScenePassManager passes;
+  passes.add(createVerifierPass());
+  passes.add(createMaterialTablePass());
+  passes.add(createFeatureSetPass());
+  return passes.run(scene, issues);
+}
+
+std::string messages(const std::vector<Issue> &issues) {
+  std::string text;
+  for (const Issue &issue : issues)
+    text += std::to_string(issue.line) + ": " + issue.message + "\n";
+  return text;
+}
+
+TEST(Value, FoldsConstantsAndKeepsTopSymbolic) {
+  using S = ValueStep;
+  Value folded = Value::expression({{S::Number, 4000}, {S::Number, 500}, {S::Sub}});
+  EXPECT_EQ(folded.literal(), 3500.0);
+  Value top = Value::expression({{S::Top}, {S::Number, 1000}, {S::Number, 2}, {S::Mul}, {S::Sub}});
+  EXPECT_FALSE(top.literal());
+  EXPECT_TRUE(top.dependsOnTop());
+  EXPECT_EQ(top.str(), "{top} - 2000");
+  EXPECT_DOUBLE_EQ(top.evaluate(0, 0, 0, 4321.5), 2321.5);
+  Value scaled = Value::expression({{S::Top}, {S::Number, 1}, {S::Sub}, {S::Number, 2}, {S::Div}});
+  EXPECT_EQ(scaled.str(), "({top} - 1) / 2");
+  EXPECT_EQ(Value::expression({{S::Top}, {S::Negate}}).str(), "-{top}");
+}
+
+TEST(Value, NumbersPrintShortestRoundTrip) {
+  EXPECT_EQ(formatNumber(0.05), "0.05");
+  EXPECT_EQ(formatNumber(2.9e9), "2.9e+09");
+  EXPECT_EQ(formatNumber(41000), "41000");
+  EXPECT_EQ(formatNumber(1e-6), "1e-06");
+  EXPECT_EQ(formatNumber(-9.8), "-9.8");
+}
+
+TEST(Verifier, AcceptsThePushScene) {
+  Scene scene = pushScene();
+  std::vector<Issue> issues;
+  EXPECT_TRUE(verifyScene(scene, issues)) << messages(issues);
+}
+
+TEST(Verifier, ReportsBrokenInvariantsAtTheirLines) {
+  Scene s;
+  s.add(param(SetParamOp::Key::Dt, 0.1), {1, 1});
+  ModifyWallOp modify;
+  modify.id = 7;
+  modify.xv = 1;
+  s.add(modify, {2, 1});
+  SelectorTerm clockwise;
+  clockwise.kind = SelectorTerm::Kind::Quad;
+  clockwise.qx = {0, 0, 1, 1};
+  clockwise.qy = {0, 1, 1, 0};
+  s.add(DeleteOp{Selector{{clockwise}}}, {3, 1});
+  s.add(StopOp{}, {4, 1});
+  s.add(RunOp{10}, {5, 1});
+  std::vector<Issue> issues;
+  EXPECT_FALSE(verifyScene(s, issues));
+  const std::string text = messages(issues);
+  EXPECT_NE(text.find("1: scene must begin with start, restore or load"), std::string::npos) << text;
+  EXPECT_NE(text.find("2: wall 7 is used before it is created"), std::string::npos) << text;
+  EXPECT_NE(text.find("3: range p4 is not counter-clockwise"), std::string::npos) << text;
+  EXPECT_NE(text.find("5: op after stop"), std::string::npos) << text;
+}
+
+TEST(Verifier, RunNeedsATimeStep) {
+  Scene s;
+  s.add(StartSceneOp{}, {1, 1});
+  s.add(RunOp{10}, {2, 1});
+  std::vector<Issue> issues;
+  EXPECT_FALSE(verifyScene(s, issues));
+  EXPECT_EQ(messages(issues), "2: run before a time step is set (set dt or set frac)\n");
+}
+
+TEST(Analyses, PushScenePhasesHaveTheirFeatures) {
+  Scene scene = pushScene();
+  std::vector<Issue> issues;
+  ASSERT_TRUE(analyse(scene, issues)) << messages(issues);
+  ASSERT_EQ(scene.phases.size(), 3u);
+
+  const FeatureSet &settle = scene.phases[0].features;
+  EXPECT_TRUE(settle.hertz);
+  EXPECT_FALSE(settle.linear);
+  EXPECT_FALSE(settle.parallelBonds || settle.contactBonds);
+  EXPECT_EQ(settle.walls, 3);
+  EXPECT_FALSE(settle.movingWalls);
+  EXPECT_FALSE(settle.friction); // FRIC 0 everywhere while settling
+  EXPECT_TRUE(settle.gravity && settle.sphereMass && settle.damping);
+  EXPECT_FALSE(settle.diskMass);
+  EXPECT_TRUE(settle.printOutput && settle.psOutput && settle.vtkOutput);
+  EXPECT_FALSE(settle.savOutput);
+  EXPECT_EQ(scene.phases[0].dt.kind, TimeStep::Fixed);
+  EXPECT_EQ(scene.phases[0].dt.value, 0.05);
+
+  const FeatureSet &pushing = scene.phases[2].features;
+  EXPECT_TRUE(pushing.parallelBonds);
+  EXPECT_FALSE(pushing.contactBonds);
+  EXPECT_TRUE(pushing.movingWalls && pushing.friction && pushing.savOutput);
+  EXPECT_DOUBLE_EQ(scene.phases[2].maxSpeed, 2.0);
+  EXPECT_EQ(scene.features.str(),
+            "hertz parallel-bonds walls=3 moving-walls gravity sphere-mass damping friction "
+            "out:print out:ps out:vtk out:sav");
+}
+
+TEST(Analyses, PushSceneMaterialsAreUniform) {
+  Scene scene = pushScene();
+  std::vector<Issue> issues;
+  ASSERT_TRUE(analyse(scene, issues)) << messages(issues);
+  EXPECT_EQ(scene.phases[0].materials.str(),
+            "density=2500 fric=0 damp=0.4 kn=unset ks=unset shear=2.9e+09 poiss=0.2 model=hertz");
+  const MaterialTable &pushing = scene.phases[2].materials;
+  EXPECT_EQ(pushing[MaterialParam::Fric].kind, ParamState::Uniform);
+  EXPECT_EQ(pushing[MaterialParam::Fric].value, 0.3);
+  ASSERT_EQ(scene.phases[2].kinds.size(), 1u);
+  const MaterialKind &kind = scene.phases[2].kinds[0];
+  EXPECT_TRUE(kind.known && kind.parallelBond);
+  EXPECT_EQ(kind.minRadius, 60.0);
+  EXPECT_EQ(kind.ebmod, 2e8);
+}
+
+TEST(Analyses, PropOverTheGeneratedGroupKeepsMaterialsUniform) {
+  Scene s = pushScene();
+  s.ops.pop_back(); // continue after the push, as the manual's third script does
+  s.add(GenerateOp{1000, {60, 80}, span(12000, 40000), span(4000, 6000), 0, s.group("sed")}, {588, 1});
+  SetPropertiesOp sed;
+  sed.density = 2.5e3;
+  sed.fric = 0.3;
+  sed.shear = 2.9e9;
+  sed.poiss = 0.2;
+  sed.damp = 0.4;
+  sed.model = ContactModel::Hertz;
+  sed.selector = groupOnly(s.group("sed"));
+  s.add(sed, {601, 1});
+  s.add(RunOp{2000}, {604, 1});
+  SetPropertiesOp detachment;
+  detachment.fric = 0.0;
+  detachment.selector = yBand(0, 1000);
+  s.add(detachment, {804, 1});
+  s.add(RunOp{10}, {805, 1});
+  s.add(StopOp{}, {806, 1});
+  std::vector<Issue> issues;
+  ASSERT_TRUE(analyse(s, issues)) << messages(issues);
+  ASSERT_EQ(s.phases.size(), 5u);
+  EXPECT_EQ(s.phases[3].materials[MaterialParam::Fric].kind, ParamState::Uniform);
+  EXPECT_EQ(s.phases[3].materials[MaterialParam::Density].kind, ParamState::Uniform);
+  EXPECT_EQ(s.phases[4].materials[MaterialParam::Fric].kind, ParamState::Varying);
+  EXPECT_EQ(s.phases[4].materials[MaterialParam::Density].kind, ParamState::Uniform);
+}
+
+TEST(Analyses, RestoredStateMayHoldEverything) {
+  Scene s;
+  s.add(RestoreOp{"0000046000.sav"}, {524, 1});
+  s.add(RunOp{100}, {530, 1});
+  s.add(StopOp{}, {543, 1});
+  std::vector<Issue> issues;
+  ASSERT_TRUE(analyse(s, issues)) << messages(issues);
+  const FeatureSet &f = s.phases[0].features;
+  EXPECT_TRUE(f.restored && f.hertz && f.linear && f.parallelBonds && f.contactBonds);
+  EXPECT_EQ(f.walls, -1);
+  EXPECT_FALSE(s.phases[0].kinds.at(0).known);
+  EXPECT_EQ(s.phases[0].materials[MaterialParam::Density].kind, ParamState::Varying);
+}
+
+TEST(Printer, PrintsOpsSelectorsAndAnalyses) {
+  Scene scene = pushScene();
+  std::vector<Issue> issues;
+  ASSERT_TRUE(analyse(scene, issues));
+  const std::string text = printScene(scene);
+  EXPECT_NE(text.find("scene \"push.py\"\ngroup 0 \"ball_rand\"\n  start  # line 206\n"),
+            std::string::npos) << text;
+  EXPECT_NE(text.find("  generate num 100000 rad (60 80) x [10, 40000) y [10, 10000) colour 5 "
+                      "group ball_rand  # line 216\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("  prop colour 1 range y [500, 1000)  # line 250\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("  run.wall wall 1 xmove 10000 ymove 0 save 2000 print 1000 ps 1000 vtk 1000"
+                      "  # line 266\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("phase 0: run 5000 steps, dt 0.05  # line 237\n"
+                      "  features: hertz walls=3 gravity sphere-mass damping out:print out:ps out:vtk\n"),
+            std::string::npos) << text;
+  EXPECT_NE(text.find("  kind: hertz density 2500 shear 2.9e+09 poiss 0.2 fric 0.3 rmin 60 "
+                      "parallel-bond ebmod 2e+08 gbmod 2e+08\n"), std::string::npos) << text;
+}
+
+} // namespace
+} // namespace vbox::ir
