@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   libcairo2-dev
   python3-vtk9
+  lammps
 )
 
 missing=()

@@ -1,0 +1,2 @@
+# Runtime unit tests, one subdirectory per runtime area.
+add_subdirectory(stability)
