@@ -1,0 +1,2 @@
+# Unit tests of the runtime, one subdirectory per area.
+add_subdirectory(select)
