@@ -1,0 +1,10 @@
+# vboxrt_io: atomic files, all_*.dat, VTK (.vtu/.pvd), the SAV checkpoint, stop signals.
+add_library(vboxrt_io OBJECT
+  AtomicFile.cpp
+  DatFile.cpp
+  Frame.cpp
+  IoStatus.cpp
+)
+target_include_directories(vboxrt_io PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
+target_link_libraries(vboxrt_io PUBLIC ZLIB::ZLIB PkgConfig::XXHASH)
+set_target_properties(vboxrt_io PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,7 @@
+# Unit tests of runtime/io, runtime/draw, runtime/progress and tools/jobs.
+add_executable(vboxrt_io_tests
+  AtomicFileTest.cpp
+  DatFileTest.cpp
+)
+target_link_libraries(vboxrt_io_tests PRIVATE vboxrt_io GTest::gtest_main)
+gtest_discover_tests(vboxrt_io_tests DISCOVERY_TIMEOUT 30)
