@@ -3,6 +3,7 @@ add_library(vboxrt_io OBJECT
   AtomicFile.cpp
   DatFile.cpp
   Frame.cpp
+  VtkWriter.cpp
   IoStatus.cpp
 )
 target_include_directories(vboxrt_io PUBLIC ${PROJECT_SOURCE_DIR}/runtime)

@@ -2,6 +2,7 @@
 add_executable(vboxrt_io_tests
   AtomicFileTest.cpp
   DatFileTest.cpp
+  VtkWriterTest.cpp
 )
 target_link_libraries(vboxrt_io_tests PRIVATE vboxrt_io GTest::gtest_main)
 gtest_discover_tests(vboxrt_io_tests DISCOVERY_TIMEOUT 30)

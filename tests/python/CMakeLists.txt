@@ -1,0 +1,5 @@
+# Python tests that read our output files with real third-party readers (VTK from python3-vtk9).
+add_executable(vbox_vtk_sample_writer VtkSampleWriter.cpp)
+target_link_libraries(vbox_vtk_sample_writer PRIVATE vboxrt_io)
+add_test(NAME python_vtk_reader
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_vtk_reader.py $<TARGET_FILE:vbox_vtk_sample_writer>)
