@@ -1,3 +1,6 @@
-# Unit tests, one subdirectory per area (frontend, runtime, ir, codegen, io).
-add_subdirectory(codegen)
-add_subdirectory(ir)
+# Unit tests, one subdirectory per area (present areas only).
+foreach(area frontend runtime ir codegen io)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt")
+    add_subdirectory(${area})
+  endif()
+endforeach()

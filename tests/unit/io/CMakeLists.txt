@@ -1,0 +1,9 @@
+# Unit tests of runtime/io, runtime/draw, runtime/progress and tools/jobs.
+add_executable(vboxrt_io_tests
+  AtomicFileTest.cpp
+  DatFileTest.cpp
+  VtkWriterTest.cpp
+  FrameDrawingTest.cpp
+)
+target_link_libraries(vboxrt_io_tests PRIVATE vboxrt_io vboxrt_draw GTest::gtest_main)
+gtest_discover_tests(vboxrt_io_tests DISCOVERY_TIMEOUT 30)
