@@ -86,9 +86,16 @@ struct StabilitySummary {
   std::string reason; // what limits it, or why no estimate exists
 };
 
+/// A wall's contact parameters at a phase (the stability estimate pairs them with kinds).
+struct WallMaterial {
+  double kn = 0, ks = 0, fric = 0;
+};
+
 struct Phase {
   std::size_t op = 0; // index of the run op in Scene::ops
   TimeStep dt;
+  double gravity = 0; // |g|, m/s²
+  std::vector<WallMaterial> walls;
   FeatureSet features;
   MaterialTable materials;
   std::vector<MaterialKind> kinds;

@@ -7,6 +7,9 @@ add_library(vboxc_ir STATIC
   Pass.cpp
   Printer.cpp
   Scene.cpp
+  StabilityEstimatePass.cpp
   Value.cpp
   Verifier.cpp)
 target_include_directories(vboxc_ir PUBLIC "${PROJECT_SOURCE_DIR}")
+# The stability estimate is the stability engineer's (runtime/stability), shared with the checker.
+target_link_libraries(vboxc_ir PUBLIC vboxrt_stability)

@@ -16,7 +16,8 @@ bool mayBeNonZero(const ParamState &state) {
 }
 
 struct WallState {
-  double xv = 0, yv = 0, fric = 0;
+  double xv = 0, yv = 0;
+  WallMaterial material;
 };
 
 class FeatureSetPass final : public ScenePass {
@@ -59,12 +60,14 @@ private:
     fixedAxes_ = kAxisX | kAxisY | kAxisSpin;
     velocitySet_ = true;
   }
-  void step(const CreateWallOp &o) { walls_[o.id] = {0, 0, o.fric}; }
+  void step(const CreateWallOp &o) { walls_[o.id] = {0, 0, {o.kn, o.ks, o.fric}}; }
   void step(const ModifyWallOp &o) {
     WallState &wall = walls_[o.id];
     wall.xv = o.xv.value_or(wall.xv);
     wall.yv = o.yv.value_or(wall.yv);
-    wall.fric = o.fric.value_or(wall.fric);
+    wall.material.kn = o.kn.value_or(wall.material.kn);
+    wall.material.ks = o.ks.value_or(wall.material.ks);
+    wall.material.fric = o.fric.value_or(wall.material.fric);
   }
   void step(const CreateBondsOp &o) {
     (o.kind == CreateBondsOp::Kind::Parallel ? parallelBonds_ : contactBonds_) = true;
@@ -94,7 +97,7 @@ private:
     switch (o.key) {
     case Key::Dt: dt_ = {TimeStep::Fixed, o.value}; break;
     case Key::Frac: dt_ = {TimeStep::Frac, o.value}; break;
-    case Key::Gravity: gravity_ = o.value != 0 || o.value2 != 0; break;
+    case Key::Gravity: gravity_ = std::hypot(o.value, o.value2); break;
     case Key::Disk: disk_ = o.value != 0; break;
     case Key::SaveInterval: savInterval_ = o.value > 0; break;
     case Key::PrintInterval: printInterval_ = o.value > 0; break;
@@ -114,12 +117,12 @@ private:
     f.walls = restored_ ? -1 : static_cast<int>(walls_.size());
     for (const auto &[id, wall] : walls_) {
       f.movingWalls = f.movingWalls || wall.xv != 0 || wall.yv != 0;
-      f.friction = f.friction || wall.fric != 0;
+      f.friction = f.friction || wall.material.fric != 0;
     }
     f.movingWalls = f.movingWalls || restored_;
     f.fixedParticles = fixedAxes_ != 0;
     f.prescribedVelocity = f.fixedParticles && velocitySet_;
-    f.gravity = gravity_;
+    f.gravity = gravity_ != 0;
     f.diskMass = disk_;
     f.sphereMass = !disk_;
     f.fracTimeStep = dt_.kind == TimeStep::Frac;
@@ -149,9 +152,13 @@ private:
     f.friction = f.friction || mayBeNonZero(m[MaterialParam::Fric]);
     phase.features = f;
     phase.dt = dt_;
+    phase.gravity = gravity_;
     double speed = maxPrescribedSpeed_;
-    for (const auto &[id, wall] : walls_)
+    phase.walls.clear();
+    for (const auto &[id, wall] : walls_) {
       speed = std::max(speed, std::hypot(wall.xv, wall.yv));
+      phase.walls.push_back(wall.material);
+    }
     phase.maxSpeed = speed;
   }
 
@@ -160,7 +167,8 @@ private:
   unsigned fixedAxes_ = 0;
   bool velocitySet_ = false;
   double maxPrescribedSpeed_ = 0;
-  bool gravity_ = false, disk_ = true, history_ = false;
+  double gravity_ = 0; // |g|, m/s²
+  bool disk_ = true, history_ = false;
   bool savInterval_ = false, printInterval_ = false, psInterval_ = false, vtkInterval_ = false;
   TimeStep dt_;
   FeatureSet oneOff_;

@@ -41,7 +41,8 @@ struct ValueSet {
 
 struct Population {
   int group = kNoGroup;
-  double minRadius = 0; // 0: known only at run time
+  double minRadius = 0;                  // 0: known only at run time
+  std::optional<double> yLow, yHigh;     // extent of the centres when created, m
   std::array<ValueSet, kMaterialParamCount> params;
   bool parallelBond = false, contactBond = false;
   ValueSet ebmod, gbmod;
@@ -101,12 +102,14 @@ private:
     loaded.group = kMixedGroup; // the file's fourth column may name groups
     populations_.push_back(loaded);
   }
-  void step(const CreateBallOp &o) { created(o.group, o.radius); }
+  void step(const CreateBallOp &o) { created(o.group, o.radius, o.y, o.y); }
   void step(const GenerateOp &o) {
-    created(o.group, *std::min_element(o.radii.begin(), o.radii.end()));
+    created(o.group, *std::min_element(o.radii.begin(), o.radii.end()), o.y.lo.literal(),
+            o.y.hi.literal());
   }
   void step(const GenerateLineOp &o) {
-    Population &line = created(o.group, o.radius);
+    Population &line =
+        created(o.group, o.radius, std::min(o.y1, o.y2), std::max(o.y1, o.y2));
     if (o.kn)
       line[MaterialParam::Kn].assign(*o.kn);
     if (o.ks)
@@ -156,13 +159,24 @@ private:
   void step(const DeleteOp &o) {
     std::erase_if(populations_,
                   [&](const Population &p) { return coverage(o.selector, p) == Coverage::Full; });
+    // Erosion from above (`DEL RANGE y <level> <far above>`) lowers the pile top.
+    if (o.selector.terms.size() != 1 || o.selector.terms[0].kind != SelectorTerm::Kind::Box ||
+        o.selector.terms[0].x || !o.selector.terms[0].y)
+      return;
+    auto lo = o.selector.terms[0].y->lo.literal(), hi = o.selector.terms[0].y->hi.literal();
+    for (Population &p : populations_)
+      if (lo && hi && p.yHigh && *hi >= *p.yHigh && *lo < *p.yHigh)
+        p.yHigh = std::max(*lo, p.yLow.value_or(*lo));
   }
   template <class T> void step(const T &) {}
 
-  Population &created(int group, double minRadius) {
+  Population &created(int group, double minRadius, std::optional<double> yLow,
+                      std::optional<double> yHigh) {
     Population p;
     p.group = group;
     p.minRadius = minRadius;
+    p.yLow = yLow;
+    p.yHigh = yHigh;
     populations_.push_back(p);
     return populations_.back();
   }
@@ -186,8 +200,16 @@ private:
       else
         state.kind = ParamState::Varying;
     }
-    for (const Population &p : populations_)
+    std::optional<double> low, high;
+    for (const Population &p : populations_) {
       addKinds(p, phase.kinds);
+      if (p.yLow && p.yHigh) {
+        low = std::min(low.value_or(*p.yLow), *p.yLow);
+        high = std::max(high.value_or(*p.yHigh), *p.yHigh);
+      }
+    }
+    // An over-estimate after erosion (DEL), which only makes the estimate more careful.
+    phase.pileHeight = low && high ? *high - *low : 0.0;
     return phase;
   }
 

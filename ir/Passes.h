@@ -14,5 +14,7 @@ std::unique_ptr<ScenePass> createVerifierPass();
 std::unique_ptr<ScenePass> createMaterialTablePass();
 /// Fills each phase's feature set and time step, and the program's union (needs materials).
 std::unique_ptr<ScenePass> createFeatureSetPass();
+/// Fills each phase's stability summary (needs materials and features).
+std::unique_ptr<ScenePass> createStabilityEstimatePass();
 
 } // namespace vbox::ir

@@ -91,6 +91,7 @@ bool analyse(Scene &scene, std::vector<Issue> &issues) {
   passes.add(createVerifierPass());
   passes.add(createMaterialTablePass());
   passes.add(createFeatureSetPass());
+  passes.add(createStabilityEstimatePass());
   return passes.run(scene, issues);
 }
 
@@ -236,6 +237,23 @@ TEST(Analyses, PropOverTheGeneratedGroupKeepsMaterialsUniform) {
   EXPECT_EQ(s.phases[4].materials[MaterialParam::Density].kind, ParamState::Uniform);
 }
 
+TEST(Analyses, StabilityTellsSphereFromDiskMasses) {
+  Scene spheres = pushScene();
+  std::vector<Issue> issues;
+  ASSERT_TRUE(analyse(spheres, issues)) << messages(issues);
+  const StabilitySummary &settle = spheres.phases[0].stability;
+  ASSERT_TRUE(settle.estimated) << settle.reason;
+  EXPECT_GT(settle.critical, 0.05);
+  EXPECT_NE(settle.verdict, StabilitySummary::Refused) << printScene(spheres);
+
+  Scene disks = pushScene();
+  disks.ops[1].as<SetParamOp>()->value = 1; // SET disk on: 80x lighter particles
+  ASSERT_TRUE(analyse(disks, issues)) << messages(issues);
+  EXPECT_LT(disks.phases[0].stability.critical, 0.05);
+  EXPECT_EQ(disks.phases[0].stability.verdict, StabilitySummary::Refused) << printScene(disks);
+  EXPECT_LT(disks.phases[0].stability.critical, settle.critical / 3);
+}
+
 TEST(Analyses, RestoredStateMayHoldEverything) {
   Scene s;
   s.add(RestoreOp{"0000046000.sav"}, {524, 1});
@@ -248,6 +266,7 @@ TEST(Analyses, RestoredStateMayHoldEverything) {
   EXPECT_EQ(f.walls, -1);
   EXPECT_FALSE(s.phases[0].kinds.at(0).known);
   EXPECT_EQ(s.phases[0].materials[MaterialParam::Density].kind, ParamState::Varying);
+  EXPECT_FALSE(s.phases[0].stability.estimated);
 }
 
 TEST(Printer, PrintsOpsSelectorsAndAnalyses) {
