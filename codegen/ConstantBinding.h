@@ -30,6 +30,32 @@ llvm::Expected<llvm::Function *> defineSpecialisedEntry(llvm::Module &module,
                                                         llvm::GlobalVariable &config,
                                                         const std::string &specialisedName);
 
+/// A field of a POD config fixed at compile time: its byte offset and object representation.
+struct ConstantField {
+  std::uint64_t offset = 0;
+  std::vector<std::uint8_t> bytes;
+};
+
+/// Builds a ConstantField from a field of `config` (e.g. `fieldOf(cfg, cfg.dt)`).
+template <class Config, class Field>
+ConstantField fieldOf(const Config &config, const Field &field) {
+  const auto *base = reinterpret_cast<const std::uint8_t *>(&config);
+  const auto *at = reinterpret_cast<const std::uint8_t *>(&field);
+  return {static_cast<std::uint64_t>(at - base), std::vector<std::uint8_t>(at, at + sizeof(Field))};
+}
+
+/// Defines `specialisedName` with the chunk's own signature `(const Config*, rest...)`: it
+/// copies the caller's config (`configSize` bytes, aligned `configAlign`) to a local, writes
+/// `fields` over it and calls the chunk on the local. After inlining and SROA, loads of the
+/// fixed fields are constants (absent features fold away) while the others still come from
+/// the caller's config, so run-time values such as a FRAC time step keep working.
+llvm::Expected<llvm::Function *> defineFieldBoundEntry(llvm::Module &module,
+                                                       const std::string &chunkName,
+                                                       std::uint64_t configSize,
+                                                       std::uint64_t configAlign,
+                                                       const std::vector<ConstantField> &fields,
+                                                       const std::string &specialisedName);
+
 /// Gives internal linkage to every definition not named in `exported`, so dead kernels and
 /// helpers are deleted and the rest are free to be specialised. Declarations (runtime
 /// functions the module calls) are untouched.

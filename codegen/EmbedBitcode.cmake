@@ -4,7 +4,9 @@
 #
 #   vboxc_embed_bitcode(<target> SYMBOL <identifier> SOURCES <file>...
 #                       [INCLUDE_DIRECTORIES <dir>...] [FLAGS <clang flag>...])
+#   vboxc_embed_bitcode(<target> SYMBOL <identifier> BITCODE <file.bc> [DEPENDS <target>...])
 #
+# The second form embeds a .bc another part of the build makes (the engine's kernels).
 # creates the static library <target>, whose public header <vboxc/bitcode/<identifier>.h>
 # declares `std::string_view vbox::bitcode::<identifier>()`, the linked bitcode's bytes.
 # The .bc file itself is `${CMAKE_CURRENT_BINARY_DIR}/<target>/<identifier>.bc` (also in the
@@ -24,16 +26,43 @@
 #   functions over POD data (TEAM.md kernel rules). Not -ffreestanding itself: it would stop
 #   clang recognising sqrt/fabs as builtins.
 function(vboxc_embed_bitcode target)
-  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "SYMBOL" "SOURCES;INCLUDE_DIRECTORIES;FLAGS")
-  if(NOT ARG_SYMBOL OR NOT ARG_SOURCES)
-    message(FATAL_ERROR "vboxc_embed_bitcode(${target}): SYMBOL and SOURCES are required")
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "SYMBOL;BITCODE" "SOURCES;INCLUDE_DIRECTORIES;FLAGS;DEPENDS")
+  if(NOT ARG_SYMBOL OR (NOT ARG_SOURCES AND NOT ARG_BITCODE))
+    message(FATAL_ERROR "vboxc_embed_bitcode(${target}): SYMBOL and SOURCES or BITCODE are required")
   endif()
+  set(work "${CMAKE_CURRENT_BINARY_DIR}/${target}")
+  file(MAKE_DIRECTORY "${work}/include/vboxc/bitcode")
+  if(ARG_BITCODE)
+    set(linked "${ARG_BITCODE}")
+    add_custom_target(${target}_bc DEPENDS ${ARG_DEPENDS})
+  else()
+    vboxc_compile_bitcode_(linked "${work}")
+  endif()
+
+  set(VBOXC_BITCODE_SYMBOL "${ARG_SYMBOL}")
+  set(VBOXC_BITCODE_PATH "${linked}")
+  configure_file("${CMAKE_CURRENT_FUNCTION_LIST_DIR}/EmbeddedBitcode.h.in"
+    "${work}/include/vboxc/bitcode/${ARG_SYMBOL}.h" @ONLY)
+  configure_file("${CMAKE_CURRENT_FUNCTION_LIST_DIR}/EmbeddedBitcode.cpp.in"
+    "${work}/${ARG_SYMBOL}.cpp" @ONLY)
+  set_source_files_properties("${work}/${ARG_SYMBOL}.cpp" PROPERTIES OBJECT_DEPENDS "${linked}")
+
+  if(ARG_BITCODE)
+    add_library(${target} STATIC "${work}/${ARG_SYMBOL}.cpp")
+    add_dependencies(${target} ${target}_bc)
+  else()
+    add_library(${target} STATIC "${work}/${ARG_SYMBOL}.cpp" "${linked}")
+  endif()
+  target_include_directories(${target} PUBLIC "${work}/include")
+  set_target_properties(${target} PROPERTIES VBOXC_BITCODE_FILE "${linked}")
+endfunction()
+
+# Compiles ARG_SOURCES of the caller to one linked .bc in `work`; sets `out` to its path.
+macro(vboxc_compile_bitcode_ out work)
   if(NOT EXISTS "${VBOXC_CLANG}")
     message(FATAL_ERROR "vboxc_embed_bitcode: clang 19 not found at '${VBOXC_CLANG}' (install clang-19)")
   endif()
   set(llvm_link "${LLVM_TOOLS_BINARY_DIR}/llvm-link")
-  set(work "${CMAKE_CURRENT_BINARY_DIR}/${target}")
-  file(MAKE_DIRECTORY "${work}/include/vboxc/bitcode")
 
   set(flags --target=x86_64-unknown-linux-gnu -march=x86-64 -mtune=generic -std=c++20
       -O2 -fno-vectorize -fno-slp-vectorize -fno-unroll-loops
@@ -66,15 +95,5 @@ function(vboxc_embed_bitcode target)
     COMMENT "Bitcode ${ARG_SYMBOL}.bc (llvm-link)"
     VERBATIM)
 
-  set(VBOXC_BITCODE_SYMBOL "${ARG_SYMBOL}")
-  set(VBOXC_BITCODE_PATH "${linked}")
-  configure_file("${CMAKE_CURRENT_FUNCTION_LIST_DIR}/EmbeddedBitcode.h.in"
-    "${work}/include/vboxc/bitcode/${ARG_SYMBOL}.h" @ONLY)
-  configure_file("${CMAKE_CURRENT_FUNCTION_LIST_DIR}/EmbeddedBitcode.cpp.in"
-    "${work}/${ARG_SYMBOL}.cpp" @ONLY)
-  set_source_files_properties("${work}/${ARG_SYMBOL}.cpp" PROPERTIES OBJECT_DEPENDS "${linked}")
-
-  add_library(${target} STATIC "${work}/${ARG_SYMBOL}.cpp" "${linked}")
-  target_include_directories(${target} PUBLIC "${work}/include")
-  set_target_properties(${target} PROPERTIES VBOXC_BITCODE_FILE "${linked}")
-endfunction()
+  set(${out} "${linked}")
+endmacro()

@@ -136,6 +136,62 @@ TEST(Specialisation, O0InlinesButDoesNotVectorise) {
   EXPECT_NE(ir.find("fmul double"), std::string::npos) << ir;
 }
 
+/// The fixture with only `fields` fixed; the rest read from the caller's config.
+std::unique_ptr<llvm::Module> fieldBoundSpring(llvm::LLVMContext &context,
+                                               const std::vector<ConstantField> &fields,
+                                               llvm::TargetMachine &machine) {
+  auto module = unwrap(loadBitcode(context, bitcode::spring_fixture(), "spring_fixture"));
+  unwrap(defineFieldBoundEntry(*module, "fixture_spring_chunk", sizeof(SpringConfig),
+                               alignof(SpringConfig), fields, kEntry));
+  internaliseAllBut(*module, {kEntry});
+  retargetModule(*module, machine);
+  optimiseModule(*module, machine, OptLevel::O3);
+  EXPECT_FALSE(llvm::verifyModule(*module, &llvm::errs()));
+  return module;
+}
+
+TEST(FieldBinding, FixedFlagFoldsWhileOtherFieldsStayRunTime) {
+  llvm::LLVMContext context;
+  auto machine = machineFor("x86-64-v3");
+  const std::string linear = irText(
+      *fieldBoundSpring(context, {fieldOf(kLinear, kLinear.useDamping)}, *machine));
+  EXPECT_EQ(linear.find("sqrt"), std::string::npos) << linear;
+  EXPECT_EQ(linear.find("load i32"), std::string::npos) << "flag still read: " << linear;
+  EXPECT_NE(linear.find("load double, ptr %0"), std::string::npos) << "stiffness not read: " << linear;
+
+  const std::string stiff = irText(*fieldBoundSpring(
+      context, {fieldOf(kLinear, kLinear.useDamping), fieldOf(kLinear, kLinear.stiffness)},
+      *machine));
+  EXPECT_NE(stiff.find("-1.234500e+03"), std::string::npos) << stiff;
+  EXPECT_EQ(stiff.find("load double, ptr %0"), std::string::npos) << stiff;
+}
+
+TEST(FieldBinding, RejectsAFieldOutsideTheConfig) {
+  llvm::LLVMContext context;
+  auto module = unwrap(loadBitcode(context, bitcode::spring_fixture(), "spring_fixture"));
+  auto entry = defineFieldBoundEntry(*module, "fixture_spring_chunk", sizeof(SpringConfig), 8,
+                                     {{sizeof(SpringConfig) - 4, {0, 0, 0, 0, 0, 0, 0, 0}}}, kEntry);
+  ASSERT_FALSE(entry);
+  EXPECT_NE(llvm::toString(entry.takeError()).find("overruns"), std::string::npos);
+}
+
+TEST(FieldBinding, JitMatchesTheNativeReferenceWithRunTimeFields) {
+  const TargetChoice host = unwrap(chooseTarget(""));
+  auto machine = unwrap(createTargetMachine(host));
+  auto context = std::make_unique<llvm::LLVMContext>();
+  auto module = fieldBoundSpring(*context, {fieldOf(kDamped, kDamped.useDamping)}, *machine);
+  auto jit = unwrap(JitSession::create(host));
+  check(jit->addModule(std::move(context), std::move(module)));
+  auto *entry = reinterpret_cast<void (*)(const SpringConfig *, SpringView *, std::uint64_t,
+                                          std::uint64_t)>(unwrap(jit->lookup(kEntry)));
+  const SpringConfig runTime{777.25, 0.5, 1, 0};
+  Particles native(257), jitted(257);
+  SpringView nativeView = native.view(), jittedView = jitted.view();
+  fixture_spring_chunk(&runTime, &nativeView, 0, nativeView.count);
+  entry(&runTime, &jittedView, 0, jittedView.count);
+  EXPECT_EQ(std::memcmp(native.force.data(), jitted.force.data(), native.force.size() * sizeof(double)), 0);
+}
+
 TEST(Target, RejectsAnUnknownCpu) {
   auto choice = chooseTarget("pentium-9000");
   ASSERT_FALSE(choice);
