@@ -13,3 +13,8 @@ add_library(vboxc_ir STATIC
 target_include_directories(vboxc_ir PUBLIC "${PROJECT_SOURCE_DIR}")
 # The stability estimate is the stability engineer's (runtime/stability), shared with the checker.
 target_link_libraries(vboxc_ir PUBLIC vboxrt_stability)
+# The builder reads the front end's checked AST (frontend/Checker.h).
+if(TARGET vboxc_frontend)
+  target_sources(vboxc_ir PRIVATE BuildScene.cpp)
+  target_link_libraries(vboxc_ir PUBLIC vboxc_frontend)
+endif()
