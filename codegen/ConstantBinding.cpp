@@ -86,6 +86,7 @@ llvm::Expected<llvm::Function *> defineFieldBoundEntry(llvm::Module &module,
                                                        std::uint64_t configSize,
                                                        std::uint64_t configAlign,
                                                        const std::vector<ConstantField> &fields,
+                                                       const std::vector<MaskedField> &masked,
                                                        const std::string &specialisedName) {
   auto chunk = chunkFunction(module, chunkName);
   if (!chunk)
@@ -96,6 +97,12 @@ llvm::Expected<llvm::Function *> defineFieldBoundEntry(llvm::Module &module,
                                      "constant field at offset %llu overruns the %llu-byte config",
                                      static_cast<unsigned long long>(field.offset),
                                      static_cast<unsigned long long>(configSize));
+  for (const MaskedField &field : masked)
+    if (field.offset + field.bytes > configSize ||
+        !(field.bytes == 1 || field.bytes == 2 || field.bytes == 4 || field.bytes == 8))
+      return llvm::createStringError(llvm::inconvertibleErrorCode(),
+                                     "masked field at offset %llu is not an integer of the config",
+                                     static_cast<unsigned long long>(field.offset));
   auto &context = module.getContext();
   llvm::Function *entry =
       entryLike(module, **chunk, (*chunk)->getFunctionType(), specialisedName);
@@ -122,6 +129,15 @@ llvm::Expected<llvm::Function *> defineFieldBoundEntry(llvm::Module &module,
       builder.CreateMemCpy(at, llvm::commonAlignment(align, field.offset), bytes,
                            llvm::Align(1), size);
     }
+  }
+  for (const MaskedField &field : masked) {
+    llvm::Value *at = builder.CreateConstInBoundsGEP1_64(i8, local, field.offset);
+    llvm::IntegerType *type = builder.getIntNTy(8 * field.bytes);
+    const llvm::Align fieldAlign = llvm::commonAlignment(align, field.offset);
+    llvm::Value *value = builder.CreateAlignedLoad(type, at, fieldAlign);
+    value = builder.CreateAnd(value, llvm::ConstantInt::get(type, ~field.clear));
+    value = builder.CreateOr(value, llvm::ConstantInt::get(type, field.set));
+    builder.CreateAlignedStore(value, at, fieldAlign);
   }
   auto rest = llvm::make_range(std::next(entry->arg_begin()), entry->arg_end());
   callAndReturn(builder, **chunk, local, rest);

@@ -36,6 +36,15 @@ struct ConstantField {
   std::vector<std::uint8_t> bytes;
 };
 
+/// An integer field whose bits are partly fixed: value = (caller's value & ~clear) | set.
+/// Used for feature words: bits of absent features are cleared, so their code folds away,
+/// while the bits of present features still come from the caller.
+struct MaskedField {
+  std::uint64_t offset = 0;
+  unsigned bytes = 4; // 1, 2, 4 or 8
+  std::uint64_t clear = 0, set = 0;
+};
+
 /// Builds a ConstantField from a field of `config` (e.g. `fieldOf(cfg, cfg.dt)`).
 template <class Config, class Field>
 ConstantField fieldOf(const Config &config, const Field &field) {
@@ -46,7 +55,7 @@ ConstantField fieldOf(const Config &config, const Field &field) {
 
 /// Defines `specialisedName` with the chunk's own signature `(const Config*, rest...)`: it
 /// copies the caller's config (`configSize` bytes, aligned `configAlign`) to a local, writes
-/// `fields` over it and calls the chunk on the local. After inlining and SROA, loads of the
+/// `fields` (then `masked`) over it and calls the chunk on the local. After inlining and SROA, loads of the
 /// fixed fields are constants (absent features fold away) while the others still come from
 /// the caller's config, so run-time values such as a FRAC time step keep working.
 llvm::Expected<llvm::Function *> defineFieldBoundEntry(llvm::Module &module,
@@ -54,6 +63,7 @@ llvm::Expected<llvm::Function *> defineFieldBoundEntry(llvm::Module &module,
                                                        std::uint64_t configSize,
                                                        std::uint64_t configAlign,
                                                        const std::vector<ConstantField> &fields,
+                                                       const std::vector<MaskedField> &masked,
                                                        const std::string &specialisedName);
 
 /// Gives internal linkage to every definition not named in `exported`, so dead kernels and

@@ -94,7 +94,8 @@ struct WallMaterial {
 struct Phase {
   std::size_t op = 0; // index of the run op in Scene::ops
   TimeStep dt;
-  double gravity = 0; // |g|, m/s²
+  double gx = 0, gy = 0; // gravity, m/s²
+  double gravity = 0;     // |g|, m/s²
   std::vector<WallMaterial> walls;
   FeatureSet features;
   MaterialTable materials;

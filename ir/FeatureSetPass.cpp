@@ -97,7 +97,7 @@ private:
     switch (o.key) {
     case Key::Dt: dt_ = {TimeStep::Fixed, o.value}; break;
     case Key::Frac: dt_ = {TimeStep::Frac, o.value}; break;
-    case Key::Gravity: gravity_ = std::hypot(o.value, o.value2); break;
+    case Key::Gravity: gx_ = o.value; gy_ = o.value2; gravity_ = std::hypot(o.value, o.value2); break;
     case Key::Disk: disk_ = o.value != 0; break;
     case Key::SaveInterval: savInterval_ = o.value > 0; break;
     case Key::PrintInterval: printInterval_ = o.value > 0; break;
@@ -152,6 +152,8 @@ private:
     f.friction = f.friction || mayBeNonZero(m[MaterialParam::Fric]);
     phase.features = f;
     phase.dt = dt_;
+    phase.gx = gx_;
+    phase.gy = gy_;
     phase.gravity = gravity_;
     double speed = maxPrescribedSpeed_;
     phase.walls.clear();
@@ -167,7 +169,7 @@ private:
   unsigned fixedAxes_ = 0;
   bool velocitySet_ = false;
   double maxPrescribedSpeed_ = 0;
-  double gravity_ = 0; // |g|, m/s²
+  double gx_ = 0, gy_ = 0, gravity_ = 0; // m/s²
   bool disk_ = true, history_ = false;
   bool savInterval_ = false, printInterval_ = false, psInterval_ = false, vtkInterval_ = false;
   TimeStep dt_;

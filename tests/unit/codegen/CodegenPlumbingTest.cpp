@@ -19,6 +19,7 @@
 #include <llvm/Support/Program.h>
 #include <llvm/Support/raw_ostream.h>
 
+#include <cstddef>
 #include <cstring>
 #include <vector>
 
@@ -139,10 +140,11 @@ TEST(Specialisation, O0InlinesButDoesNotVectorise) {
 /// The fixture with only `fields` fixed; the rest read from the caller's config.
 std::unique_ptr<llvm::Module> fieldBoundSpring(llvm::LLVMContext &context,
                                                const std::vector<ConstantField> &fields,
-                                               llvm::TargetMachine &machine) {
+                                               llvm::TargetMachine &machine,
+                                               const std::vector<MaskedField> &masked = {}) {
   auto module = unwrap(loadBitcode(context, bitcode::spring_fixture(), "spring_fixture"));
   unwrap(defineFieldBoundEntry(*module, "fixture_spring_chunk", sizeof(SpringConfig),
-                               alignof(SpringConfig), fields, kEntry));
+                               alignof(SpringConfig), fields, masked, kEntry));
   internaliseAllBut(*module, {kEntry});
   retargetModule(*module, machine);
   optimiseModule(*module, machine, OptLevel::O3);
@@ -166,11 +168,22 @@ TEST(FieldBinding, FixedFlagFoldsWhileOtherFieldsStayRunTime) {
   EXPECT_EQ(stiff.find("load double, ptr %0"), std::string::npos) << stiff;
 }
 
+TEST(FieldBinding, ClearedFlagBitsFoldAway) {
+  llvm::LLVMContext context;
+  auto machine = machineFor("x86-64-v3");
+  const MaskedField noDamping{offsetof(SpringConfig, useDamping), 4, 0xffffffffu, 0};
+  const std::string ir = irText(*fieldBoundSpring(context, {}, *machine, {noDamping}));
+  EXPECT_EQ(ir.find("sqrt"), std::string::npos) << ir;
+  const MaskedField otherBit{offsetof(SpringConfig, useDamping), 4, 2, 0};
+  EXPECT_NE(irText(*fieldBoundSpring(context, {}, *machine, {otherBit})).find("llvm.sqrt"),
+            std::string::npos);
+}
+
 TEST(FieldBinding, RejectsAFieldOutsideTheConfig) {
   llvm::LLVMContext context;
   auto module = unwrap(loadBitcode(context, bitcode::spring_fixture(), "spring_fixture"));
   auto entry = defineFieldBoundEntry(*module, "fixture_spring_chunk", sizeof(SpringConfig), 8,
-                                     {{sizeof(SpringConfig) - 4, {0, 0, 0, 0, 0, 0, 0, 0}}}, kEntry);
+                                     {{sizeof(SpringConfig) - 4, {0, 0, 0, 0, 0, 0, 0, 0}}}, {}, kEntry);
   ASSERT_FALSE(entry);
   EXPECT_NE(llvm::toString(entry.takeError()).find("overruns"), std::string::npos);
 }

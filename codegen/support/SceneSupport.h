@@ -1,0 +1,99 @@
+/* SceneSupport: the C interface between the `main` vboxc generates and the support code
+ * compiled to bitcode and linked into every scene module (Halide's runtime pattern, STYLE.md
+ * §4). Each scene op is one call with literal arguments; the support code turns it into the
+ * engine's C ABI (runtime/include/vboxrt.h) and reports failures at the script line.
+ * Every function returning int returns 0 to go on, or the exit code to stop with. */
+#ifndef VBOXC_SCENE_SUPPORT_H
+#define VBOXC_SCENE_SUPPORT_H
+
+#include "vboxrt.h"
+
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct vboxc_program vboxc_program;
+
+/* One RANGE term as the Scene IR resolves it (ir/Scene.h SelectorTerm); kind 0 box, 1 quad,
+ * 2 ellipse, 3 group; join 0 and, 1 or. Bounds that depend on {top} are written into the
+ * term by generated code just before the op. */
+typedef struct vboxc_term {
+  int32_t kind, join, hasX, hasY;
+  double xlo, xhi, ylo, yhi;
+  double qx[4], qy[4];
+  double ex, ey, ea, eb;
+  int32_t group, reserved;
+} vboxc_term;
+
+/* Specialised step kernels for one run phase and what they assume. */
+typedef struct vboxc_kernel_plan {
+  uint32_t offFeatures;    /* feature bits compiled out: runs with any of them go generic */
+  uint32_t uniform;        /* 1: kernels have the uniform material below as literals */
+  double fric, damp, kn, ks, shear, poiss;
+  uint32_t model, reserved;
+  vbox_chunk_kernel forces, integrate;
+} vboxc_kernel_plan;
+
+/* Reads the program's own options (-j N, --out DIR, --quiet, --help), creates the world and
+ * registers the scene's groups in IR order. NULL: exit with *exitCode. */
+vboxc_program *vboxc_begin(int argc, char **argv, const char *script, const char *const *groups,
+                           int32_t groupCount, int *exitCode);
+/* Prints the run's summary, destroys the world; returns the exit code (status when non-zero). */
+int vboxc_end(vboxc_program *p, int status);
+
+double vboxc_top(vboxc_program *p); /* {top}: highest particle top, m */
+double vboxc_box_left(vboxc_program *p);
+double vboxc_box_right(vboxc_program *p);
+double vboxc_box_bottom(vboxc_program *p);
+
+int vboxc_box(vboxc_program *p, uint32_t line, double left, double right, double bottom, double height);
+int vboxc_set_param(vboxc_program *p, uint32_t line, int32_t param, double value);
+int vboxc_seed(vboxc_program *p, uint32_t line, double seed); /* SET SEED: GEN's generator */
+int vboxc_set_gravity(vboxc_program *p, uint32_t line, double gx, double gy);
+int vboxc_wall_create(vboxc_program *p, uint32_t line, int32_t id, double x1, double y1, double x2,
+                      double y2, double kn, double ks, double fric);
+/* mask bits: 1 xv, 2 yv, 4 fric, 8 kn, 16 ks */
+int vboxc_wall_modify(vboxc_program *p, uint32_t line, int32_t id, uint32_t mask, double xv,
+                      double yv, double fric, double kn, double ks);
+int vboxc_ball(vboxc_program *p, uint32_t line, double x, double y, double r, int32_t colour,
+               int32_t group);
+int vboxc_generate(vboxc_program *p, uint32_t line, uint64_t num, const double *radii,
+                   int32_t radiusCount, double xlo, double xhi, double ylo, double yhi,
+                   int32_t colour, int32_t group);
+/* mask bits of vboxrt.h VBOX_MAT_* for kn, ks, fric */
+int vboxc_gline(vboxc_program *p, uint32_t line, double x1, double y1, double x2, double y2,
+                double r, double cratio, uint32_t mask, double kn, double ks, double fric,
+                int32_t colour, int32_t group);
+/* The ops over a RANGE take the terms (count 0: every particle). */
+int vboxc_set_material(vboxc_program *p, uint32_t line, const vboxc_term *terms, int32_t count,
+                       uint32_t mask, const vbox_material *m);
+int vboxc_set_colour(vboxc_program *p, uint32_t line, const vboxc_term *terms, int32_t count,
+                     int32_t colour);
+int vboxc_set_group(vboxc_program *p, uint32_t line, const vboxc_term *terms, int32_t count,
+                    int32_t group);
+int vboxc_bond_elastic(vboxc_program *p, uint32_t line, const vboxc_term *terms, int32_t count,
+                       double ebmod, double gbmod, double tstrength, double sstrength,
+                       double tolerate, double rext);
+int vboxc_bond_contact(vboxc_program *p, uint32_t line, const vboxc_term *terms, int32_t count,
+                       double nbond, double sbond, double tolerate, double rext);
+int vboxc_bond_break(vboxc_program *p, uint32_t line, const vboxc_term *terms, int32_t count);
+int vboxc_fix(vboxc_program *p, uint32_t line, const vboxc_term *terms, int32_t count, uint32_t axes);
+int vboxc_free(vboxc_program *p, uint32_t line, const vboxc_term *terms, int32_t count, uint32_t axes);
+/* mask bits of vboxrt.h VBOX_VEL_* */
+int vboxc_velocity(vboxc_program *p, uint32_t line, const vboxc_term *terms, int32_t count,
+                   uint32_t mask, double xv, double yv, double spin);
+int vboxc_delete(vboxc_program *p, uint32_t line, const vboxc_term *terms, int32_t count);
+int vboxc_export(vboxc_program *p, uint32_t line, const vboxc_term *terms, int32_t count,
+                 const char *path, int32_t withGroup);
+
+/* Runs: the phase's kernels (plan NULL: the generic reference path), then the steps. */
+int vboxc_run(vboxc_program *p, uint32_t line, const vboxc_kernel_plan *plan, uint64_t steps);
+int vboxc_run_wall(vboxc_program *p, uint32_t line, const vboxc_kernel_plan *plan, int32_t wall,
+                   double distance);
+#ifdef __cplusplus
+}
+#endif
+
+#endif
