@@ -16,3 +16,22 @@ target_include_directories(vboxc_codegen SYSTEM PUBLIC ${LLVM_INCLUDE_DIRS})
 separate_arguments(VBOXC_LLVM_DEFINITIONS NATIVE_COMMAND "${LLVM_DEFINITIONS}")
 target_compile_definitions(vboxc_codegen PUBLIC ${VBOXC_LLVM_DEFINITIONS})
 target_link_libraries(vboxc_codegen PUBLIC LLVM)
+
+# Scene lowering and the compile pipeline need the engine (kernel bitcode, vboxrt.h) and the
+# front end; they join the library once those parts are in the tree.
+if(TARGET vboxrt AND DEFINED VBOXRT_KERNEL_BITCODE)
+  vboxc_embed_bitcode(vboxc_kernels_bitcode
+    SYMBOL vboxrt_kernels
+    BITCODE "${VBOXRT_KERNEL_BITCODE}"
+    DEPENDS vboxrt_kernels_bitcode)
+  vboxc_embed_bitcode(vboxc_support_bitcode
+    SYMBOL scene_support
+    SOURCES support/SceneSupport.cpp
+    INCLUDE_DIRECTORIES "${CMAKE_CURRENT_SOURCE_DIR}/support" "${PROJECT_SOURCE_DIR}/runtime"
+                        "${PROJECT_SOURCE_DIR}/runtime/include")
+  target_sources(vboxc_codegen PRIVATE LowerScene.cpp Pipeline.cpp)
+  target_include_directories(vboxc_codegen PRIVATE "${PROJECT_SOURCE_DIR}/runtime/include")
+  target_link_libraries(vboxc_codegen PUBLIC vboxc_ir PRIVATE vboxc_kernels_bitcode vboxc_support_bitcode)
+  target_compile_definitions(vboxc_codegen PRIVATE VBOXC_RUNTIME_LIBRARY="$<TARGET_FILE:vboxrt>")
+  add_dependencies(vboxc_codegen vboxrt)
+endif()
