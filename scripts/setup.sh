@@ -9,7 +9,7 @@ packages=(
   libeigen3-dev libcli11-dev nlohmann-json3-dev libxxhash-dev zlib1g-dev
   libgtest-dev libbenchmark-dev
   libcairo2-dev
-  libjpeg62-turbo-dev
+  libjpeg62-turbo-dev libgif-dev
   python3-vtk9
 )
 
