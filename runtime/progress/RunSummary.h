@@ -1,0 +1,43 @@
+// The end-of-run summary (ARCHITECTURE.md §5): one block on the terminal and data/summary.json.
+#pragma once
+
+#include "io/IoStatus.h"
+
+#include <cstdint>
+#include <string>
+
+namespace vbox::progress {
+
+struct RunSummary {
+  std::string script;               ///< the script run
+  std::uint64_t particles = 0;      ///< at the end
+  std::uint64_t steps = 0;          ///< time steps run (this process; after RES counted from the checkpoint)
+  std::uint64_t particleSteps = 0;  ///< sum over steps of the particles present (0: particles * steps)
+  double simulatedTime = 0;         ///< s
+  double wallSeconds = 0;           ///< elapsed real time of the run
+  unsigned threads = 1;
+  std::uint64_t intactBonds = 0, brokenBonds = 0;
+  std::uint64_t removedParticles = 0; ///< left the BOX
+  double energyResidual = 0;          ///< |energy ledger residual| / work put in (the error estimate)
+  int exitCode = 0;                   ///< TEAM.md: 0 done, 3 instability, 4 I/O; a stop by signal is 0 after its SAV
+  std::string stopReason;             ///< "" when the script ran to STOP, else why it stopped
+
+  double particleStepsPerSecond() const;
+};
+
+/// The block printed at the end of a run, e.g.
+///   particles          52310
+///   steps              46000   (simulated 2300 s)
+///   wall time          1:02:03   (2 threads)
+///   particle-steps/s   6.46e+05
+///   bonds              intact 150321, broken 2213
+///   energy residual    3.1e-04
+std::string formatSummary(const RunSummary &summary);
+
+/// The same as JSON (keys: script, particles, steps, particle_steps, simulated_time_s,
+/// wall_time_s, threads, particle_steps_per_s, bonds_intact, bonds_broken, removed_particles,
+/// energy_residual, exit_code, stop_reason), written atomically.
+std::string summaryJson(const RunSummary &summary);
+io::IoStatus writeSummaryJson(const RunSummary &summary, const std::string &path);
+
+} // namespace vbox::progress
