@@ -1,4 +1,7 @@
-# runtime: targets are added here by the work that fills this directory.
-add_subdirectory(io)
-add_subdirectory(draw)
-add_subdirectory(progress)
+# runtime: the DEM engine library (libvboxrt.a) that generated programs link.
+# Each area builds an OBJECT library in its own folder; the engine folds them into vboxrt.
+foreach(area stability select generate io draw progress)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt")
+    add_subdirectory(${area})
+  endif()
+endforeach()

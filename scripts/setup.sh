@@ -11,6 +11,7 @@ packages=(
   libcairo2-dev
   libjpeg62-turbo-dev libgif-dev
   python3-vtk9
+  lammps
 )
 
 missing=()

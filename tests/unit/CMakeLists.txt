@@ -1,2 +1,6 @@
-# Unit tests, one subdirectory per area (frontend, runtime, ir, codegen, io).
-add_subdirectory(io)
+# Unit tests, one subdirectory per area (present areas only).
+foreach(area frontend runtime ir codegen io)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt")
+    add_subdirectory(${area})
+  endif()
+endforeach()
