@@ -5,6 +5,9 @@ add_library(vboxrt_io OBJECT
   Frame.cpp
   VtkWriter.cpp
   IoStatus.cpp
+  SavReader.cpp
+  SavWriter.cpp
+  StopSignal.cpp
 )
 target_include_directories(vboxrt_io PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
 target_link_libraries(vboxrt_io PUBLIC ZLIB::ZLIB PkgConfig::XXHASH)

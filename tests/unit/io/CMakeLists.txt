@@ -5,6 +5,7 @@ add_executable(vboxrt_io_tests
   VtkWriterTest.cpp
   FrameDrawingTest.cpp
   ProgressTest.cpp
+  SavFormatTest.cpp
 )
 target_link_libraries(vboxrt_io_tests PRIVATE vboxrt_io vboxrt_draw vboxrt_progress GTest::gtest_main)
 gtest_discover_tests(vboxrt_io_tests DISCOVERY_TIMEOUT 30)
