@@ -1,2 +1,3 @@
 # tools: targets are added here by the work that fills this directory.
 add_subdirectory(vboxplot)
+add_subdirectory(jobs)
