@@ -155,26 +155,20 @@ void paintAxes(cairo_t *cr, const PlotOptions &o, const PlotLayout &L) {
   // Ticks point outwards on the bottom and left axes; labels in km.
   const double major = o.fontSize * 0.45, minor = o.fontSize * 0.25;
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
-  cairo_set_line_width(cr, o.lineWidth * 0.8);
-  for (double x : ticks(L.xmin, L.xmax, o.minorLocator)) {
-    cairo_move_to(cr, L.pageX(x), bottom);
-    cairo_rel_line_to(cr, 0, minor);
-  }
-  for (double y : ticks(L.ymin, L.ymax, o.minorLocator)) {
-    cairo_move_to(cr, left, L.pageY(y));
-    cairo_rel_line_to(cr, -minor, 0);
-  }
-  cairo_stroke(cr);
-  cairo_set_line_width(cr, o.lineWidth);
-  for (double x : ticks(L.xmin, L.xmax, o.majorLocator)) {
-    cairo_move_to(cr, L.pageX(x), bottom);
-    cairo_rel_line_to(cr, 0, major);
-  }
-  for (double y : ticks(L.ymin, L.ymax, o.majorLocator)) {
-    cairo_move_to(cr, left, L.pageY(y));
-    cairo_rel_line_to(cr, -major, 0);
-  }
-  cairo_stroke(cr);
+  auto strokeTicks = [&](double step, double length, double width) {
+    cairo_set_line_width(cr, width);
+    for (double x : ticks(L.xmin, L.xmax, step)) {
+      cairo_move_to(cr, L.pageX(x), bottom);
+      cairo_rel_line_to(cr, 0, length);
+    }
+    for (double y : ticks(L.ymin, L.ymax, step)) {
+      cairo_move_to(cr, left, L.pageY(y));
+      cairo_rel_line_to(cr, -length, 0);
+    }
+    cairo_stroke(cr);
+  };
+  strokeTicks(o.minorLocator, minor, o.lineWidth * 0.8);
+  strokeTicks(o.majorLocator, major, o.lineWidth);
 
   cairo_select_font_face(cr, kFontFamily, CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size(cr, o.fontSize);
@@ -302,6 +296,26 @@ std::string encodeJpeg(const RasterImage &img) {
 
 } // namespace
 
+std::string encodePng(const RasterImage &img) {
+  cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, img.width, img.height);
+  cairo_surface_flush(s);
+  unsigned char *data = cairo_image_surface_get_data(s);
+  const int stride = cairo_image_surface_get_stride(s);
+  for (int y = 0; y < img.height; ++y) {
+    auto *row = reinterpret_cast<std::uint32_t *>(data + static_cast<size_t>(y) * stride);
+    for (int x = 0; x < img.width; ++x) {
+      const std::uint8_t *p = &img.rgb[(static_cast<size_t>(y) * img.width + x) * 3];
+      row[x] = (std::uint32_t{p[0]} << 16) | (std::uint32_t{p[1]} << 8) | p[2];
+    }
+  }
+  cairo_surface_mark_dirty(s);
+  std::string bytes;
+  if (cairo_surface_write_to_png_stream(s, appendToString, &bytes) != CAIRO_STATUS_SUCCESS)
+    bytes.clear();
+  cairo_surface_destroy(s);
+  return bytes;
+}
+
 bool parseImageFormat(const std::string &name, ImageFormat &out) {
   if (name == "ps")
     out = ImageFormat::Ps;
@@ -410,11 +424,8 @@ io::IoStatus renderFrame(const io::Frame &frame, const PlotOptions &o, ImageForm
   }
   cairo_status_t status;
   if (format == ImageFormat::Png) {
-    PlotLayout L;
-    double ppp;
-    cairo_surface_t *s = rasterSurface(frame, o, L, ppp);
-    status = cairo_surface_write_to_png_stream(s, appendToString, &bytes);
-    cairo_surface_destroy(s);
+    bytes = encodePng(renderRaster(frame, o));
+    status = bytes.empty() ? CAIRO_STATUS_WRITE_ERROR : CAIRO_STATUS_SUCCESS;
   } else {
     PlotLayout L = layoutPlot(frame, o);
     cairo_surface_t *s = nullptr;

@@ -41,6 +41,9 @@ struct RasterImage {
 /// Draws into pixels at options.dpi.
 RasterImage renderRaster(const io::Frame &frame, const PlotOptions &options);
 
+/// A raster as PNG bytes ("" if cairo fails).
+std::string encodePng(const RasterImage &image);
+
 /// The file's bytes in `format`. The same frame and options give the same bytes (the
 /// PostScript and PDF dates are fixed).
 io::IoStatus renderFrame(const io::Frame &frame, const PlotOptions &options, ImageFormat format,

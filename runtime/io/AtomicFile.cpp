@@ -9,8 +9,6 @@
 
 namespace vbox::io {
 
-namespace {
-
 std::string directoryOf(const std::string &path) {
   auto slash = path.rfind('/');
   if (slash == std::string::npos)
@@ -24,8 +22,6 @@ std::string baseNameOf(const std::string &path) {
   auto slash = path.rfind('/');
   return slash == std::string::npos ? path : path.substr(slash + 1);
 }
-
-} // namespace
 
 AtomicFile::~AtomicFile() { discard(); }
 

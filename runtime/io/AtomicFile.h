@@ -47,6 +47,11 @@ IoStatus readWholeFile(const std::string &path, std::string &out);
 /// Creates a directory and its parents if missing (mkdir -p).
 IoStatus makeDirectories(const std::string &path);
 
+/// "a/b/c.dat" -> "a/b"; "c.dat" -> "."; "/c" -> "/".
+std::string directoryOf(const std::string &path);
+/// "a/b/c.dat" -> "c.dat".
+std::string baseNameOf(const std::string &path);
+
 /// "<dir>/<prefix><step, 10 digits><suffix>", VBOX's file naming (0000046000.sav).
 std::string steppedFileName(const std::string &dir, std::string_view prefix, unsigned long long step,
                             std::string_view suffix);

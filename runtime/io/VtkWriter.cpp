@@ -101,6 +101,18 @@ void addTimeFields(std::string &xml, AppendedArrays &arrays, const Frame &frame)
   xml += "    </FieldData>\n";
 }
 
+/// The cell arrays (VTK's connectivity, offsets, types), the end of a piece and the file.
+std::string finishPiece(std::string &xml, AppendedArrays &arrays, const std::vector<std::int64_t> &connectivity,
+                        const std::vector<std::int64_t> &offsets, const std::vector<std::uint8_t> &types) {
+  const char *in = "        ";
+  xml += "      <Cells>\n";
+  arrays.add(xml, "Int64", "connectivity", 1, connectivity, in);
+  arrays.add(xml, "Int64", "offsets", 1, offsets, in);
+  arrays.add(xml, "UInt8", "types", 1, types, in);
+  xml += "      </Cells>\n    </Piece>\n";
+  return fileTail(xml, arrays);
+}
+
 template <typename T> std::vector<T> copyOf(std::span<const T> s) { return std::vector<T>(s.begin(), s.end()); }
 
 std::vector<double> interleave3(std::span<const double> a, std::span<const double> b, std::span<const double> c) {
@@ -170,12 +182,7 @@ std::string formatParticlesVtu(const Frame &frame, VtkEncoding encoding) {
     offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
     types.push_back(kVtkLine);
   }
-  xml += "      <Cells>\n";
-  arrays.add(xml, "Int64", "connectivity", 1, connectivity, in);
-  arrays.add(xml, "Int64", "offsets", 1, offsets, in);
-  arrays.add(xml, "UInt8", "types", 1, types, in);
-  xml += "      </Cells>\n    </Piece>\n";
-  return fileTail(xml, arrays);
+  return finishPiece(xml, arrays, connectivity, offsets, types);
 }
 
 std::string formatWallsVtu(const Frame &frame, VtkEncoding encoding) {
@@ -207,12 +214,8 @@ std::string formatWallsVtu(const Frame &frame, VtkEncoding encoding) {
   arrays.add(xml, "Float64", "velocity", 3, velocity, in);
   xml += "      </CellData>\n      <Points>\n";
   arrays.add(xml, "Float64", "Points", 3, points, in);
-  xml += "      </Points>\n      <Cells>\n";
-  arrays.add(xml, "Int64", "connectivity", 1, connectivity, in);
-  arrays.add(xml, "Int64", "offsets", 1, offsets, in);
-  arrays.add(xml, "UInt8", "types", 1, types, in);
-  xml += "      </Cells>\n    </Piece>\n";
-  return fileTail(xml, arrays);
+  xml += "      </Points>\n";
+  return finishPiece(xml, arrays, connectivity, offsets, types);
 }
 
 PvdCollection::PvdCollection(std::string dir, std::string name, VtkEncoding encoding)

@@ -18,18 +18,8 @@ std::string lower(std::string s) {
   return s;
 }
 
-std::string baseName(const std::string &path) {
-  size_t slash = path.rfind('/');
-  return slash == std::string::npos ? path : path.substr(slash + 1);
-}
-
-std::string directoryOf(const std::string &path) {
-  size_t slash = path.rfind('/');
-  return slash == std::string::npos ? "." : path.substr(0, slash);
-}
-
 std::string stem(const std::string &path) {
-  std::string b = baseName(path);
+  std::string b = io::baseNameOf(path);
   size_t dot = b.rfind('.');
   return dot == std::string::npos || dot == 0 ? b : b.substr(0, dot);
 }
@@ -278,7 +268,7 @@ bool makeSweepVariant(const std::string &scriptText, const Sweep &sweep, const s
 
 bool makeJobFiles(const JobRequest &r, const std::string &scriptText, std::vector<JobFile> &files, std::string &error) {
   files.clear();
-  const std::string script = baseName(r.scriptPath);
+  const std::string script = io::baseNameOf(r.scriptPath);
   const std::string name = r.name.empty() ? stem(r.scriptPath) : r.name;
   if (!isPlainWord(name)) {
     error = "--name '" + name + "': use letters, digits, '_', '-' or '.'";
@@ -368,7 +358,7 @@ int emitJob(const JobRequest &r) {
     std::fprintf(stderr, "vboxc: error: %s\n", error.c_str());
     return 2;
   }
-  std::string dir = directoryOf(r.scriptPath);
+  std::string dir = io::directoryOf(r.scriptPath);
   if (io::IoStatus s = writeJobFiles(files, dir); !s.ok()) {
     std::fprintf(stderr, "vboxc: error: %s\n", s.message().c_str());
     return io::kExitIoError;

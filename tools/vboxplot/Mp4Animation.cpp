@@ -3,7 +3,6 @@
 
 #include "io/AtomicFile.h"
 
-#include <cairo.h>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -16,34 +15,6 @@
 extern char **environ;
 
 namespace vbox::plot {
-
-namespace {
-
-cairo_status_t appendToString(void *closure, const unsigned char *data, unsigned int length) {
-  static_cast<std::string *>(closure)->append(reinterpret_cast<const char *>(data), length);
-  return CAIRO_STATUS_SUCCESS;
-}
-
-std::string encodePng(const draw::RasterImage &img) {
-  cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, img.width, img.height);
-  cairo_surface_flush(s);
-  unsigned char *data = cairo_image_surface_get_data(s);
-  int stride = cairo_image_surface_get_stride(s);
-  for (int y = 0; y < img.height; ++y) {
-    auto *row = reinterpret_cast<std::uint32_t *>(data + static_cast<size_t>(y) * stride);
-    for (int x = 0; x < img.width; ++x) {
-      const std::uint8_t *p = &img.rgb[(static_cast<size_t>(y) * img.width + x) * 3];
-      row[x] = (std::uint32_t{p[0]} << 16) | (std::uint32_t{p[1]} << 8) | p[2];
-    }
-  }
-  cairo_surface_mark_dirty(s);
-  std::string bytes;
-  cairo_surface_write_to_png_stream(s, appendToString, &bytes);
-  cairo_surface_destroy(s);
-  return bytes;
-}
-
-} // namespace
 
 std::string findProgram(const std::string &name) {
   const char *path = std::getenv("PATH");
@@ -73,7 +44,7 @@ io::IoStatus encodeMp4(const std::vector<draw::RasterImage> &frames, double fps,
   for (size_t k = 0; k < frames.size(); ++k) {
     char name[32];
     std::snprintf(name, sizeof name, "/frame_%06zu.png", k);
-    if (io::IoStatus s = io::writeFileAtomically(tmpDir + name, encodePng(frames[k])); !s.ok()) {
+    if (io::IoStatus s = io::writeFileAtomically(tmpDir + name, draw::encodePng(frames[k])); !s.ok()) {
       std::filesystem::remove_all(tmpDir);
       return s;
     }

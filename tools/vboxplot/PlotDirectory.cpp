@@ -1,6 +1,7 @@
 // Drawing a folder of all_*.dat files with a bounded pool of threads (PlotDirectory.h).
 #include "PlotDirectory.h"
 
+#include "io/AtomicFile.h"
 #include "io/DatFile.h"
 
 #include <algorithm>
@@ -48,8 +49,7 @@ io::IoStatus listDatFiles(const std::string &dir, std::vector<std::string> &file
 }
 
 std::string picturePath(const std::string &datPath, const std::string &outputDir, draw::ImageFormat format) {
-  size_t slash = datPath.rfind('/');
-  std::string base = datPath.substr(slash == std::string::npos ? 0 : slash + 1);
+  std::string base = io::baseNameOf(datPath);
   base = base.substr(0, base.size() - 4);
   return outputDir + "/" + base + draw::imageExtension(format);
 }
