@@ -233,7 +233,8 @@ IoStatus parseDat(const std::string &text, const std::string &path, FrameData &o
       return bad("expected " + std::to_string(columns.size()) + " values, found " + std::to_string(words.size()));
     std::uint64_t pid = 0;
     double px = 0, py = 0, r = 0, vx = 0, vy = 0, spin = 0, fx = 0, fy = 0, sxx = 0, syy = 0, sxy = 0;
-    unsigned colour = 0, group = 0, fix = 0;
+    unsigned colour = 0, fix = 0;
+    std::int32_t group = 0;
     bool stress = false;
     for (size_t c = 0; c < columns.size(); ++c) {
       bool okValue = true;
@@ -246,7 +247,7 @@ IoStatus parseDat(const std::string &text, const std::string &path, FrameData &o
       case Column::Vy: okValue = parseNumber(words[c], vy); break;
       case Column::Spin: okValue = parseNumber(words[c], spin); break;
       case Column::Colour: okValue = parseNumber(words[c], colour) && colour <= 9; break;
-      case Column::Group: okValue = parseNumber(words[c], group); break;
+      case Column::Group: okValue = parseNumber(words[c], group) && group >= 0; break;
       case Column::Fx: okValue = parseNumber(words[c], fx); break;
       case Column::Fy: okValue = parseNumber(words[c], fy); break;
       case Column::Fix: okValue = parseNumber(words[c], fix) && fix <= 7; break;
@@ -258,7 +259,7 @@ IoStatus parseDat(const std::string &text, const std::string &path, FrameData &o
         return bad("bad value '" + std::string(words[c]) + "' in column " + std::to_string(c + 1) + " (" +
                    std::string(kColumns[static_cast<size_t>(columns[c])].name) + ")");
     }
-    if (!out.groupNames.empty() && group >= out.groupNames.size())
+    if (!out.groupNames.empty() && static_cast<size_t>(group) >= out.groupNames.size())
       return bad("group index " + std::to_string(group) + " is not in the '# groups' line");
     out.addParticle(pid, px, py, r, static_cast<std::uint8_t>(colour), group);
     out.vx.back() = vx;

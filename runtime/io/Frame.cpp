@@ -3,7 +3,7 @@
 
 namespace vbox::io {
 
-void FrameData::addParticle(std::uint64_t pid, double px, double py, double r, std::uint8_t c, std::uint32_t g) {
+void FrameData::addParticle(std::uint64_t pid, double px, double py, double r, std::uint8_t c, std::int32_t g) {
   id.push_back(pid);
   x.push_back(px);
   y.push_back(py);

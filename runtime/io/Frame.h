@@ -37,7 +37,7 @@ struct ParticleColumns {
   std::span<const double> spin;         ///< rad/s
   std::span<const double> fx, fy;       ///< N
   std::span<const std::uint8_t> colour; ///< 0-9
-  std::span<const std::uint32_t> group; ///< index into Frame::groupNames
+  std::span<const std::int32_t> group;  ///< index into Frame::groupNames (ParticleStore::group)
   std::span<const std::uint8_t> fixFlags;
   std::span<const double> sxx, syy, sxy; ///< Pa, optional
 
@@ -62,7 +62,7 @@ struct FrameData {
   std::vector<std::uint64_t> id;
   std::vector<double> x, y, radius, vx, vy, spin, fx, fy;
   std::vector<std::uint8_t> colour;
-  std::vector<std::uint32_t> group;
+  std::vector<std::int32_t> group;
   std::vector<std::uint8_t> fixFlags;
   std::vector<double> sxx, syy, sxy;
   std::vector<WallSegment> walls;
@@ -70,7 +70,7 @@ struct FrameData {
   std::vector<std::string> groupNames;
 
   /// Appends one particle with zero force, no fixity and no stress.
-  void addParticle(std::uint64_t pid, double px, double py, double r, std::uint8_t c = 0, std::uint32_t g = 0);
+  void addParticle(std::uint64_t pid, double px, double py, double r, std::uint8_t c = 0, std::int32_t g = 0);
   std::size_t size() const { return x.size(); }
   /// A view over this data; valid while this object lives unchanged.
   Frame view() const;

@@ -143,7 +143,7 @@ std::string formatParticlesVtu(const Frame &frame, VtkEncoding encoding) {
   arrays.add(xml, "Float64", "spin", 1, copyOf(p.spin), in);
   arrays.add(xml, "Float64", "force", 3, interleave3(p.fx, p.fy, {}), in);
   arrays.add(xml, "UInt8", "colour", 1, copyOf(p.colour), in);
-  arrays.add(xml, "UInt32", "group", 1, copyOf(p.group), in);
+  arrays.add(xml, "Int32", "group", 1, copyOf(p.group), in);
   arrays.add(xml, "UInt8", "fixed", 1, copyOf(p.fixFlags), in);
   if (p.hasStress())
     arrays.add(xml, "Float64", "stress_xx_yy_xy", 3, interleave3(p.sxx, p.syy, p.sxy), in);

@@ -18,7 +18,7 @@ FrameData sampleFrame(int k) {
   f.groupNames = {"ball_rand", "top"};
   for (int i = 0; i < 5; ++i) {
     f.addParticle(100 + i, 120.0 * i + k, 60.0 + 0.5 * k, 60.0 + i, static_cast<std::uint8_t>(i % 10),
-                  static_cast<std::uint32_t>(i % 2));
+                  static_cast<std::int32_t>(i % 2));
     f.vx.back() = 0.1 * i;
     f.vy.back() = -0.2 * k;
     f.spin.back() = 0.01 * i * k;
