@@ -8,6 +8,7 @@ add_library(vboxrt_io OBJECT
   SavReader.cpp
   SavWriter.cpp
   StopSignal.cpp
+  XyrFile.cpp
 )
 target_include_directories(vboxrt_io PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
 target_link_libraries(vboxrt_io PUBLIC ZLIB::ZLIB PkgConfig::XXHASH)
