@@ -8,3 +8,4 @@ set(VBOXC_LIT_TOOLS_DIR "${CMAKE_BINARY_DIR}/bin")
 configure_file(lit/lit.site.cfg.py.in "${CMAKE_CURRENT_BINARY_DIR}/lit/lit.site.cfg.py" @ONLY)
 add_test(NAME lit
   COMMAND python3 "${VBOXC_LIT}" -sv "${CMAKE_CURRENT_BINARY_DIR}/lit")
+add_subdirectory(stability)
