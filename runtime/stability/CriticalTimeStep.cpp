@@ -4,20 +4,17 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <numbers>
+#include <utility>
 
 namespace vbox::stability {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kPi = std::numbers::pi;
-
-/// Fraction of the estimated limit recommended for DT. The estimate is a lower bound for
-/// linear springs (Gershgorin), but Hertz stiffness rises under transient overlaps and real
-/// packs carry force chains above the mean, so keep a margin.
-constexpr double kSafeFraction = 0.8;
 
 double mindlinCoefficient(const HertzContact& c) {
   return 2.0 * std::cbrt(3.0 * c.shear * c.shear * (1.0 - c.poiss) * c.rTilde) /
@@ -87,6 +84,8 @@ void addContactStiffness(StiffnessSum& sum, double kn, double ks, double lever, 
   sum.kTran += kn + ks;
   sum.kRot += ks * lever * lever + kBend;
 }
+
+double localDampingFactor(double alpha) { return 1.0 / std::sqrt(1.0 + std::max(0.0, alpha)); }
 
 double particleCriticalStep(double mass, double inertia, const StiffnessSum& sum) {
   double tran = sum.kTran > 0.0 ? std::sqrt(mass / sum.kTran) : kInf;
@@ -172,15 +171,22 @@ std::string describeKind(const SceneInput& scene, const MaterialKind& k) {
   return text;
 }
 
+std::string formatSeconds(double t) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", t);
+  return text;
+}
+
 } // namespace
 
 SceneEstimate estimateScene(const SceneInput& scene) {
   SceneEstimate best;
   best.critical = kInf;
-  best.pfcStep = kInf;
-  best.safeFraction = kSafeFraction;
   best.safeStep = kInf;
+  best.pfcStep = kInf;
+  best.safeFraction = kGuaranteedFactor / kPackFactor;
   const double z = std::max(1, scene.coordination);
+  double bestDamped = kInf;
 
   for (std::size_t i = 0; i < scene.kinds.size(); ++i) {
     const MaterialKind& self = scene.kinds[i];
@@ -205,7 +211,8 @@ SceneEstimate estimateScene(const SceneInput& scene) {
     for (const MaterialKind& other : scene.kinds) {
       if (other.model != self.model || other.radius <= 0.0)
         continue; // mixed Hertz/linear pairs are a script error (PHYSICS §5.4)
-      bool sticks = std::min(self.fric, other.fric) > 0.0 || (self.contactBond && other.contactBond);
+      bool sticks =
+          std::min(self.fric, other.fric) > 0.0 || (self.contactBond && other.contactBond);
       PartnerStiffness p;
       if (self.model == ContactModel::Hertz) {
         if (self.shear <= 0.0 || other.shear <= 0.0)
@@ -243,9 +250,12 @@ SceneEstimate estimateScene(const SceneInput& scene) {
     double tran = sum.kTran > 0.0 ? std::sqrt(mp.mass / sum.kTran) : kInf;
     double rot = sum.kRot > 0.0 ? std::sqrt(mp.inertia / sum.kRot) : kInf;
     double step = std::min(tran, rot);
-    if (!(step < best.pfcStep))
+    double damping = localDampingFactor(self.damp);
+    if (!(step * damping < bestDamped))
       continue;
+    bestDamped = step * damping;
     best.pfcStep = step;
+    best.dampingFactor = damping;
     best.kind = i;
     best.limit = tran <= rot ? StepLimit::Translation : StepLimit::Rotation;
     best.contactForce = stiffest.force;
@@ -255,25 +265,95 @@ SceneEstimate estimateScene(const SceneInput& scene) {
     best.kRot = sum.kRot;
   }
 
-  if (best.pfcStep == kInf) {
+  if (bestDamped == kInf) {
     best.reason = "no contact can carry force, so no stiffness limits the time step";
     return best;
   }
-  best.critical = kNetworkFactor * best.pfcStep;
-  best.safeStep = kSafeFraction * best.critical;
+  best.critical = kPackFactor * bestDamped;
+  best.safeStep = kGuaranteedFactor * bestDamped;
 
   const MaterialKind& k = scene.kinds[best.kind];
+  best.label = describeKind(scene, k);
   char text[320];
-  if (best.limit == StepLimit::Translation)
+  if (best.limit == StepLimit::Translation && best.loadFactor > 0.0)
     std::snprintf(text, sizeof text,
                   "%d contacts of k_n+k_s %.3g N/m at %.3g N each (%.3gx the particle weight)",
                   scene.coordination, best.kTran / z, best.contactForce, best.loadFactor);
+  else if (best.limit == StepLimit::Translation)
+    std::snprintf(text, sizeof text, "%d contacts of k_n+k_s %.3g N/m at %.3g N each",
+                  scene.coordination, best.kTran / z, best.contactForce);
   else
     std::snprintf(text, sizeof text,
                   "rotation: %d contacts of shear and bending stiffness %.3g N*m/rad each",
                   scene.coordination, best.kRot / z);
-  best.reason = describeKind(scene, k) + ": " + text;
+  best.reason = text;
+  if (k.damp > 0.0)
+    best.reason += "; DAMP " + formatSeconds(k.damp) + " lowers the limit by " +
+                   formatSeconds(best.dampingFactor);
   return best;
+}
+
+PackStatistics packStatistics(const double* x, const double* y, const double* radius,
+                              std::size_t n) {
+  PackStatistics stats;
+  stats.particles = n;
+  if (n == 0)
+    return stats;
+  double rMax = 0.0, xMin = x[0], yMin = y[0];
+  for (std::size_t i = 0; i < n; ++i) {
+    rMax = std::max(rMax, radius[i]);
+    xMin = std::min(xMin, x[i]);
+    yMin = std::min(yMin, y[i]);
+  }
+  if (!(rMax > 0.0))
+    return stats;
+  const double cell = 2.0 * rMax;
+  auto cellOf = [&](std::size_t i) {
+    return std::pair<std::int64_t, std::int64_t>{
+        static_cast<std::int64_t>((x[i] - xMin) / cell),
+        static_cast<std::int64_t>((y[i] - yMin) / cell)};
+  };
+  // Particles sorted by cell; each looks at its own and the 8 surrounding cells.
+  std::vector<std::pair<std::pair<std::int64_t, std::int64_t>, std::size_t>> sorted(n);
+  for (std::size_t i = 0; i < n; ++i)
+    sorted[i] = {cellOf(i), i};
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<int> coordination(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    auto [cx, cy] = cellOf(i);
+    for (std::int64_t dx = -1; dx <= 1; ++dx)
+      for (std::int64_t dy = -1; dy <= 1; ++dy) {
+        std::pair<std::int64_t, std::int64_t> key{cx + dx, cy + dy};
+        auto first = std::lower_bound(sorted.begin(), sorted.end(),
+                                      std::make_pair(key, std::size_t{0}));
+        for (auto it = first; it != sorted.end() && it->first == key; ++it) {
+          std::size_t j = it->second;
+          if (j <= i)
+            continue; // each pair once
+          double ddx = x[j] - x[i], ddy = y[j] - y[i];
+          double overlap = radius[i] + radius[j] - std::sqrt(ddx * ddx + ddy * ddy);
+          if (overlap <= 0.0)
+            continue;
+          ++stats.contacts;
+          ++coordination[i];
+          ++coordination[j];
+          stats.maxOverlapRatio =
+              std::max(stats.maxOverlapRatio, overlap / std::min(radius[i], radius[j]));
+        }
+      }
+  }
+  stats.maxCoordination = *std::max_element(coordination.begin(), coordination.end());
+  stats.meanCoordination = 2.0 * static_cast<double>(stats.contacts) / static_cast<double>(n);
+  return stats;
+}
+
+Verdict classifyWallSpeed(double speed, double dt, double minRadius) {
+  double travel = std::fabs(speed) * dt;
+  if (travel >= minRadius)
+    return Verdict::Refused;
+  if (travel > 0.1 * minRadius)
+    return Verdict::Warned;
+  return Verdict::Stable;
 }
 
 Verdict classifyTimeStep(double dt, const SceneEstimate& estimate) {
@@ -282,6 +362,42 @@ Verdict classifyTimeStep(double dt, const SceneEstimate& estimate) {
   if (dt > estimate.safeStep)
     return Verdict::Warned;
   return Verdict::Stable;
+}
+
+double roundStepDown(double step) {
+  if (!(step > 0.0) || !std::isfinite(step))
+    return step;
+  double decade = std::pow(10.0, std::floor(std::log10(step)));
+  double digit = std::floor(step / decade * (1.0 + 1e-12));
+  if (digit < 1.0) // log10 rounded step up into the next decade
+    return 9.0 * decade / 10.0;
+  return digit * decade;
+}
+
+TimeStepAdvice adviseTimeStep(const SceneInput& scene, double dt) {
+  TimeStepAdvice advice;
+  advice.estimate = estimateScene(scene);
+  const SceneEstimate& e = advice.estimate;
+  advice.verdict = classifyTimeStep(dt, e);
+  advice.suggestedDt = roundStepDown(e.safeStep);
+  if (advice.verdict == Verdict::Stable)
+    return advice;
+  std::string text = "DT " + formatSeconds(dt) + " s ";
+  if (advice.verdict == Verdict::Refused)
+    text += "exceeds the critical time step " + formatSeconds(e.critical) + " s of " + e.label;
+  else
+    text += "is above the guaranteed-stable time step " + formatSeconds(e.safeStep) +
+            " s of " + e.label + " (critical about " + formatSeconds(e.critical) + " s)";
+  text += "; use SET DT " + formatSeconds(advice.suggestedDt);
+  if (scene.mass == MassConvention::Disk &&
+      scene.kinds[e.kind].model == ContactModel::Hertz) {
+    SceneInput spheres = scene;
+    spheres.mass = MassConvention::Sphere;
+    if (classifyTimeStep(dt, estimateScene(spheres)) == Verdict::Stable)
+      text += " or SET disk off";
+  }
+  advice.message = text;
+  return advice;
 }
 
 } // namespace vbox::stability

@@ -89,12 +89,19 @@ void addContactStiffness(StiffnessSum& sum, double kn, double ks, double lever,
 /// This is the quantity `SET FRAC f` multiplies (DT = f·min over particles).
 double particleCriticalStep(double mass, double inertia, const StiffnessSum& sum);
 
-/// How far the real divergence limit of the leapfrog cycle lies above the PFC per-particle
-/// step. For an undamped spring network, stability needs Δt < 2/ω_max; Gershgorin bounds
-/// ω_max² ≤ 2·max(k_tran/m) for like neighbours, so the limit is at least √2·√(m/k_tran)
-/// (a 1D chain sits exactly there; a triangular lattice at 2×). docs/stability.md compares
-/// it with LAMMPS bisection.
-inline constexpr double kNetworkFactor = 1.4142135623730951;
+/// Cundall local damping (`DAMP α`, PHYSICS §6) amplifies the force by (1+α) whenever it
+/// opposes the velocity, which is always the case in the fastest (two-step) mode, so it
+/// lowers the limit by 1/√(1+α): 0.845 at α = 0.4 (bisection of the damped 1-DOF leapfrog
+/// oscillator agrees to 4 digits; docs/stability.md).
+double localDampingFactor(double alpha);
+
+/// Network factors: the leapfrog cycle of an undamped spring network is stable for
+/// Δt < 2/ω_max. Gershgorin gives ω_max² ≤ 2·max(k_tran/m) for like neighbours, so
+/// √2·√(m/k_tran) is a guaranteed bound; it is exact for a pair or a 1D chain and met by a
+/// uniformly loaded frictional lattice. Frictionless triangular lattices and settled gravity
+/// piles diverge at about 2·√(m/k_tran) (LAMMPS bisection, docs/stability.md).
+inline constexpr double kGuaranteedFactor = 1.4142135623730951;
+inline constexpr double kPackFactor = 2.0;
 
 // ---------------------------------------------------------------- scene estimate (§9, §12 V10)
 
@@ -111,6 +118,7 @@ struct MaterialKind {
   double poiss = 0.0;   // Hertz
   double radius = 0.0;  // m; give the smallest radius of a population
   double fric = 0.0;    // 0: shear springs slip at zero force and add no stiffness
+  double damp = 0.0;    // local damping α
   double bondEbmod = 0.0; // Pa, elastic bond (0: no bond)
   double bondGbmod = 0.0; // Pa
   bool contactBond = false; // n_bond/s_bond: the shear spring sticks whatever fric is
@@ -145,18 +153,20 @@ struct SceneInput {
 enum class StepLimit { Translation, Rotation, None };
 
 struct SceneEstimate {
-  double critical = 0.0;     // s, estimated divergence limit = kNetworkFactor × pfcStep
-  double pfcStep = 0.0;      // s, min √(m/k_tran), √(I/k_rot) of the limiting kind
-  double safeFraction = 0.0; // recommended DT ≤ safeFraction × critical
-  double safeStep = 0.0;     // s, safeFraction × critical
-  double rayleigh = 0.0;     // s, min Δt_R over Hertz kinds (0 if none)
-  std::size_t kind = 0;      // index into SceneInput::kinds that sets the limit
+  double critical = 0.0;  // s, expected divergence limit: kPackFactor·pfcStep·dampingFactor
+  double safeStep = 0.0;  // s, guaranteed bound: kGuaranteedFactor·pfcStep·dampingFactor
+  double safeFraction = 0.0; // safeStep / critical
+  double pfcStep = 0.0;   // s, PFC min(√(m/k_tran), √(I/k_rot)) of the limiting kind, undamped
+  double dampingFactor = 1.0; // localDampingFactor of the limiting kind
+  double rayleigh = 0.0;  // s, min Δt_R over Hertz kinds (0 if none); information only
+  std::size_t kind = 0;   // index into SceneInput::kinds that sets the limit
   StepLimit limit = StepLimit::None;
   double loadFactor = 0.0;   // contact force of that kind / its own weight
   double contactForce = 0.0; // N, per contact, that kind
   double kTran = 0.0;        // N/m, that kind's sum
   double kRot = 0.0;         // N·m/rad
-  std::string reason;        // "60 m Hertz disks (disc masses are 80x lighter than spheres) ..."
+  std::string label;  // "60 m Hertz disks (disc masses are 80x lighter than spheres)"
+  std::string reason; // how the limit arises: contacts, load, stiffness
 };
 
 /// Mean normal force per contact on a particle of `kind` at the bottom of the pile, in N.
@@ -172,9 +182,46 @@ double pileContactForce(const SceneInput& scene, std::size_t kind);
 /// (no contacts can carry force).
 SceneEstimate estimateScene(const SceneInput& scene);
 
+/// Contacts present in a given particle set (a LOAD file, a checkpoint): what the a-priori
+/// estimate needs when particles start in contact.
+struct PackStatistics {
+  std::size_t particles = 0;
+  std::size_t contacts = 0;       // pairs with d < rA + rB
+  double maxOverlapRatio = 0.0;   // max over contacts of U / min(rA, rB) → SceneLoad::overlapRatio
+  double meanCoordination = 0.0;  // 2·contacts / particles
+  int maxCoordination = 0;        // → SceneInput::coordination when above the default
+};
+
+/// Finds every touching pair with a uniform grid of cell 2·r_max (O(n log n)).
+PackStatistics packStatistics(const double* x, const double* y, const double* radius,
+                              std::size_t n);
+
 enum class Verdict { Stable, Warned, Refused };
+
+/// A moving wall advances speed·dt per step. Refused when that reaches the smallest radius:
+/// a particle centre can then cross to the wall's passive side in one step and be lost
+/// through a one-sided wall (PHYSICS §3.2). Warned above a tenth of it: each step then adds
+/// more than 0.1 R of overlap at once. The stiffening itself is in SceneLoad::impactSpeed.
+Verdict classifyWallSpeed(double speed, double dt, double minRadius);
 
 /// Refused above `critical`, warned above `safeStep`, else stable.
 Verdict classifyTimeStep(double dt, const SceneEstimate& estimate);
+
+/// The largest one-significant-digit value d × 10^k not above `step` (for SET DT advice).
+double roundStepDown(double step);
+
+/// A time-step check ready for a diagnostic.
+struct TimeStepAdvice {
+  Verdict verdict = Verdict::Stable;
+  SceneEstimate estimate;
+  double suggestedDt = 0.0; // roundStepDown(safeStep)
+  /// Empty when stable, else e.g. "DT 0.05 s exceeds the critical time step 0.0225 s of 60 m
+  /// Hertz disks (disc masses are 80x lighter than spheres); use SET DT 0.01 or SET disk off".
+  std::string message;
+};
+
+/// classifyTimeStep with the message; suggests `SET disk off` when the limit comes from
+/// disc masses and sphere masses would make DT stable.
+TimeStepAdvice adviseTimeStep(const SceneInput& scene, double dt);
 
 } // namespace vbox::stability

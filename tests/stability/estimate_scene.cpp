@@ -2,7 +2,7 @@
 // LAMMPS calibration (lammps/bisect.py) compares measured limits with the real estimator.
 // Usage: stability_estimate mass=disk|sphere [g=9.8] [H=m] [packing=0.85] [v=m/s]
 //   [overlap=U/R] [Z=4] [wallmode=A|B|C]
-//   kind=linear|hertz,rho,kn,ks,G,nu,R,fric[,ebmod,gbmod] ... [wall=kn,ks,fric] ...
+//   kind=linear|hertz,rho,kn,ks,G,nu,R,fric[,damp[,ebmod,gbmod]] ... [wall=kn,ks,fric] ...
 #include "stability/CriticalTimeStep.h"
 
 #include <cstdio>
@@ -66,8 +66,10 @@ int main(int argc, char** argv) {
       k.model = value.substr(0, comma) == "hertz" ? ContactModel::Hertz : ContactModel::Linear;
       k.density = v[0], k.kn = v[1], k.ks = v[2], k.shear = v[3], k.poiss = v[4];
       k.radius = v[5], k.fric = v[6];
-      if (v.size() >= 9)
-        k.bondEbmod = v[7], k.bondGbmod = v[8];
+      if (v.size() >= 8)
+        k.damp = v[7];
+      if (v.size() >= 10)
+        k.bondEbmod = v[8], k.bondGbmod = v[9];
       scene.kinds.push_back(k);
     } else if (key == "wall") {
       std::vector<double> v = numbers(value);
@@ -79,11 +81,11 @@ int main(int argc, char** argv) {
   }
   SceneEstimate e = estimateScene(scene);
   std::printf("critical %.6g\npfc %.6g\nsafe %.6g\nrayleigh %.6g\nkind %zu\nlimit %s\n"
-              "load %.6g\nforce %.6g\nktran %.6g\nkrot %.6g\nreason %s\n",
+              "load %.6g\nforce %.6g\nktran %.6g\nkrot %.6g\nlabel %s\nreason %s\n",
               e.critical, e.pfcStep, e.safeStep, e.rayleigh, e.kind,
               e.limit == StepLimit::Translation ? "translation"
               : e.limit == StepLimit::Rotation  ? "rotation"
                                                 : "none",
-              e.loadFactor, e.contactForce, e.kTran, e.kRot, e.reason.c_str());
+              e.loadFactor, e.contactForce, e.kTran, e.kRot, e.label.c_str(), e.reason.c_str());
   return 0;
 }

@@ -68,6 +68,25 @@ SCENES = {
     "hertz_huge": dict(kind="lattice", model="hertz", mass="sphere", radius=1e3,
                        density=2500.0, shear=2.9e9, poiss=0.2, fric=0.0, overlap=1e-2,
                        nx=12, ny=12, v0=1e-3, steps=3000),
+    "hertz_overlap": dict(kind="lattice", model="hertz", mass="sphere", radius=60.0,
+                          density=2500.0, shear=2.9e9, poiss=0.2, fric=0.0, overlap=0.1,
+                          nx=12, ny=12, v0=1e-3, steps=3000),
+    "hertz_disk_fric": dict(kind="lattice", model="hertz", mass="disk", radius=60.0,
+                            density=2500.0, shear=2.9e9, poiss=0.2, fric=0.3, overlap=1e-2,
+                            nx=12, ny=12, v0=1e-3, steps=3000),
+    # A 60 m Hertz sphere hitting a frozen one at 2 m/s and 200 m/s (a fast wall): only
+    # the impact overlap stiffens the contact. Diverged: rebound faster than 2x the approach.
+    "hertz_impact_2": dict(kind="impact", model="hertz", mass="sphere", radius=60.0,
+                           density=2500.0, shear=2.9e9, poiss=0.2, fric=0.0, v0=2.0),
+    "hertz_impact_200": dict(kind="impact", model="hertz", mass="sphere", radius=60.0,
+                             density=2500.0, shear=2.9e9, poiss=0.2, fric=0.0, v0=200.0),
+    # A linear gravity pile (kn 1e7, 0.5 m discs as in PHYSICS V13): random pack, Z about 4.
+    "linear_pile": dict(kind="pile", model="linear", mass="disk", radii=(0.4, 0.5),
+                        density=2500.0, kn=1e7, ks=1e7, fric=0.0, nx=24, ny=36, steps=1000,
+                        settle_time=60.0),
+    "linear_pile_fric": dict(kind="pile", model="linear", mass="disk", radii=(0.4, 0.5),
+                             density=2500.0, kn=1e7, ks=1e7, fric=0.3, nx=24, ny=36,
+                             steps=1000, settle_time=60.0),
     # The push scene at small size: 60/80 m Hertz, ~1500 particles, pile ~5 km.
     "push_sphere": dict(kind="pile", model="hertz", mass="sphere", radii=(60.0, 80.0),
                         density=2500.0, shear=2.9e9, poiss=0.2, fric=0.0, nx=24, ny=36,
@@ -141,6 +160,27 @@ def lattice_input(s):
     return "\n".join(lines) + "\n"
 
 
+def impact_input(s):
+    r = s["radius"]
+    m = mass(r, s["density"], s["mass"])
+    # Starts 0.1 R apart, so the contact begins after 0.1R/v.
+    lines = [HEADER.format(skin=0.2 * r), "boundary p p p",
+             f"region box block {-4 * r:.12g} {8 * r:.12g} {-4 * r:.12g} {4 * r:.12g} -0.5 0.5 "
+             "units box",
+             "create_box 2 box", "create_atoms 2 single 0 0 0 units box",
+             f"create_atoms 1 single {2.1 * r:.12g} 0 0 units box",
+             f"set atom * diameter {2 * r:.12g}", f"set atom * mass {m:.12g}",
+             "group target type 2", "group ball type 1",
+             "pair_style granular", pair_coeff(s, 0.0), integrator(s, "ball"),
+             f"velocity ball set {-s['v0']:.9g} 0 0",
+             SPEED.format(every=1),
+             "timestep ${dt}",
+             # contact time ~ 3 delta_max / v; run 0.2R/v + a few contact times
+             f"variable nrun equal ceil(({0.1 * r:.12g}/{s['v0']:.9g}+{s['tc']:.9g})/dt)",
+             "run ${nrun}"]
+    return "\n".join(lines) + "\n"
+
+
 def pile_geometry(s):
     r1, r2 = s["radii"]
     spacing = 2.05 * r2
@@ -176,6 +216,8 @@ def pile_settle_input(s, restart, dt_settle):
              f"fix drag mobile viscous {m1 / tau:.9g} scale 2 {m2 / m1:.9g}",
              SPEED.format(every=max(1, steps // 10)),
              f"timestep {dt_settle:.9g}", f"run {steps}",
+             "compute ytop mobile reduce max y", "thermo_style custom step c_vmax ke c_ytop",
+             "run 0", 'print "PILE_TOP $(c_ytop)"',
              f"write_restart {restart}"]
     return "\n".join(lines) + "\n"
 
@@ -212,20 +254,25 @@ def run_lammps(path, dt, workdir):
     return rows
 
 
-def diverged(rows, v_ref):
-    """Unstable: a non-finite speed, or the fastest particle 10x faster than the reference."""
+def diverged(rows, v_ref, factor=10.0):
+    """Unstable: a non-finite speed, or the fastest particle `factor` x faster than the
+    reference (or than it started)."""
     if rows is None or not rows:
         return True
     v_start = max(rows[0][1], v_ref)
     for _, v in rows:
-        if not math.isfinite(v) or v > 10.0 * v_start:
+        if not math.isfinite(v) or v > factor * v_start:
             return True
     return False
 
 
-def estimate(estimator, s):
+def estimate(estimator, s, pile_top=None):
     args = [estimator, f"mass={s['mass']}"]
-    if s["kind"] == "lattice":
+    if s["kind"] == "impact":
+        args += ["Z=1", f"v={s['v0']}",
+                 f"kind={s['model']},{s['density']},0,0,{s['shear']},{s['poiss']},"
+                 f"{s['radius']},{s['fric']}"]
+    elif s["kind"] == "lattice":
         args += ["Z=6", f"overlap={s['overlap']}"]
         densities = [s["density"]] + ([s["density2"]] if "density2" in s else [])
         for rho in densities:
@@ -233,12 +280,15 @@ def estimate(estimator, s):
                         f"{s.get('shear', 0)},{s.get('poiss', 0)},{s['radius']},{s['fric']}")
     else:
         r1, r2, spacing = pile_geometry(s)
-        height = s["ny"] * spacing * 0.85  # the lattice compacts as it settles
+        # Height above the floor: the settled top when known, else the lattice height.
+        height = pile_top if pile_top is not None else s["ny"] * spacing
         args += ["g=9.8", f"H={height}"]
         for r in (r1, r2):
-            args.append(f"kind={s['model']},{s['density']},0,0,{s['shear']},{s['poiss']},{r},"
-                        f"{s['fric']}")
-        args.append(f"wall=0,0,{s['fric']}")
+            args.append(f"kind={s['model']},{s['density']},{s.get('kn', 0)},{s.get('ks', 0)},"
+                        f"{s.get('shear', 0)},{s.get('poiss', 0)},{r},{s['fric']}")
+        # The frozen floor: same law as the balls (a Hertz wall of option A; for linear a
+        # wall with the ball's kn).
+        args.append(f"wall={s.get('kn', 0)},{s.get('ks', 0)},{s['fric']}")
     out = subprocess.run(args, capture_output=True, text=True, check=True).stdout
     result = {}
     for line in out.splitlines():
@@ -247,12 +297,12 @@ def estimate(estimator, s):
     return result
 
 
-def bisect(path, lo, hi, v_ref, workdir, tolerance=1.03):
+def bisect(path, lo, hi, v_ref, workdir, factor, tolerance=1.03):
     """lo must be stable and hi unstable; narrows until hi/lo < tolerance."""
     runs = []
     while hi / lo > tolerance:
         mid = math.sqrt(lo * hi)
-        bad = diverged(run_lammps(path, mid, workdir), v_ref)
+        bad = diverged(run_lammps(path, mid, workdir), v_ref, factor)
         runs.append((mid, "diverged" if bad else "stable"))
         if bad:
             hi = mid
@@ -261,20 +311,53 @@ def bisect(path, lo, hi, v_ref, workdir, tolerance=1.03):
     return lo, hi, runs
 
 
-def bracket(path, guess, v_ref, workdir):
+def bracket(path, guess, v_ref, workdir, factor):
     """Finds a stable lo and an unstable hi around guess."""
     runs = []
     lo = guess
-    while diverged(run_lammps(path, lo, workdir), v_ref):
+    while diverged(run_lammps(path, lo, workdir), v_ref, factor):
         runs.append((lo, "diverged"))
         lo /= 2.0
     runs.append((lo, "stable"))
     hi = lo * 2.0
-    while not diverged(run_lammps(path, hi, workdir), v_ref):
+    while not diverged(run_lammps(path, hi, workdir), v_ref, factor):
         runs.append((hi, "stable"))
         lo, hi = hi, hi * 2.0
     runs.append((hi, "diverged"))
     return lo, hi, runs
+
+
+def hertz_impact_time(s):
+    """Johnson: delta_max = (5 m v^2/(4 hn))^(2/5), t_c = 2.94 delta_max / v (frozen target)."""
+    r, v = s["radius"], s["v0"]
+    hn = 2.0 * s["shear"] * math.sqrt(2.0 * r) / (3.0 * (1.0 - s["poiss"]))
+    delta = (5.0 * mass(r, s["density"], s["mass"]) * v * v / (4.0 * hn)) ** 0.4
+    return 2.94 * delta / v
+
+
+def prepare(name, s, args, workdir):
+    """Writes the scene's inputs; settles a pile. Returns (test input, v_ref, factor, top)."""
+    path = os.path.join(HERE, f"{name}.in")
+    if s["kind"] == "lattice":
+        open(path, "w").write(lattice_input(s))
+        return path, s["v0"], 10.0, None
+    if s["kind"] == "impact":
+        s = dict(s, tc=hertz_impact_time(s))
+        open(path, "w").write(impact_input(s))
+        return path, s["v0"], 2.0, None
+    settle = os.path.join(HERE, f"{name}.settle.in")
+    first = estimate(args.estimator, s)
+    open(settle, "w").write(pile_settle_input(s, "settled.restart", 0.25 * float(first["pfc"])))
+    open(path, "w").write(pile_test_input(s, "settled.restart"))
+    v_ref = 0.1 * math.sqrt(9.8 * s["radii"][0])
+    top = None
+    if not args.write_only:
+        log = os.path.join(workdir, "settle.log")
+        subprocess.run(["lmp", "-in", settle, "-log", log, "-screen", "none"], cwd=workdir,
+                       check=True, timeout=300)
+        m = re.search(r"PILE_TOP (\S+)", open(log).read())
+        top = float(m.group(1))
+    return path, v_ref, 10.0, top
 
 
 def main():
@@ -282,42 +365,36 @@ def main():
     ap.add_argument("--estimator", required=True)
     ap.add_argument("--scene", action="append")
     ap.add_argument("--write-only", action="store_true")
-    ap.add_argument("--check", action="append", default=[],
-                    help="NAME=DT: run one scene at one DT and report stable/diverged")
+    ap.add_argument("--dt", type=float, action="append", default=[],
+                    help="run the scene(s) at these DT only and report stable/diverged")
     ap.add_argument("--out")
     args = ap.parse_args()
     names = args.scene or list(SCENES)
     results = {}
     for name in names:
         s = SCENES[name]
-        est = estimate(args.estimator, s)
-        critical = float(est["critical"])
         workdir = tempfile.mkdtemp(prefix=f"vbox_{name}_")
-        path = os.path.join(HERE, f"{name}.in")
-        if s["kind"] == "lattice":
-            open(path, "w").write(lattice_input(s))
-            v_ref = s["v0"]
-        else:
-            restart = os.path.join(workdir, "settled.restart")
-            settle = os.path.join(HERE, f"{name}.settle.in")
-            open(settle, "w").write(pile_settle_input(s, "settled.restart",
-                                                      0.25 * float(est["pfc"])))
-            open(path, "w").write(pile_test_input(s, "settled.restart"))
-            v_ref = 0.1 * math.sqrt(9.8 * s["radii"][0])
-            if not args.write_only:
-                subprocess.run(["lmp", "-in", settle, "-log", os.path.join(workdir, "settle.log"),
-                                "-screen", "none"], cwd=workdir, check=True, timeout=300)
+        path, v_ref, factor, top = prepare(name, s, args, workdir)
         if args.write_only:
             continue
-        lo, hi, runs = bracket(path, critical, v_ref, workdir)
-        lo, hi, more = bisect(path, lo, hi, v_ref, workdir)
+        est = estimate(args.estimator, s, top)
+        critical, safe = float(est["critical"]), float(est["safe"])
+        if args.dt:
+            for dt in args.dt:
+                bad = diverged(run_lammps(path, dt, workdir), v_ref, factor)
+                print(f"{name:20s} DT {dt:.4g} s: {'diverged' if bad else 'stable'} "
+                      f"(critical {critical:.4g}, safe {safe:.4g})", flush=True)
+            continue
+        lo, hi, runs = bracket(path, critical, v_ref, workdir, factor)
+        lo, hi, more = bisect(path, lo, hi, v_ref, workdir, factor)
         measured = math.sqrt(lo * hi)
-        results[name] = dict(estimate=critical, pfc=float(est["pfc"]),
-                             safe=float(est["safe"]), measured_lo=lo, measured_hi=hi,
-                             ratio=measured / critical, reason=est["reason"],
-                             runs=runs + more)
-        print(f"{name:20s} estimate {critical:.4g} s  measured {lo:.4g}..{hi:.4g} s  "
-              f"ratio {measured / critical:.3f}  ({est['reason']})", flush=True)
+        results[name] = dict(critical=critical, safe=safe, pfc=float(est["pfc"]),
+                             measured_lo=lo, measured_hi=hi, pile_top=top,
+                             ratio_critical=measured / critical, ratio_safe=measured / safe,
+                             label=est["label"], reason=est["reason"], runs=runs + more)
+        print(f"{name:20s} critical {critical:.4g} s safe {safe:.4g} s measured {lo:.4g}.."
+              f"{hi:.4g} s  measured/critical {measured / critical:.3f} measured/safe "
+              f"{measured / safe:.3f}  ({est['label']}: {est['reason']})", flush=True)
     if args.out:
         json.dump(results, open(args.out, "w"), indent=1)
 

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
+#include <vector>
 
 namespace vbox::stability {
 namespace {
@@ -41,14 +41,41 @@ TEST(Linear, SeriesStiffnessAndV2CriticalSteps) {
   addContactStiffness(ball, 1e4, 0.0, 0.5);
   EXPECT_NEAR(particleCriticalStep(m.mass, m.inertia, ball), 0.443113, 5e-7);
 
-  // Two free balls, one contact K = 5000: the exact 1-DOF bound 2√(m*/K) is the network
-  // factor times the per-particle √(m/K).
+  // Two free balls, one contact K = 5000: the guaranteed bound √2·√(m/K) is the exact
+  // 1-DOF bound 2√(m*/K) of the pair.
   SceneInput two;
   two.kinds.push_back({ContactModel::Linear, 2500.0, 1e4, 1e4, 0, 0, 0.5, 0.0});
   two.coordination = 1;
   SceneEstimate e = estimateScene(two);
-  EXPECT_NEAR(e.critical, 0.886227, 5e-7);
+  EXPECT_NEAR(e.safeStep, 0.886227, 5e-7);
+  EXPECT_NEAR(e.pfcStep, std::sqrt(m.mass / 5000.0), 1e-12);
+  EXPECT_DOUBLE_EQ(e.critical, kPackFactor * e.pfcStep);
   EXPECT_EQ(e.limit, StepLimit::Translation);
+}
+
+/// Largest stable Δt of the leapfrog oscillator m = k = 1 with Cundall local damping α.
+double dampedOscillatorLimit(double alpha) {
+  double lo = 0.5, hi = 3.0;
+  while (hi - lo > 1e-5) {
+    double dt = 0.5 * (lo + hi), x = 1.0, v = 0.0;
+    bool bounded = true;
+    for (int n = 0; n < 4000 && bounded; ++n) {
+      double f = -x;
+      f -= alpha * std::fabs(f) * ((v > 0.0) - (v < 0.0));
+      v += f * dt;
+      x += v * dt;
+      bounded = std::fabs(x) < 1e6;
+    }
+    (bounded && std::fabs(x) < 10.0 ? lo : hi) = dt;
+  }
+  return lo;
+}
+
+TEST(LocalDamping, LowersTheLimitByOneOverSqrtOnePlusAlpha) {
+  EXPECT_DOUBLE_EQ(localDampingFactor(0.0), 1.0);
+  for (double alpha : {0.2, 0.4, 0.7})
+    EXPECT_NEAR(dampedOscillatorLimit(alpha), 2.0 * localDampingFactor(alpha), 2e-3)
+        << "alpha " << alpha;
 }
 
 TEST(Linear, RotationUsesShearLever) {
@@ -105,7 +132,7 @@ TEST(Hertz, V10LoadedWallContactTable) {
 
 /// The manual's push scene (chapter 3): Hertz 60/80 m, G 2.9e9, ν 0.2, ρ 2500, GEN region
 /// y 10..10000, three walls with kn 0, DT 0.05.
-SceneInput pushScene(MassConvention mass, double fric, double ebmod) {
+SceneInput pushScene(MassConvention mass, double fric, double ebmod, double damp = 0.4) {
   SceneInput s;
   for (double r : {60.0, 80.0}) {
     MaterialKind k;
@@ -115,6 +142,7 @@ SceneInput pushScene(MassConvention mass, double fric, double ebmod) {
     k.poiss = kNu;
     k.radius = r;
     k.fric = fric;
+    k.damp = damp;
     k.bondEbmod = ebmod;
     k.bondGbmod = ebmod;
     s.kinds.push_back(k);
@@ -129,13 +157,14 @@ SceneInput pushScene(MassConvention mass, double fric, double ebmod) {
 TEST(Scene, PushWithSpheresIsStableWithMargin) {
   SceneEstimate e = estimateScene(pushScene(MassConvention::Sphere, 0.0, 0.0));
   EXPECT_EQ(classifyTimeStep(0.05, e), Verdict::Stable) << e.reason;
-  EXPECT_LT(0.05, 0.8 * e.critical);
-  EXPECT_EQ(e.kind, 0u); // the 60 m particles are the lighter, stiffer ones
+  EXPECT_LT(0.05, 0.8 * e.safeStep); // 20 % under the guaranteed bound
+  EXPECT_EQ(e.kind, 0u);             // the 60 m particles are the lighter, stiffer ones
   EXPECT_EQ(classifyTimeStep(5.0, e), Verdict::Refused);
   // The Rayleigh step is reported but does not set the limit.
   EXPECT_NEAR(e.rayleigh, 0.192488, 5e-7);
   // Bonded phase after DEL above 4 km, fric 0.3, ebmod = gbmod = 2e8: the manual runs it at
-  // DT 0.05, so it must not be refused.
+  // DT 0.05, so it must not be refused (LAMMPS puts the undamped limit of this pile near
+  // 0.083 s; with DAMP 0.4 about 0.07 s).
   SceneInput bonded = pushScene(MassConvention::Sphere, 0.3, 2e8);
   bonded.load.pileHeight = 4000.0 - 10.0;
   EXPECT_NE(classifyTimeStep(0.05, estimateScene(bonded)), Verdict::Refused);
@@ -143,14 +172,29 @@ TEST(Scene, PushWithSpheresIsStableWithMargin) {
 
 TEST(Scene, PushWithDiscMassesIsRefused) {
   // LAMMPS (PHYSICS §9): DT 0.05, 0.03, 0.02 diverge within 100 steps; 0.01 is stable.
-  SceneEstimate e = estimateScene(pushScene(MassConvention::Disk, 0.0, 0.0));
+  SceneInput disks = pushScene(MassConvention::Disk, 0.0, 0.0);
+  SceneEstimate e = estimateScene(disks);
   EXPECT_EQ(classifyTimeStep(0.05, e), Verdict::Refused) << e.reason;
   EXPECT_EQ(classifyTimeStep(0.03, e), Verdict::Refused);
   EXPECT_NE(classifyTimeStep(0.02, e), Verdict::Stable);
   EXPECT_EQ(classifyTimeStep(0.01, e), Verdict::Stable);
-  EXPECT_NE(e.reason.find("60 m Hertz disks (disc masses are 80x lighter than spheres)"),
-            std::string::npos)
-      << e.reason;
+  EXPECT_EQ(e.label, "60 m Hertz disks (disc masses are 80x lighter than spheres)");
+  TimeStepAdvice advice = adviseTimeStep(disks, 0.05);
+  EXPECT_EQ(advice.verdict, Verdict::Refused);
+  EXPECT_DOUBLE_EQ(advice.suggestedDt, 0.01);
+  EXPECT_NEAR(e.critical, 0.0225227, 5e-7);
+  EXPECT_EQ(advice.message, "DT 0.05 s exceeds the critical time step 0.0225 s of 60 m Hertz "
+                            "disks (disc masses are 80x lighter than spheres); use SET DT 0.01 "
+                            "or SET disk off");
+  EXPECT_TRUE(adviseTimeStep(disks, 0.01).message.empty());
+}
+
+TEST(Scene, RoundStepDown) {
+  EXPECT_DOUBLE_EQ(roundStepDown(0.0159), 0.01);
+  EXPECT_DOUBLE_EQ(roundStepDown(0.0654), 0.06);
+  EXPECT_DOUBLE_EQ(roundStepDown(0.02), 0.02);
+  EXPECT_DOUBLE_EQ(roundStepDown(7.2e-8), 7e-8);
+  EXPECT_DOUBLE_EQ(roundStepDown(1000.0), 1000.0);
 }
 
 TEST(Scene, PileForceIsLoveWeberMeanPlusOwnWeight) {
@@ -171,6 +215,31 @@ TEST(Scene, NoStiffnessMeansNoLimit) {
   EXPECT_EQ(classifyTimeStep(1.0, e), Verdict::Stable);
   s.load.impactSpeed = 2.0; // a 2 m/s wall loads it
   EXPECT_TRUE(std::isfinite(estimateScene(s).critical));
+}
+
+TEST(Pack, TriangularLatticeHasSixContactsInside) {
+  // 5 x 5 triangular lattice of R = 1 at spacing 1.98 (overlap 0.02 R).
+  std::vector<double> x, y, r;
+  for (int row = 0; row < 5; ++row)
+    for (int col = 0; col < 5; ++col) {
+      x.push_back(1.98 * (col + 0.5 * (row % 2)));
+      y.push_back(1.98 * std::sqrt(3.0) / 2.0 * row);
+      r.push_back(1.0);
+    }
+  PackStatistics s = packStatistics(x.data(), y.data(), r.data(), x.size());
+  EXPECT_EQ(s.particles, 25u);
+  EXPECT_EQ(s.maxCoordination, 6);
+  // Rows of 5 give 4 horizontal pairs x 5 rows + 4 gaps x 9 diagonal pairs.
+  EXPECT_EQ(s.contacts, 56u);
+  EXPECT_NEAR(s.maxOverlapRatio, 0.02, 1e-12);
+  EXPECT_DOUBLE_EQ(s.meanCoordination, 2.0 * 56 / 25);
+  EXPECT_EQ(packStatistics(x.data(), y.data(), r.data(), 0).contacts, 0u);
+}
+
+TEST(Walls, SpeedPerStepAgainstRadius) {
+  EXPECT_EQ(classifyWallSpeed(2.0, 0.05, 60.0), Verdict::Stable);    // the manual: 0.1 m/step
+  EXPECT_EQ(classifyWallSpeed(200.0, 0.05, 60.0), Verdict::Warned);  // 10 m/step
+  EXPECT_EQ(classifyWallSpeed(-1200.0, 0.05, 60.0), Verdict::Refused); // one radius per step
 }
 
 } // namespace
