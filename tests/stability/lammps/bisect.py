@@ -80,13 +80,14 @@ SCENES = {
                            density=2500.0, shear=2.9e9, poiss=0.2, fric=0.0, v0=2.0),
     "hertz_impact_200": dict(kind="impact", model="hertz", mass="sphere", radius=60.0,
                              density=2500.0, shear=2.9e9, poiss=0.2, fric=0.0, v0=200.0),
-    # A linear gravity pile (kn 1e7, 0.5 m discs as in PHYSICS V13): random pack, Z about 4.
+    # A linear gravity pile (kn 1e9, 0.4/0.5 m discs): random pack, Z about 4. (With kn 1e7
+    # the bottom overlaps reach 30 % of R and small discs squeeze through the floor.)
     "linear_pile": dict(kind="pile", model="linear", mass="disk", radii=(0.4, 0.5),
-                        density=2500.0, kn=1e7, ks=1e7, fric=0.0, nx=24, ny=36, steps=1000,
-                        settle_time=60.0),
+                        density=2500.0, kn=1e9, ks=1e9, fric=0.0, nx=24, ny=36, steps=1000,
+                        settle_time=15.0, tau=1.0),
     "linear_pile_fric": dict(kind="pile", model="linear", mass="disk", radii=(0.4, 0.5),
-                             density=2500.0, kn=1e7, ks=1e7, fric=0.3, nx=24, ny=36,
-                             steps=1000, settle_time=60.0),
+                             density=2500.0, kn=1e9, ks=1e9, fric=0.3, nx=24, ny=36,
+                             steps=1000, settle_time=15.0, tau=1.0),
     # The push scene at small size: 60/80 m Hertz, ~1500 particles, pile ~5 km.
     "push_sphere": dict(kind="pile", model="hertz", mass="sphere", radii=(60.0, 80.0),
                         density=2500.0, shear=2.9e9, poiss=0.2, fric=0.0, nx=24, ny=36,
@@ -192,7 +193,7 @@ def pile_settle_input(s, restart, dt_settle):
     m1, m2 = mass(r1, s["density"], s["mass"]), mass(r2, s["density"], s["mass"])
     width = s["nx"] * spacing
     top = (s["ny"] + 2) * spacing
-    tau = 5.0  # s, drag time of the settling phase
+    tau = s.get("tau", 5.0)  # s, drag time of the settling phase
     steps = int(s["settle_time"] / dt_settle)
     lines = [HEADER.format(skin=0.3 * r2), "boundary p f p",
              f"lattice sq {spacing:.12g}",
@@ -355,8 +356,13 @@ def prepare(name, s, args, workdir):
         log = os.path.join(workdir, "settle.log")
         subprocess.run(["lmp", "-in", settle, "-log", log, "-screen", "none"], cwd=workdir,
                        check=True, timeout=300)
-        m = re.search(r"PILE_TOP (\S+)", open(log).read())
-        top = float(m.group(1))
+        text = open(log).read()
+        top = float(re.findall(r"^PILE_TOP ([-+0-9.eE]+)", text, re.M)[-1])
+        created = int(re.findall(r"Created (\d+) atoms", text)[-1]) + \
+            int(re.findall(r"Created (\d+) atoms", text)[-2])
+        left = int(re.findall(r"steps with (\d+) atoms", text)[-1])
+        if left != created:
+            raise RuntimeError(f"{name}: {created - left} particles lost while settling")
     return path, v_ref, 10.0, top
 
 

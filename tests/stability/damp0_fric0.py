@@ -1,0 +1,20 @@
+# Stability suite: DAMP 0 with FRIC 0: nothing dissipates. A linear pile (KN = KS = 1e9,
+# 0.4/0.5 m discs, 30 m high) settles under gravity with no damping and no friction, so it
+# never comes to rest and the energy ledger's residual is the integration error alone.
+# STABILITY-EXPECT: stable
+# Why: K = 5e8 N/m per contact, 0.4 m discs (m = 1257 kg): sqrt(m/(4 K)) = 7.9e-4 s (no
+#   damping factor); guaranteed step 1.12e-3 s, critical 1.59e-3 s. DT 5e-4 s is 0.45 of
+#   the guaranteed step. Energy must stay bounded; its residual must shrink as DT shrinks
+#   (about 4x per halving: leapfrog is second order).
+# Observed: LAMMPS, a settled pile of the same discs (KN 1e9, undamped): see docs/stability.md.
+START
+SET disk on
+BOX left 0.0 right 22.0 bottom 0.0 height 40.0 kn=1e9 ks=1e9 fric 0.0
+WALL ID 0, NODES ( 0.0 , 1.0 ) ( 21.0 , 1.0 ), KN 1e9 KS 1e9 FRIC 0.0
+WALL ID 1, NODES ( 1.0 , 35.0 ) ( 1.0 , 1.0 ), KN 1e9 KS 1e9 FRIC 0.0
+WALL ID 2, NODES ( 21.0 , 1.0 ) ( 21.0 , 35.0 ), KN 1e9 KS 1e9 FRIC 0.0
+GEN NUM 1000 rad discrete 0.4 0.5, x ( 1.0, 21.0 ), y ( 1.0, 31.0 ), GROUP pile
+PROP density 2.5e3, kn 1e9, ks 1e9, fric 0.0, damp 0.0
+SET DT 5e-4, GRAVITY 0.0, -9.8
+CYC 20000
+STOP
