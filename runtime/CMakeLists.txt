@@ -1,2 +1,3 @@
 # runtime: targets are added here by the work that fills this directory.
 add_subdirectory(select)
+add_subdirectory(generate)
