@@ -18,8 +18,6 @@
 // Everything is sequential and draws from one Random, so a seed fixes the result.
 #include "generate/GenPlacement.h"
 
-#include "select/NumberText.h"
-
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -361,15 +359,15 @@ std::optional<InputError> validateGen(const GenRequest& req) {
     return InputError{"GEN needs at least one radius after RAD DISCRETE"};
   for (double r : req.radii)
     if (!std::isfinite(r) || !(r > 0))
-      return InputError{"GEN radius " + shortest(r) + " must be a positive finite number"};
+      return InputError{"GEN radius " + numberText(r) + " must be a positive finite number"};
   if (!std::isfinite(req.xMin) || !std::isfinite(req.xMax) || !std::isfinite(req.yMin) ||
       !std::isfinite(req.yMax))
     return InputError{"GEN rectangle bounds must be finite numbers"};
   if (!(req.xMin < req.xMax))
-    return InputError{"GEN x (" + shortest(req.xMin) + " " + shortest(req.xMax) +
+    return InputError{"GEN x (" + numberText(req.xMin) + " " + numberText(req.xMax) +
                       ") is empty: the first bound must be below the second"};
   if (!(req.yMin < req.yMax))
-    return InputError{"GEN y (" + shortest(req.yMin) + " " + shortest(req.yMax) +
+    return InputError{"GEN y (" + numberText(req.yMin) + " " + numberText(req.yMax) +
                       ") is empty: the first bound must be below the second"};
   return std::nullopt;
 }

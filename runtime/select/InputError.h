@@ -2,6 +2,8 @@
 // GLINE, BALL, LOAD, EXP, BOX); LANGUAGE.md §9 "never a crash, never a silent guess".
 #pragma once
 
+#include "io/NumberText.h"
+
 #include <string>
 
 namespace vbox {
@@ -12,5 +14,12 @@ namespace vbox {
 struct InputError {
   std::string message;
 };
+
+/// A number as messages show it: the shortest text that reads back to it (0.03, 1e+300).
+inline std::string numberText(double v) {
+  std::string s;
+  io::appendNumber(s, v);
+  return s;
+}
 
 } // namespace vbox

@@ -1,8 +1,6 @@
 // Selector: building, validating and evaluating RANGE terms (LANGUAGE.md §6).
 #include "select/Selector.h"
 
-#include "select/NumberText.h"
-
 #include <cassert>
 #include <cmath>
 #include <utility>
@@ -101,9 +99,9 @@ bool termContains(const Selector::Term& t, double px, double py, std::int32_t gr
 
 std::string pointText(double x, double y) {
   std::string s(1, '(');
-  appendShortest(s, x);
+  io::appendNumber(s, x);
   s += ' ';
-  appendShortest(s, y);
+  io::appendNumber(s, y);
   s += ')';
   return s;
 }
@@ -114,8 +112,8 @@ std::optional<InputError> validateInterval(const char* axis, Interval v) {
   if (!std::isfinite(v.lo) || !std::isfinite(v.hi))
     return InputError{std::string("range ") + axis + " bounds must be finite numbers"};
   if (!(v.lo < v.hi))
-    return InputError{std::string("range ") + axis + " (" + shortest(v.lo) + " " +
-                      shortest(v.hi) +
+    return InputError{std::string("range ") + axis + " (" + numberText(v.lo) + " " +
+                      numberText(v.hi) +
                       ") is empty: the first bound must be below the second (intervals are "
                       "[min, max))"};
   return std::nullopt;
@@ -191,8 +189,8 @@ std::optional<InputError> Selector::addEllipse(double x0, double y0, double a, d
   if (!std::isfinite(x0) || !std::isfinite(y0))
     return InputError{"ellipse centre must be a finite point"};
   if (!std::isfinite(a) || !std::isfinite(b) || !(a > 0) || !(b > 0))
-    return InputError{"ellipse semi-axes must be positive and finite (got a = " + shortest(a) +
-                      ", b = " + shortest(b) + ")"};
+    return InputError{"ellipse semi-axes must be positive and finite (got a = " + numberText(a) +
+                      ", b = " + numberText(b) + ")"};
   Term t;
   t.kind = Kind::Ellipse;
   t.join = join;
@@ -272,11 +270,11 @@ std::string Selector::str() const {
     switch (t.kind) {
     case Kind::Box:
       if (t.hasX)
-        s += "x [" + shortest(t.x.lo) + ", " + shortest(t.x.hi) + ")";
+        s += "x [" + numberText(t.x.lo) + ", " + numberText(t.x.hi) + ")";
       if (t.hasX && t.hasY)
         s += " ";
       if (t.hasY)
-        s += "y [" + shortest(t.y.lo) + ", " + shortest(t.y.hi) + ")";
+        s += "y [" + numberText(t.y.lo) + ", " + numberText(t.y.hi) + ")";
       break;
     case Kind::Quad:
       s += "p4";
@@ -286,7 +284,7 @@ std::string Selector::str() const {
       }
       break;
     case Kind::Ellipse:
-      s += "ellipse " + pointText(t.ex, t.ey) + " " + shortest(t.ea) + " " + shortest(t.eb);
+      s += "ellipse " + pointText(t.ex, t.ey) + " " + numberText(t.ea) + " " + numberText(t.eb);
       break;
     case Kind::Group:
       s += "group " + t.groupName;
