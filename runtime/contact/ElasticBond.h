@@ -1,0 +1,71 @@
+// Elastic (parallel-type) bond, PHYSICS.md §8: cross-section, springs, incremental forces, breakage.
+#ifndef VBOX_CONTACT_ELASTICBOND_H
+#define VBOX_CONTACT_ELASTICBOND_H
+
+#include "vbox_kernel.h"
+#include <math.h>
+
+namespace vbox {
+
+/// Bond cross-section (§8.1): slab of thickness 1 (A = 2 Rb, I = 2/3 Rb^3) or circle
+/// (A = pi Rb^2, I = pi/4 Rb^4).
+inline void elasticBondSection(bool slab, double rbar, double *area, double *inertia) {
+  const double pi = 3.14159265358979323846;
+  if (slab) {
+    *area = 2.0 * rbar;
+    *inertia = 2.0 * rbar * rbar * rbar / 3.0;
+  } else {
+    *area = pi * rbar * rbar;
+    *inertia = 0.25 * pi * rbar * rbar * rbar * rbar;
+  }
+}
+
+/// Fill the springs of bond b between radii rA, rB (§8.2): kn = Eb/(RA+RB), ks = Gb/(RA+RB),
+/// normal kn A, shear ks A, bending kn I; rbar = min(RA, RB) (lambda = 1).
+inline void elasticBondSprings(vbox_bond *b, bool slab, double rA, double rB, double eb,
+                               double gb) {
+  b->rbar = rA < rB ? rA : rB;
+  elasticBondSection(slab, b->rbar, &b->area, &b->inertia);
+  double knBar = eb / (rA + rB);
+  double ksBar = gb / (rA + rB);
+  b->knA = knBar * b->area;
+  b->ksA = ksBar * b->area;
+  b->knI = knBar * b->inertia;
+}
+
+/// Strain energy 1/2 [Fn^2/(kn A) + Fs^2/(ks A) + M^2/(kn I)] (§10).
+inline double elasticBondStrain(const vbox_bond *b) {
+  double e = 0.0;
+  if (b->knA > 0.0)
+    e += b->fn * b->fn / b->knA;
+  if (b->ksA > 0.0)
+    e += b->fs * b->fs / b->ksA;
+  if (b->knI > 0.0)
+    e += b->m * b->m / b->knI;
+  return 0.5 * e;
+}
+
+/// One step (§8.3-§8.4): Fn += kn A dU, Fs -= ks A dUs, M -= kn I dTheta; then break if
+/// sigma_max = -Fn/A + |M| Rb / I >= sigma_c or tau_max = |Fs|/A >= tau_c (>= so zero
+/// strengths break at the first load). Returns true when the bond broke this step; its
+/// forces are then zero.
+inline bool elasticBondStep(vbox_bond *b, double dU, double dUs, double dTheta) {
+  b->fn += b->knA * dU;
+  b->fs -= b->ksA * dUs;
+  b->m -= b->knI * dTheta;
+  double sigmaMax = -b->fn / b->area + fabs(b->m) * b->rbar / b->inertia;
+  double tauMax = fabs(b->fs) / b->area;
+  bool loaded = b->fn != 0.0 || b->fs != 0.0 || b->m != 0.0;
+  if (loaded && (sigmaMax >= b->sigc || tauMax >= b->tauc)) {
+    b->fn = 0.0;
+    b->fs = 0.0;
+    b->m = 0.0;
+    b->broken = 1u;
+    return true;
+  }
+  return false;
+}
+
+} // namespace vbox
+
+#endif

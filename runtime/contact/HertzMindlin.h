@@ -1,0 +1,33 @@
+// Simplified Hertz-Mindlin, PFC 4.0 form (PHYSICS.md §5.1-§5.3), with one square root.
+#ifndef VBOX_CONTACT_HERTZMINDLIN_H
+#define VBOX_CONTACT_HERTZMINDLIN_H
+
+#include "contact/LinearSpring.h"
+#include <math.h>
+
+namespace vbox {
+
+/// F_n = h_n U^{3/2} with h_n = 2G sqrt(2R~) / (3(1-nu)), and
+/// k_s = 2 (3 G^2 (1-nu) R~)^{1/3} / (2-nu) F_n^{1/3} (§5.1). Both follow from
+/// s = sqrt(2 R~ U): F_n = 2G/(3(1-nu)) s U and k_s = 2G/(2-nu) s, so no pow or cbrt.
+/// U must be > 0 (Hertz contacts never carry tension).
+inline ContactStiffness hertzMindlin(double G, double nu, double rTilde, double U) {
+  double s = sqrt(2.0 * rTilde * U);
+  return {2.0 * G / (3.0 * (1.0 - nu)) * s * U, 2.0 * G / (2.0 - nu) * s};
+}
+
+/// Ball-ball combination, PFC 4.0 (§5.2): R~ = 2 RA RB / (RA + RB), arithmetic G and nu.
+inline double hertzRadiusBallBall(double rA, double rB) { return 2.0 * rA * rB / (rA + rB); }
+
+/// Ball-wall (§5.3): the wall's kn/ks are ignored and the ball's G, nu are used. Option A
+/// (default): R~ = R, U = delta. Option B (mirror ball, rigid flat): R~ = R, U = 2 delta.
+/// Option C (PFC 5): R~ = 2R, U = delta. Returns the effective R~ and U through the pointers.
+inline void hertzWallGeometry(unsigned mode, double radius, double delta, double *rTilde,
+                              double *uEff) {
+  *rTilde = mode == 2u ? 2.0 * radius : radius;
+  *uEff = mode == 1u ? 2.0 * delta : delta;
+}
+
+} // namespace vbox
+
+#endif

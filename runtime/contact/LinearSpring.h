@@ -1,0 +1,25 @@
+// Linear contact model (PHYSICS.md §4): series stiffnesses and the total-form normal force.
+#ifndef VBOX_CONTACT_LINEARSPRING_H
+#define VBOX_CONTACT_LINEARSPRING_H
+
+namespace vbox {
+
+/// Two springs in series, k = kA kB / (kA + kB) (§4); 0 when both are 0.
+inline double seriesStiffness(double kA, double kB) {
+  double sum = kA + kB;
+  return sum > 0.0 ? kA * kB / sum : 0.0;
+}
+
+/// Normal force and shear stiffness of a contact at overlap U.
+struct ContactStiffness {
+  double fn; ///< N, compression positive
+  double ks; ///< N/m, tangent shear stiffness for this step
+};
+
+/// Linear law: F_n = K_n U (total form), k_s constant (§4). U may be negative only for
+/// contact-bonded pairs, which carry tension; the caller decides.
+inline ContactStiffness linearSpring(double Kn, double ks, double U) { return {Kn * U, ks}; }
+
+} // namespace vbox
+
+#endif

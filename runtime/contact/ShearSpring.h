@@ -1,0 +1,30 @@
+// Incremental shear spring with Coulomb slip (PHYSICS.md §4, §5.1) and its slip dissipation (§10).
+#ifndef VBOX_CONTACT_SHEARSPRING_H
+#define VBOX_CONTACT_SHEARSPRING_H
+
+#include <math.h>
+
+namespace vbox {
+
+/// F_s <- F_s - k_s dU_s, without a slip limit (bonded contacts).
+inline double shearIncrement(double fsOld, double ks, double dUs) { return fsOld - ks * dUs; }
+
+/// Coulomb limit |F_s| <= mu F_n (§4): the trial force is clipped to mu F_n sign(F_s).
+/// *slipWork receives the energy dissipated by the slip part of dUs (§10):
+/// -(F_s,old + F_s,new)/2 times the slip displacement dUs - dU_elastic.
+inline double coulombSlip(double fsOld, double fsTrial, double ks, double dUs, double mu,
+                          double fn, double *slipWork) {
+  double limit = mu * fn;
+  if (fabs(fsTrial) <= limit) {
+    *slipWork = 0.0;
+    return fsTrial;
+  }
+  double fsNew = fsTrial > 0.0 ? limit : -limit;
+  double dUelastic = ks > 0.0 ? (fsOld - fsNew) / ks : dUs;
+  *slipWork = -0.5 * (fsOld + fsNew) * (dUs - dUelastic);
+  return fsNew;
+}
+
+} // namespace vbox
+
+#endif

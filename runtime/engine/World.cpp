@@ -1,0 +1,770 @@
+// The DEM world: commands, bonds, the step loop (PHYSICS.md §2.1), list rebuilds, re-sorting,
+// box removal, the energy ledger and the instability guard.
+#include "engine/World.h"
+
+#include "contact/ElasticBond.h"
+#include "engine/ParallelFor.h"
+#include "integrate/InstabilityGuard.h"
+#include "neighbour/CellGrid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace vbox {
+
+/// The last good state, restored before the instability hook writes its checkpoint.
+struct World::GoodState {
+  ParticleStore p;
+  Walls walls;
+  std::vector<BondState> bonds;
+  VerletList list;
+  EnergyLedger ledger;
+  uint64_t step = 0, removed = 0;
+  double time = 0.0;
+};
+
+namespace {
+constexpr uint64_t kGoodStateEvery = 1000; // steps between last-good-state copies
+constexpr uint64_t kKineticGrowthSteps = 20;
+
+bool finite(double v) { return std::isfinite(v); }
+
+BondState freshBond(uint32_t a, uint32_t b, uint32_t kind) {
+  BondState s{};
+  s.a = a;
+  s.b = b;
+  s.kind = kind;
+  return s;
+}
+
+uint64_t spreadBits(uint32_t v) {
+  uint64_t x = v;
+  x = (x | (x << 16)) & 0x0000FFFF0000FFFFull;
+  x = (x | (x << 8)) & 0x00FF00FF00FF00FFull;
+  x = (x | (x << 4)) & 0x0F0F0F0F0F0F0F0Full;
+  x = (x | (x << 2)) & 0x3333333333333333ull;
+  x = (x | (x << 1)) & 0x5555555555555555ull;
+  return x;
+}
+} // namespace
+
+World::World() = default;
+
+Status World::fail(Status s, std::string message) {
+  error_ = std::move(message);
+  return s;
+}
+
+Status World::setBox(double xmin, double ymin, double xmax, double ymax) {
+  if (!(finite(xmin) && finite(ymin) && finite(xmax) && finite(ymax)) || xmax <= xmin ||
+      ymax <= ymin)
+    return fail(Status::InvalidInput, "BOX needs finite corners with xmax > xmin and ymax > ymin");
+  box_[0] = xmin;
+  box_[1] = ymin;
+  box_[2] = xmax;
+  box_[3] = ymax;
+  hasBox_ = true;
+  return Status::Ok;
+}
+
+Status World::createWall(int32_t id, double x1, double y1, double x2, double y2, double kn,
+                         double ks, double fric) {
+  if (!(finite(x1) && finite(y1) && finite(x2) && finite(y2) && finite(kn) && finite(ks) &&
+        finite(fric)) || kn < 0.0 || ks < 0.0 || fric < 0.0)
+    return fail(Status::InvalidInput, "WALL needs finite nodes and non-negative KN, KS, FRIC");
+  if (walls_.find(id) >= 0)
+    return fail(Status::InvalidInput, "WALL ID " + std::to_string(id) + " already exists");
+  if (!walls_.create(id, x1, y1, x2, y2, kn, ks, fric))
+    return fail(Status::InvalidInput, "WALL ID " + std::to_string(id) + " has two equal nodes");
+  listDirty_ = true;
+  return Status::Ok;
+}
+
+Status World::setWallVelocity(int32_t id, double vx, double vy) {
+  int32_t w = walls_.find(id);
+  if (w < 0)
+    return fail(Status::InvalidInput, "no wall with ID " + std::to_string(id));
+  if (!finite(vx) || !finite(vy))
+    return fail(Status::InvalidInput, "wall velocity must be finite");
+  walls_.segment(w).vx = vx;
+  walls_.segment(w).vy = vy;
+  return Status::Ok;
+}
+
+Status World::setWallProperties(int32_t id, uint32_t mask, double kn, double ks, double fric) {
+  int32_t w = walls_.find(id);
+  if (w < 0)
+    return fail(Status::InvalidInput, "no wall with ID " + std::to_string(id));
+  if ((mask & kKn && !(kn >= 0.0 && finite(kn))) || (mask & kKs && !(ks >= 0.0 && finite(ks))) ||
+      (mask & kFric && !(fric >= 0.0 && finite(fric))))
+    return fail(Status::InvalidInput, "wall KN, KS, FRIC must be finite and non-negative");
+  WallSegment &s = walls_.segment(w);
+  if (mask & kKn)
+    s.kn = kn;
+  if (mask & kKs)
+    s.ks = ks;
+  if (mask & kFric)
+    s.fric = fric;
+  markEdited();
+  return Status::Ok;
+}
+
+Status World::setWallNodes(int32_t id, double x1, double y1, double x2, double y2) {
+  int32_t w = walls_.find(id);
+  if (w < 0)
+    return fail(Status::InvalidInput, "no wall with ID " + std::to_string(id));
+  if (!(finite(x1) && finite(y1) && finite(x2) && finite(y2)) || (x1 == x2 && y1 == y2))
+    return fail(Status::InvalidInput, "wall nodes must be finite and distinct");
+  WallSegment &s = walls_.segment(w);
+  s.x1 = x1;
+  s.y1 = y1;
+  s.x2 = x2;
+  s.y2 = y2;
+  double dx = x2 - x1, dy = y2 - y1;
+  s.len = std::sqrt(dx * dx + dy * dy);
+  s.ex = dx / s.len;
+  s.ey = dy / s.len;
+  walls_.linkPartners();
+  listDirty_ = true;
+  markEdited();
+  return Status::Ok;
+}
+
+Status World::addParticle(double x, double y, double r, int32_t group, uint64_t *stableId) {
+  if (!finite(x) || !finite(y) || !finite(r) || r <= 0.0)
+    return fail(Status::InvalidInput, "a particle needs a finite position and a radius > 0");
+  if (hasBox_ && (x < box_[0] || x > box_[2] || y < box_[1] || y > box_[3])) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "particle at (%g, %g) lies outside BOX (%g, %g)-(%g, %g)", x,
+                  y, box_[0], box_[1], box_[2], box_[3]);
+    return fail(Status::InvalidInput, buf);
+  }
+  std::size_t i = p_.add(x, y, r, defaultMaterial_, group, params_.disk);
+  if (stableId)
+    *stableId = p_.id[i];
+  listDirty_ = true;
+  markEdited();
+  return Status::Ok;
+}
+
+Status World::setMaterial(const Selection &sel, uint32_t mask, const Material &m) {
+  auto bad = [](double v) { return !finite(v) || v < 0.0; };
+  if ((mask & kDensity && bad(m.density)) || (mask & kFric && bad(m.fric)) ||
+      (mask & kKn && bad(m.kn)) || (mask & kKs && bad(m.ks)) ||
+      (mask & kShear && bad(m.shear)))
+    return fail(Status::InvalidInput, "PROP values must be finite and non-negative");
+  if (mask & kDamp && (bad(m.damp) || m.damp >= 1.0))
+    return fail(Status::InvalidInput, "DAMP must lie in [0, 1)");
+  if (mask & kPoiss && (!finite(m.poiss) || m.poiss < 0.0 || m.poiss >= 0.5))
+    return fail(Status::InvalidInput, "POISS must lie in [0, 0.5)");
+  for (uint32_t i : sel) {
+    Material cur = p_.materialOf(i);
+    if (mask & kDensity) cur.density = m.density;
+    if (mask & kFric) cur.fric = m.fric;
+    if (mask & kDamp) cur.damp = m.damp;
+    if (mask & kKn) cur.kn = m.kn;
+    if (mask & kKs) cur.ks = m.ks;
+    if (mask & kShear) cur.shear = m.shear;
+    if (mask & kPoiss) cur.poiss = m.poiss;
+    if (mask & kModel) cur.model = m.model;
+    p_.setMaterial(i, cur, params_.disk);
+  }
+  markEdited();
+  return Status::Ok;
+}
+
+Status World::setColour(const Selection &sel, int colour) {
+  if (colour < 0 || colour > 9)
+    return fail(Status::InvalidInput, "colour must be 0-9");
+  for (uint32_t i : sel)
+    p_.colour[i] = static_cast<uint8_t>(colour);
+  return Status::Ok;
+}
+
+Status World::setGroup(const Selection &sel, int32_t group) {
+  if (group < -1 || group >= static_cast<int32_t>(p_.groupNames().size()))
+    return fail(Status::InvalidInput, "unknown group index " + std::to_string(group));
+  for (uint32_t i : sel)
+    p_.group[i] = group;
+  return Status::Ok;
+}
+
+Status World::fix(const Selection &sel, uint8_t flags) {
+  for (uint32_t i : sel)
+    p_.fixFlags[i] |= flags & (VBOX_FIX_X | VBOX_FIX_Y | VBOX_FIX_SPIN);
+  return Status::Ok;
+}
+
+Status World::free(const Selection &sel, uint8_t flags) {
+  for (uint32_t i : sel)
+    p_.fixFlags[i] &= static_cast<uint8_t>(~flags);
+  return Status::Ok;
+}
+
+Status World::setVelocity(const Selection &sel, uint32_t mask, double vx, double vy,
+                          double spin) {
+  if (!finite(vx) || !finite(vy) || !finite(spin))
+    return fail(Status::InvalidInput, "velocities must be finite");
+  for (uint32_t i : sel) {
+    if (mask & 1u) p_.vx[i] = vx;
+    if (mask & 2u) p_.vy[i] = vy;
+    if (mask & 4u) p_.spin[i] = spin;
+  }
+  markEdited();
+  return Status::Ok;
+}
+
+Status World::deleteParticles(const Selection &sel) {
+  std::vector<uint8_t> drop(p_.size(), 0);
+  for (uint32_t i : sel)
+    drop[i] = 1;
+  std::vector<uint32_t> keep;
+  for (uint32_t i = 0; i < p_.size(); ++i)
+    if (!drop[i])
+      keep.push_back(i);
+  applyOrder(keep);
+  markEdited();
+  return Status::Ok;
+}
+
+Status World::setTimeStep(double dt) {
+  if (!finite(dt) || dt <= 0.0)
+    return fail(Status::InvalidInput, "DT must be a finite time step > 0 s");
+  params_.dt = dt;
+  return Status::Ok;
+}
+
+Status World::setGravity(double gx, double gy) {
+  if (!finite(gx) || !finite(gy))
+    return fail(Status::InvalidInput, "GRAVITY must be finite");
+  params_.gx = gx;
+  params_.gy = gy;
+  markEdited();
+  return Status::Ok;
+}
+
+Status World::setDisk(bool disk) {
+  params_.disk = disk;
+  p_.updateMassAll(disk);
+  markEdited();
+  return Status::Ok;
+}
+
+Status World::setHertzWallMode(unsigned mode) {
+  if (mode > VBOX_HERTZ_WALL_C)
+    return fail(Status::InvalidInput, "hertz wall mode must be A, B or C");
+  params_.hertzWallMode = mode;
+  markEdited();
+  return Status::Ok;
+}
+
+Status World::setBondSection(int slab) {
+  if (slab < -1 || slab > 1)
+    return fail(Status::InvalidInput, "bond section must be -1 (follow SET DISK), 0 or 1");
+  params_.bondSlab = slab;
+  return Status::Ok;
+}
+
+// --- bonds -------------------------------------------------------------------------------
+
+void World::sortBonds() {
+  std::sort(bonds_.begin(), bonds_.end(), [](const BondState &l, const BondState &r) {
+    return l.a != r.a ? l.a < r.a : l.b < r.b;
+  });
+}
+
+int64_t World::findBond(uint32_t a, uint32_t b) const {
+  auto it = std::lower_bound(bonds_.begin(), bonds_.end(), std::make_pair(a, b),
+                             [](const BondState &l, const std::pair<uint32_t, uint32_t> &k) {
+                               return l.a != k.first ? l.a < k.first : l.b < k.second;
+                             });
+  if (it != bonds_.end() && it->a == a && it->b == b)
+    return it - bonds_.begin();
+  return -1;
+}
+
+// The one-sided creation rule of PHYSICS §7.2: bond A-B iff d <= (RA + RB) rext + tolerate,
+// both balls selected, ball-ball only. make(bond, isNew) fills the parameters.
+template <typename MakeBond>
+Status World::createBonds(const Selection &sel, double tolerate, double rext, MakeBond &&make) {
+  if (!finite(tolerate) || tolerate < 0.0 || !finite(rext) || rext <= 0.0)
+    return fail(Status::InvalidInput, "TOLERATE must be >= 0 and REXT > 0");
+  std::vector<uint8_t> in(p_.size(), 0);
+  double rMax = 0.0;
+  for (uint32_t i : sel) {
+    in[i] = 1;
+    rMax = std::max(rMax, p_.radius[i]);
+  }
+  CellGrid grid;
+  grid.build(p_.x.data(), p_.y.data(), p_.size(), 2.0 * rMax * rext + tolerate);
+  std::vector<BondState> fresh;
+  for (uint32_t i = 0; i < p_.size(); ++i) {
+    if (!in[i])
+      continue;
+    int64_t cx = grid.cellX(p_.x[i]), cy = grid.cellY(p_.y[i]);
+    for (int64_t gy = std::max<int64_t>(0, cy - 1); gy <= std::min(grid.ny() - 1, cy + 1); ++gy)
+      for (int64_t gx = std::max<int64_t>(0, cx - 1); gx <= std::min(grid.nx() - 1, cx + 1); ++gx)
+        for (const uint32_t *it = grid.begin(gx, gy); it != grid.end(gx, gy); ++it) {
+          uint32_t j = *it;
+          if (j <= i || !in[j])
+            continue;
+          double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i];
+          double reach = (p_.radius[i] + p_.radius[j]) * rext + tolerate;
+          if (dx * dx + dy * dy > reach * reach)
+            continue;
+          int64_t b = findBond(i, j);
+          if (b >= 0) {
+            Status s = make(bonds_[b], false);
+            if (s != Status::Ok)
+              return s;
+          } else {
+            BondState nb{};
+            nb.a = i;
+            nb.b = j;
+            Status s = make(nb, true);
+            if (s != Status::Ok)
+              return s;
+            fresh.push_back(nb);
+          }
+        }
+  }
+  bonds_.insert(bonds_.end(), fresh.begin(), fresh.end());
+  sortBonds();
+  listDirty_ = true;
+  markEdited();
+  return Status::Ok;
+}
+
+Status World::createContactBonds(const Selection &sel, double fnc, double fsc, double tolerate,
+                                 double rext) {
+  if (!finite(fnc) || !finite(fsc) || fnc < 0.0 || fsc < 0.0)
+    return fail(Status::InvalidInput, "N_BOND and S_BOND must be finite forces >= 0 N");
+  return createBonds(sel, tolerate, rext, [&](BondState &b, bool) {
+    if (p_.model[b.a] == VBOX_MODEL_HERTZ || p_.model[b.b] == VBOX_MODEL_HERTZ)
+      return fail(Status::InvalidInput,
+                  "contact bonds (N_BOND/S_BOND) need the linear model; the Hertz model "
+                  "carries no tension (PHYSICS.md 5.4): use EBMOD/GBMOD elastic bonds");
+    if (b.kind != VBOX_BOND_CONTACT || b.broken) {
+      b = freshBond(b.a, b.b, VBOX_BOND_CONTACT);
+    }
+    b.fnc = fnc;
+    b.fsc = fsc;
+    return Status::Ok;
+  });
+}
+
+Status World::createElasticBonds(const Selection &sel, double eb, double gb, double sigc,
+                                 double tauc, double tolerate, double rext, bool setFric,
+                                 double fric) {
+  if (!finite(eb) || !finite(gb) || !finite(sigc) || !finite(tauc) || eb <= 0.0 || gb <= 0.0 ||
+      sigc < 0.0 || tauc < 0.0)
+    return fail(Status::InvalidInput,
+                "EBMOD and GBMOD must be > 0 Pa, TSTRENGTH and SSTRENGTH >= 0 Pa");
+  if (setFric && (!finite(fric) || fric < 0.0))
+    return fail(Status::InvalidInput, "FRIC must be >= 0");
+  bool slab = params_.bondSlab < 0 ? params_.disk : params_.bondSlab == 1;
+  Status s = createBonds(sel, tolerate, rext, [&](BondState &b, bool) {
+    if (b.kind != VBOX_BOND_ELASTIC || b.broken) {
+      b = freshBond(b.a, b.b, VBOX_BOND_ELASTIC);
+    }
+    elasticBondSprings(&b, slab, p_.radius[b.a], p_.radius[b.b], eb, gb);
+    b.sigc = sigc;
+    b.tauc = tauc;
+    return Status::Ok;
+  });
+  if (s == Status::Ok && setFric)
+    for (uint32_t i : sel)
+      p_.fric[i] = fric;
+  return s;
+}
+
+Status World::breakBonds(const Selection &sel) {
+  std::vector<uint8_t> in(p_.size(), 0);
+  for (uint32_t i : sel)
+    in[i] = 1;
+  for (BondState &b : bonds_)
+    if (!b.broken && in[b.a] && in[b.b]) {
+      b.broken = 1;
+      b.fn = b.fs = b.m = 0.0;
+    }
+  markEdited();
+  return Status::Ok;
+}
+
+uint64_t World::intactBondCount() const {
+  return static_cast<uint64_t>(
+      std::count_if(bonds_.begin(), bonds_.end(), [](const BondState &b) { return !b.broken; }));
+}
+
+double World::top(const Selection *sel) const {
+  double best = 0.0;
+  bool any = false;
+  auto consider = [&](std::size_t i) {
+    double t = p_.y[i] + p_.radius[i];
+    best = any ? std::max(best, t) : t;
+    any = true;
+  };
+  if (sel)
+    for (uint32_t i : *sel)
+      consider(i);
+  else
+    for (std::size_t i = 0; i < p_.size(); ++i)
+      consider(i);
+  return best;
+}
+
+uint64_t World::brokenBondCount() const { return bonds_.size() - intactBondCount(); }
+
+// --- configuration -----------------------------------------------------------------------
+
+uint32_t World::features() const {
+  uint32_t f = VBOX_FEAT_LEDGER;
+  if (params_.gx != 0.0 || params_.gy != 0.0)
+    f |= VBOX_FEAT_GRAVITY;
+  if (walls_.size() > 0)
+    f |= VBOX_FEAT_WALLS;
+  bool uniform = p_.size() > 0;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    f |= p_.model[i] == VBOX_MODEL_HERTZ ? VBOX_FEAT_HERTZ : VBOX_FEAT_LINEAR;
+    if (p_.damp[i] > 0.0)
+      f |= VBOX_FEAT_DAMPING;
+    if (p_.fixFlags[i])
+      f |= VBOX_FEAT_FIXITIES;
+    if (uniform && i > 0)
+      uniform = p_.fric[i] == p_.fric[0] && p_.damp[i] == p_.damp[0] && p_.kn[i] == p_.kn[0] &&
+                p_.ks[i] == p_.ks[0] && p_.shear[i] == p_.shear[0] &&
+                p_.poiss[i] == p_.poiss[0] && p_.model[i] == p_.model[0];
+  }
+  if (uniform)
+    f |= VBOX_FEAT_UNIFORM_MATERIAL;
+  for (const BondState &b : bonds_)
+    if (!b.broken)
+      f |= b.kind == VBOX_BOND_CONTACT ? VBOX_FEAT_CONTACT_BONDS : VBOX_FEAT_ELASTIC_BONDS;
+  return f;
+}
+
+KernelConfig World::kernelConfig() const {
+  KernelConfig c{};
+  c.features = features();
+  c.hertzWallMode = params_.hertzWallMode;
+  c.chunkSize = plan_.chunkSize;
+  c.dt = params_.dt;
+  c.gx = params_.gx;
+  c.gy = params_.gy;
+  if ((c.features & VBOX_FEAT_UNIFORM_MATERIAL) && p_.size() > 0) {
+    c.fric = p_.fric[0];
+    c.damp = p_.damp[0];
+    c.kn = p_.kn[0];
+    c.ks = p_.ks[0];
+    c.shear = p_.shear[0];
+    c.poiss = p_.poiss[0];
+    c.model = p_.model[0];
+  }
+  return c;
+}
+
+void World::setStepKernels(uint32_t supported, vbox_chunk_kernel forces,
+                           vbox_chunk_kernel integrate) {
+  specialisedFeatures_ = supported;
+  specialisedForces_ = forces;
+  specialisedIntegrate_ = integrate;
+}
+
+Status World::validateForCycle() {
+  if (!(params_.dt > 0.0))
+    return fail(Status::InvalidInput, "no time step: SET DT (or FRAC) before CYC");
+  bool linear = false, hertz = false;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    char buf[240];
+    if (!(p_.density[i] > 0.0)) {
+      std::snprintf(buf, sizeof buf,
+                    "particle id %llu has no density: PROP DENSITY before CYC",
+                    static_cast<unsigned long long>(p_.id[i]));
+      return fail(Status::InvalidInput, buf);
+    }
+    if (p_.model[i] == VBOX_MODEL_HERTZ) {
+      hertz = true;
+      if (!(p_.shear[i] > 0.0)) {
+        std::snprintf(buf, sizeof buf, "Hertz particle id %llu needs SHEAR > 0",
+                      static_cast<unsigned long long>(p_.id[i]));
+        return fail(Status::InvalidInput, buf);
+      }
+    } else {
+      linear = true;
+      if (!(p_.kn[i] > 0.0)) {
+        std::snprintf(buf, sizeof buf, "linear particle id %llu needs KN > 0",
+                      static_cast<unsigned long long>(p_.id[i]));
+        return fail(Status::InvalidInput, buf);
+      }
+    }
+  }
+  if (linear && hertz)
+    return fail(Status::InvalidInput,
+                "Hertz and linear particles are mixed; PFC 4.0 forbids mixing the models "
+                "(PHYSICS.md 5.4): give all particles the same model");
+  return Status::Ok;
+}
+
+// --- ordering, lists, box ----------------------------------------------------------------
+
+void World::applyOrder(const std::vector<uint32_t> &order) {
+  std::vector<int64_t> oldToNew(p_.size(), -1);
+  for (std::size_t k = 0; k < order.size(); ++k)
+    oldToNew[order[k]] = static_cast<int64_t>(k);
+  p_.reorder(order);
+  list_.remap(oldToNew, order.size());
+  std::vector<BondState> kept;
+  kept.reserve(bonds_.size());
+  for (BondState b : bonds_) {
+    int64_t a = oldToNew[b.a], c = oldToNew[b.b];
+    if (a < 0 || c < 0)
+      continue;
+    if (a > c) {
+      std::swap(a, c);
+      b.m = -b.m; // the moment acts on B and its reaction on A (PHYSICS §3.4)
+    }
+    b.a = static_cast<uint32_t>(a);
+    b.b = static_cast<uint32_t>(c);
+    kept.push_back(b);
+  }
+  bonds_.swap(kept);
+  sortBonds();
+  listDirty_ = true;
+}
+
+void World::resortMorton() {
+  std::size_t n = p_.size();
+  if (n < 2)
+    return;
+  double xmin = p_.x[0], ymin = p_.y[0], rMax = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    xmin = std::min(xmin, p_.x[i]);
+    ymin = std::min(ymin, p_.y[i]);
+    rMax = std::max(rMax, p_.radius[i]);
+  }
+  double cell = 2.0 * rMax;
+  std::vector<std::pair<uint64_t, uint32_t>> key(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    auto cx = static_cast<uint32_t>(std::min((p_.x[i] - xmin) / cell, 4.0e9));
+    auto cy = static_cast<uint32_t>(std::min((p_.y[i] - ymin) / cell, 4.0e9));
+    key[i] = {spreadBits(cx) | (spreadBits(cy) << 1), static_cast<uint32_t>(i)};
+  }
+  std::sort(key.begin(), key.end());
+  std::vector<uint32_t> order(n);
+  bool changed = false;
+  for (std::size_t k = 0; k < n; ++k) {
+    order[k] = key[k].second;
+    changed |= order[k] != k;
+  }
+  if (changed)
+    applyOrder(order);
+}
+
+void World::removeOutsideBox() {
+  if (!hasBox_)
+    return;
+  std::vector<uint32_t> keep;
+  keep.reserve(p_.size());
+  for (uint32_t i = 0; i < p_.size(); ++i)
+    if (p_.x[i] >= box_[0] && p_.x[i] <= box_[2] && p_.y[i] >= box_[1] && p_.y[i] <= box_[3])
+      keep.push_back(i);
+  if (keep.size() == p_.size())
+    return;
+  removed_ += p_.size() - keep.size();
+  applyOrder(keep);
+  markEdited();
+}
+
+void World::rebuildLists() {
+  removeOutsideBox();
+  if (plan_.resortEvery > 0 && list_.builds() % plan_.resortEvery == 0)
+    resortMorton();
+  double rMax = 0.0;
+  for (double r : p_.radius)
+    rMax = std::max(rMax, r);
+  walls_.linkPartners();
+  list_.build(p_, walls_, bonds_, plan_.skinFactor * rMax, plan_.chunkSize, plan_.threads);
+  walls_.markBuilt();
+  listDirty_ = false;
+}
+
+// --- the step loop -----------------------------------------------------------------------
+
+void World::saveGood() {
+  if (!good_)
+    good_ = std::make_shared<GoodState>();
+  good_->p = p_;
+  good_->walls = walls_;
+  good_->bonds = bonds_;
+  good_->list = list_;
+  good_->ledger = ledger_;
+  good_->step = step_;
+  good_->removed = removed_;
+  good_->time = time_;
+}
+
+void World::restoreGood() {
+  if (!good_)
+    return;
+  p_ = good_->p;
+  walls_ = good_->walls;
+  bonds_ = good_->bonds;
+  list_ = good_->list;
+  ledger_ = good_->ledger;
+  step_ = good_->step;
+  removed_ = good_->removed;
+  time_ = good_->time;
+  listDirty_ = true;
+}
+
+Status World::guardFailure(int64_t code, int64_t particle) {
+  std::size_t i = static_cast<std::size_t>(std::max<int64_t>(0, particle));
+  error_ = instabilityMessage(p_, step_, code, i, params_.dt);
+  restoreGood();
+  if (hook_)
+    hook_(*this);
+  return Status::Instability;
+}
+
+Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
+                       vbox_chunk_kernel integrate) {
+  if (listDirty_)
+    rebuildLists();
+  const std::size_t n = p_.size();
+  const uint64_t nChunks = (n + plan_.chunkSize - 1) / plan_.chunkSize;
+  chunkLedger_.assign(nChunks * VBOX_LEDGER_SLOTS, 0.0);
+  chunkStatus_.assign(nChunks * 2, 0);
+
+  KernelView v{};
+  v.n = n;
+  v.x = p_.x.data();
+  v.y = p_.y.data();
+  v.vx = p_.vx.data();
+  v.vy = p_.vy.data();
+  v.spin = p_.spin.data();
+  v.fx = p_.fx.data();
+  v.fy = p_.fy.data();
+  v.moment = p_.moment.data();
+  v.radius = p_.radius.data();
+  v.mass = p_.mass.data();
+  v.inertia = p_.inertia.data();
+  v.fric = p_.fric.data();
+  v.damp = p_.damp.data();
+  v.kn = p_.kn.data();
+  v.ks = p_.ks.data();
+  v.shear = p_.shear.data();
+  v.poiss = p_.poiss.data();
+  v.model = p_.model.data();
+  v.fixFlags = p_.fixFlags.data();
+  v.x0 = list_.x0.data();
+  v.y0 = list_.y0.data();
+  v.pairOffset = list_.pairOffset.data();
+  v.pairJ = list_.pairJ.data();
+  v.pairFs = list_.pairFs.data();
+  v.pairBond = list_.pairBond.data();
+  v.pairFx = list_.pairFx.data();
+  v.pairFy = list_.pairFy.data();
+  v.pairMa = list_.pairMa.data();
+  v.pairMb = list_.pairMb.data();
+  v.inOffset = list_.inOffset.data();
+  v.inPair = list_.inPair.data();
+  v.bonds = bonds_.data();
+  v.nBonds = bonds_.size();
+  v.walls = walls_.segments().data();
+  v.nWalls = static_cast<uint32_t>(walls_.size());
+  v.wallOffset = list_.wallOffset.data();
+  v.wallIndex = list_.wallIndex.data();
+  v.wallFs = list_.wallFs.data();
+  v.wallFx = list_.wallFx.data();
+  v.wallFy = list_.wallFy.data();
+  v.wallM = list_.wallM.data();
+  v.chunkLedger = chunkLedger_.data();
+  v.chunkStatus = chunkStatus_.data();
+
+  const uint64_t chunk = plan_.chunkSize;
+  auto run = [&](vbox_chunk_kernel k) {
+    parallelFor(nChunks, plan_.threads,
+                [&](uint64_t c) { k(&cfg, &v, c * chunk, std::min<uint64_t>(n, (c + 1) * chunk)); });
+  };
+  run(forces);
+  run(integrate);
+  walls_.advance(params_.dt);
+  ++step_;
+  time_ += params_.dt;
+
+  for (uint64_t c = 0; c < nChunks; ++c)
+    if (chunkStatus_[2 * c] != VBOX_GUARD_OK)
+      return guardFailure(chunkStatus_[2 * c], chunkStatus_[2 * c + 1]);
+
+  ledger_.addStep(chunkLedger_.data(), nChunks, edited_);
+  edited_ = false;
+  // Energy created from nothing: a large positive residual while kinetic energy keeps growing.
+  if (ledger_.residual() > 0.5 * ledger_.scale() && ledger_.scale() > 0.0 &&
+      ledger_.kinetic > previousKinetic_) {
+    if (++kineticGrowthSteps_ >= kKineticGrowthSteps) {
+      std::size_t fastest = 0;
+      double vmax = -1.0;
+      for (std::size_t i = 0; i < n; ++i) {
+        double v2 = p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i];
+        if (v2 > vmax) {
+          vmax = v2;
+          fastest = i;
+        }
+      }
+      kineticGrowthSteps_ = 0;
+      return guardFailure(3, static_cast<int64_t>(fastest));
+    }
+  } else {
+    kineticGrowthSteps_ = 0;
+  }
+  previousKinetic_ = ledger_.kinetic;
+
+  double maxDisp2 = 0.0;
+  for (uint64_t c = 0; c < nChunks; ++c)
+    maxDisp2 = std::max(maxDisp2, chunkLedger_[c * VBOX_LEDGER_SLOTS + VBOX_LEDGER_MAX_DISP2]);
+  double rMax = 0.0;
+  if (n > 0)
+    rMax = *std::max_element(p_.radius.begin(), p_.radius.end());
+  double skin = plan_.skinFactor * rMax, disp = std::sqrt(maxDisp2);
+  if (2.0 * disp > skin || disp + walls_.maxDisplacementSinceBuild() > skin)
+    listDirty_ = true;
+  if (step_ % kGoodStateEvery == 0)
+    saveGood();
+  return Status::Ok;
+}
+
+Status World::runUntil(uint64_t maxSteps, const std::function<bool()> &done) {
+  if (Status s = validateForCycle(); s != Status::Ok)
+    return s;
+  const KernelConfig cfg = kernelConfig();
+  usedSpecialised_ = specialisedForces_ && specialisedIntegrate_ &&
+                     (cfg.features & ~specialisedFeatures_) == 0;
+  vbox_chunk_kernel forces = usedSpecialised_ ? specialisedForces_ : vbox_kernel_contact_forces;
+  vbox_chunk_kernel integrate = usedSpecialised_ ? specialisedIntegrate_ : vbox_kernel_integrate;
+  saveGood();
+  for (uint64_t k = 0; k < maxSteps && !done(); ++k)
+    if (Status s = stepOnce(cfg, forces, integrate); s != Status::Ok)
+      return s;
+  return Status::Ok;
+}
+
+Status World::cycle(uint64_t steps) {
+  return runUntil(steps, [] { return false; });
+}
+
+Status World::runUntilWallMoved(int32_t id, double distance, uint64_t maxSteps) {
+  int32_t w = walls_.find(id);
+  if (w < 0)
+    return fail(Status::InvalidInput, "no wall with ID " + std::to_string(id));
+  if (!finite(distance) || distance < 0.0)
+    return fail(Status::InvalidInput, "the wall distance must be finite and >= 0");
+  const WallSegment &s = walls_.segment(w);
+  if (distance > 0.0 && s.vx == 0.0 && s.vy == 0.0)
+    return fail(Status::InvalidInput, "wall " + std::to_string(id) + " does not move; set its XV/YV first");
+  double start = walls_.travelled(w);
+  return runUntil(maxSteps == 0 ? UINT64_MAX : maxSteps,
+                  [&] { return walls_.travelled(w) - start >= distance * (1.0 - 1e-12); });
+}
+
+} // namespace vbox

@@ -1,0 +1,178 @@
+// The DEM world: particles, walls, bonds, neighbour lists and the step loop of PHYSICS.md §2.1;
+// the C ABI (vboxrt.h) is a thin layer over this class.
+#ifndef VBOX_ENGINE_WORLD_H
+#define VBOX_ENGINE_WORLD_H
+
+#include "integrate/EnergyLedger.h"
+#include "neighbour/VerletList.h"
+#include "particles/ParticleStore.h"
+#include "particles/Walls.h"
+#include "vbox_kernel.h"
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace vbox {
+
+/// Result of an engine call; the values equal the project's exit codes (TEAM.md).
+enum class Status : int { Ok = 0, InvalidInput = 1, Instability = 3, Io = 4 };
+
+/// Which particles a command applies to: indices into the current store order.
+using Selection = std::vector<uint32_t>;
+
+/// Execution plan: never changes results (ARCHITECTURE.md §3; Halide's schedule).
+struct ExecutionPlan {
+  int threads = 0;              ///< 0: the OpenMP default
+  uint64_t chunkSize = 1024;    ///< particles per kernel chunk
+  double skinFactor = 0.2;      ///< Verlet skin as a fraction of the largest radius
+  uint64_t resortEvery = 20;    ///< Morton re-sort every this many list builds (0: never)
+};
+
+/// Physical parameters set by SET (PHYSICS.md §1.3, §2, §5.3, §8.1).
+struct WorldParams {
+  double dt = 0.0, gx = 0.0, gy = 0.0;
+  bool disk = true;
+  unsigned hertzWallMode = VBOX_HERTZ_WALL_A;
+  /// Elastic-bond cross-section: -1 follows SET DISK (slab when on), 0 circle, 1 slab.
+  int bondSlab = -1;
+};
+
+/// Material fields a PROP command sets (bit per field of Material).
+enum MaterialField : uint32_t {
+  kDensity = 1u << 0, kFric = 1u << 1, kDamp = 1u << 2, kKn = 1u << 3, kKs = 1u << 4,
+  kShear = 1u << 5, kPoiss = 1u << 6, kModel = 1u << 7
+};
+
+class World {
+public:
+  World();
+
+  // --- set-up commands -----------------------------------------------------------------
+  Status setBox(double xmin, double ymin, double xmax, double ymax);
+  Status createWall(int32_t id, double x1, double y1, double x2, double y2, double kn,
+                    double ks, double fric);
+  Status setWallVelocity(int32_t id, double vx, double vy);
+  Status setWallProperties(int32_t id, uint32_t mask, double kn, double ks, double fric);
+  Status setWallNodes(int32_t id, double x1, double y1, double x2, double y2);
+  /// Add a particle with the default material (see setDefaultMaterial); returns its index.
+  Status addParticle(double x, double y, double r, int32_t group, uint64_t *stableId);
+  void setDefaultMaterial(const Material &m) { defaultMaterial_ = m; }
+  Status setMaterial(const Selection &sel, uint32_t mask, const Material &m);
+  Status setColour(const Selection &sel, int colour);
+  Status setGroup(const Selection &sel, int32_t group);
+  Status fix(const Selection &sel, uint8_t flags);
+  Status free(const Selection &sel, uint8_t flags);
+  /// INI/PROP xv yv spin: the stored value is the half-step velocity v^{-1/2} (§2.1).
+  Status setVelocity(const Selection &sel, uint32_t mask, double vx, double vy, double spin);
+  Status deleteParticles(const Selection &sel);
+
+  Status setTimeStep(double dt);
+  Status setGravity(double gx, double gy);
+  Status setDisk(bool disk);
+  Status setHertzWallMode(unsigned mode);
+  Status setBondSection(int slab);
+  void setPlan(const ExecutionPlan &plan) { plan_ = plan; listDirty_ = true; }
+
+  // --- bonds (PHYSICS §7, §8) ------------------------------------------------------------
+  Status createContactBonds(const Selection &sel, double fnc, double fsc, double tolerate,
+                            double rext);
+  Status createElasticBonds(const Selection &sel, double eb, double gb, double sigc,
+                            double tauc, double tolerate, double rext, bool setFric, double fric);
+  Status breakBonds(const Selection &sel);
+  uint64_t intactBondCount() const;
+  uint64_t brokenBondCount() const;
+
+  // --- running -----------------------------------------------------------------------------
+  Status cycle(uint64_t steps);
+  /// Cycle until wall `id` has travelled `distance` m from now (at most maxSteps, 0: no cap).
+  Status runUntilWallMoved(int32_t id, double distance, uint64_t maxSteps);
+
+  /// Replace the reference kernels by specialised ones valid for the feature bits
+  /// `supported`; cycles whose features are not covered use the reference path.
+  void setStepKernels(uint32_t supported, vbox_chunk_kernel forces, vbox_chunk_kernel integrate);
+  /// Called with the last good state restored, before an instability returns (SAV hook).
+  void setInstabilityHook(std::function<void(World &)> hook) { hook_ = std::move(hook); }
+
+  // --- queries ---------------------------------------------------------------------------
+  /// {top}: highest particle top y + R (0 without particles); over `sel` when non-null.
+  double top(const Selection *sel = nullptr) const;
+  uint64_t step() const { return step_; }
+  double time() const { return time_; }
+  uint64_t removedCount() const { return removed_; }
+  const EnergyLedger &ledger() const { return ledger_; }
+  const std::string &lastError() const { return error_; }
+  /// Record a failure message from outside the engine (the C ABI's argument checks).
+  void reportFailure(std::string message) { error_ = std::move(message); }
+  bool usedSpecialisedKernels() const { return usedSpecialised_; }
+
+  ParticleStore &particles() { return p_; }
+  const ParticleStore &particles() const { return p_; }
+  Walls &walls() { return walls_; }
+  const Walls &walls() const { return walls_; }
+  const std::vector<BondState> &bonds() const { return bonds_; }
+  const VerletList &neighbours() const { return list_; }
+  const WorldParams &params() const { return params_; }
+  const ExecutionPlan &plan() const { return plan_; }
+  bool hasBox() const { return hasBox_; }
+  /// Box as xmin, ymin, xmax, ymax.
+  const double *box() const { return box_; }
+
+  /// The feature set of the current state (KernelConfig::features).
+  uint32_t features() const;
+  /// The kernel config of the next cycle.
+  KernelConfig kernelConfig() const;
+
+private:
+  Status fail(Status s, std::string message);
+  Status runUntil(uint64_t maxSteps, const std::function<bool()> &done);
+  Status validateForCycle();
+  void rebuildLists();
+  void applyOrder(const std::vector<uint32_t> &order);
+  void resortMorton();
+  void removeOutsideBox();
+  Status stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces, vbox_chunk_kernel integrate);
+  Status guardFailure(int64_t code, int64_t particle);
+  void markEdited() { edited_ = true; }
+  void saveGood();
+  void restoreGood();
+  void sortBonds();
+  int64_t findBond(uint32_t a, uint32_t b) const;
+  template <typename MakeBond>
+  Status createBonds(const Selection &sel, double tolerate, double rext, MakeBond &&make);
+
+  ParticleStore p_;
+  Walls walls_;
+  std::vector<BondState> bonds_;
+  VerletList list_;
+  WorldParams params_;
+  ExecutionPlan plan_;
+  Material defaultMaterial_;
+  EnergyLedger ledger_;
+  bool hasBox_ = false;
+  double box_[4] = {0, 0, 0, 0};
+  uint64_t step_ = 0;
+  double time_ = 0.0;
+  uint64_t removed_ = 0;
+  bool listDirty_ = true;
+  bool edited_ = false;
+  std::string error_;
+  std::vector<double> chunkLedger_;
+  std::vector<int64_t> chunkStatus_;
+  double previousKinetic_ = 0.0;
+  uint64_t kineticGrowthSteps_ = 0;
+
+  uint32_t specialisedFeatures_ = 0;
+  vbox_chunk_kernel specialisedForces_ = nullptr, specialisedIntegrate_ = nullptr;
+  bool usedSpecialised_ = false;
+  std::function<void(World &)> hook_;
+
+  struct GoodState;
+  std::shared_ptr<GoodState> good_;
+};
+
+} // namespace vbox
+
+#endif

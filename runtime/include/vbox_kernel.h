@@ -1,0 +1,149 @@
+/* The POD interface of the step kernels (TEAM.md "Physics kernels are written once"): the
+ * feature/constant block KernelConfig, the raw-array KernelView, and the extern "C" chunk
+ * entry points. Plain C so that generated code, clang-19 bitcode and g++ agree on layout. */
+#ifndef VBOX_KERNEL_H
+#define VBOX_KERNEL_H
+
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Feature bits of vbox_kernel_config.features. A specialised kernel has them as constants. */
+enum {
+  VBOX_FEAT_LINEAR = 1u << 0,           /* some particle uses the linear model (PHYSICS §4) */
+  VBOX_FEAT_HERTZ = 1u << 1,            /* some particle uses Hertz-Mindlin (§5) */
+  VBOX_FEAT_CONTACT_BONDS = 1u << 2,    /* contact bonds exist (§7) */
+  VBOX_FEAT_ELASTIC_BONDS = 1u << 3,    /* elastic (parallel) bonds exist (§8) */
+  VBOX_FEAT_WALLS = 1u << 4,            /* wall contacts exist (§3.2) */
+  VBOX_FEAT_DAMPING = 1u << 5,          /* some DAMP > 0 (§6) */
+  VBOX_FEAT_GRAVITY = 1u << 6,          /* gravity non-zero (§2.2) */
+  VBOX_FEAT_UNIFORM_MATERIAL = 1u << 7, /* every particle has the material in the config */
+  VBOX_FEAT_FIXITIES = 1u << 8,         /* some particle has a FIX flag (§2.3) */
+  VBOX_FEAT_LEDGER = 1u << 9            /* accumulate the energy ledger (ARCHITECTURE §5) */
+};
+
+/* Particle fix flags (ParticleStore::fixFlags). */
+enum { VBOX_FIX_X = 1u, VBOX_FIX_Y = 2u, VBOX_FIX_SPIN = 4u };
+
+/* Contact model of a particle (ParticleStore::model). */
+enum { VBOX_MODEL_LINEAR = 0u, VBOX_MODEL_HERTZ = 1u };
+
+/* Hertz ball-wall overlap convention, PHYSICS §5.3. */
+enum { VBOX_HERTZ_WALL_A = 0u, VBOX_HERTZ_WALL_B = 1u, VBOX_HERTZ_WALL_C = 2u };
+
+/* Bond kinds and states (vbox_bond.kind / .broken). */
+enum { VBOX_BOND_CONTACT = 1u, VBOX_BOND_ELASTIC = 2u };
+
+/* Per-chunk ledger slots (vbox_kernel_view.chunkLedger, VBOX_LEDGER_SLOTS doubles a chunk). */
+enum {
+  VBOX_LEDGER_CONTACT_STRAIN = 0, /* J, contacts' elastic energy at x^n (§10) */
+  VBOX_LEDGER_BOND_STRAIN,        /* J, elastic bonds' strain energy */
+  VBOX_LEDGER_SLIP,               /* J this step, friction dissipation */
+  VBOX_LEDGER_BOND_BREAK,         /* J this step, strain energy lost when bonds broke */
+  VBOX_LEDGER_WALL_WORK,          /* J this step, work of moving walls on balls */
+  VBOX_LEDGER_KINETIC,            /* J, kinetic energy at t^n, 1/2 m v^{n-1/2} v^{n+1/2} */
+  VBOX_LEDGER_GRAVITY,            /* J, gravitational potential -m g.x at x^n */
+  VBOX_LEDGER_DAMPING,            /* J this step, local damping dissipation */
+  VBOX_LEDGER_PRESCRIBED,         /* J this step, work of the prescribed (fixed) velocities */
+  VBOX_LEDGER_MAX_DISP2,          /* m^2, largest squared displacement since the list build */
+  VBOX_LEDGER_BONDS_BROKEN,       /* count of bonds broken this step */
+  VBOX_LEDGER_SLOTS
+};
+
+/* Guard codes (vbox_kernel_view.chunkStatus: code, particle index per chunk). */
+enum { VBOX_GUARD_OK = 0, VBOX_GUARD_NOT_FINITE = 1, VBOX_GUARD_OVERLAP = 2 };
+
+/* Constants and feature flags of one cycle. The uniform material fields are read only when
+ * VBOX_FEAT_UNIFORM_MATERIAL is set; otherwise the per-particle arrays are. */
+typedef struct vbox_kernel_config {
+  uint32_t features;
+  uint32_t hertzWallMode;  /* VBOX_HERTZ_WALL_* */
+  uint64_t chunkSize;      /* particles per chunk; chunk index = begin / chunkSize */
+  double dt;               /* s */
+  double gx, gy;           /* m/s^2 */
+  double fric, damp;       /* uniform material: friction coefficient, local damping */
+  double kn, ks;           /* uniform linear ball stiffnesses, N/m */
+  double shear, poiss;     /* uniform Hertz shear modulus (Pa) and Poisson ratio */
+  uint32_t model;          /* uniform VBOX_MODEL_* */
+  uint32_t reserved;
+} vbox_kernel_config;
+
+/* A one-sided wall segment P1 -> P2 (PHYSICS §3.2); ex, ey, len are derived from the nodes. */
+typedef struct vbox_wall_segment {
+  double x1, y1, x2, y2;   /* m */
+  double ex, ey, len;      /* unit direction P1->P2 and length */
+  double vx, vy;           /* m/s */
+  double kn, ks, fric;     /* N/m, N/m, - */
+  int32_t partner1;        /* index of another wall sharing node P1, or -1 */
+  int32_t partner2;        /* index of another wall sharing node P2, or -1 */
+} vbox_wall_segment;
+
+/* One bond between particles a < b (indices into the store at the current ordering). */
+typedef struct vbox_bond {
+  uint32_t a, b;
+  uint32_t kind;           /* VBOX_BOND_* */
+  uint32_t broken;         /* 0 intact, 1 broken */
+  double fnc, fsc;         /* contact bond strengths, N (§7) */
+  double knA, ksA, knI;    /* elastic bond springs: N/m, N/m, N m/rad (§8.2) */
+  double area, inertia;    /* cross-section A (m^2) and I (m^4) */
+  double rbar;             /* bond radius, m */
+  double sigc, tauc;       /* tensile and shear strength, Pa */
+  double fn, fs, m;        /* elastic bond force (compression positive), shear force, moment */
+} vbox_bond;
+
+/* Raw views of the engine state for one cycle. Arrays indexed by particle have n entries,
+ * pair arrays have pairOffset[n] entries, wall-contact arrays wallOffset[n] entries. */
+typedef struct vbox_kernel_view {
+  uint64_t n;
+  double *x, *y, *vx, *vy, *spin;
+  double *fx, *fy, *moment;               /* total contact + body force of the last step */
+  const double *radius, *mass, *inertia;
+  const double *fric, *damp, *kn, *ks, *shear, *poiss;
+  const uint8_t *model, *fixFlags;
+  const double *x0, *y0;                  /* positions at the last neighbour-list build */
+
+  /* Half neighbour list in CSR: row i holds partners j > i in ascending order. */
+  const uint32_t *pairOffset, *pairJ;
+  double *pairFs;                          /* shear-force history, N */
+  const int32_t *pairBond;                 /* bond index or -1 */
+  double *pairFx, *pairFy;                 /* force on the row's partner j (body B) */
+  double *pairMa, *pairMb;                 /* moment added to i (A) and to j (B) */
+  const uint32_t *inOffset, *inPair;       /* per particle j: the pair entries with pairJ == j */
+
+  vbox_bond *bonds;
+  uint64_t nBonds;
+
+  const vbox_wall_segment *walls;
+  uint32_t nWalls;
+  uint32_t reserved;
+  const uint32_t *wallOffset, *wallIndex;  /* CSR per particle: candidate walls */
+  double *wallFs;                          /* shear history per ball-wall entry */
+  double *wallFx, *wallFy, *wallM;         /* force and moment on the ball */
+
+  double *chunkLedger;                     /* VBOX_LEDGER_SLOTS per chunk */
+  int64_t *chunkStatus;                    /* 2 per chunk: guard code, particle index */
+} vbox_kernel_view;
+
+typedef void (*vbox_chunk_kernel)(const vbox_kernel_config *cfg, vbox_kernel_view *view,
+                                  uint64_t begin, uint64_t end);
+
+/* Phase 1: forces of the pair rows and wall entries of particles [begin, end). */
+void vbox_kernel_contact_forces(const vbox_kernel_config *cfg, vbox_kernel_view *view,
+                                uint64_t begin, uint64_t end);
+/* Phase 2: gather per particle in a fixed order, body force, damping, leapfrog. */
+void vbox_kernel_integrate(const vbox_kernel_config *cfg, vbox_kernel_view *view,
+                           uint64_t begin, uint64_t end);
+
+#ifdef __cplusplus
+}
+namespace vbox {
+using KernelConfig = ::vbox_kernel_config;
+using KernelView = ::vbox_kernel_view;
+using WallSegment = ::vbox_wall_segment;
+using BondState = ::vbox_bond;
+} // namespace vbox
+#endif
+
+#endif

@@ -1,0 +1,251 @@
+// Phase 1 of a step: force-displacement of every ball-ball pair and ball-wall entry of a chunk
+// of particles (PHYSICS.md §2.1 step 2, §3-§5, §7-§8), written into per-contact storage.
+//
+// Compiled twice (TEAM.md): natively into libvboxrt as the reference path and by clang-19 to
+// bitcode that the compiler specialises with a constant config. Kernel rules: no STL, no
+// exceptions, no I/O, no OpenMP; only sqrt/fabs-level math.
+#include "contact/ContactBond.h"
+#include "contact/ElasticBond.h"
+#include "contact/HertzMindlin.h"
+#include "contact/LinearSpring.h"
+#include "contact/ShearSpring.h"
+#include "vbox_kernel.h"
+
+#include <math.h>
+
+namespace {
+
+using namespace vbox;
+
+struct Material {
+  double fric, kn, ks, shear, poiss;
+  unsigned model;
+};
+
+inline Material materialOf(const KernelConfig *cfg, const KernelView *v, uint64_t i) {
+  if (cfg->features & VBOX_FEAT_UNIFORM_MATERIAL)
+    return {cfg->fric, cfg->kn, cfg->ks, cfg->shear, cfg->poiss, cfg->model};
+  return {v->fric[i], v->kn[i], v->ks[i], v->shear[i], v->poiss[i], v->model[i]};
+}
+
+inline bool useHertz(const KernelConfig *cfg, unsigned modelA, unsigned modelB) {
+  if (!(cfg->features & VBOX_FEAT_HERTZ))
+    return false;
+  if (!(cfg->features & VBOX_FEAT_LINEAR))
+    return true;
+  return modelA == VBOX_MODEL_HERTZ && modelB == VBOX_MODEL_HERTZ;
+}
+
+inline void flagStatus(KernelView *v, uint64_t chunk, int64_t code, uint64_t particle) {
+  int64_t *s = v->chunkStatus + 2 * chunk;
+  if (s[0] == VBOX_GUARD_OK) {
+    s[0] = code;
+    s[1] = (int64_t)particle;
+  }
+}
+
+// Ball-ball pair k of row i (A = i, B = j; n from A to B, s = (-n_y, n_x), §3.1, §3.3-§3.4).
+inline void pairForce(const KernelConfig *cfg, KernelView *v, uint64_t chunk, uint64_t i,
+                      uint32_t k, double *ledger) {
+  uint32_t j = v->pairJ[k];
+  double rA = v->radius[i], rB = v->radius[j];
+  double dx = v->x[j] - v->x[i], dy = v->y[j] - v->y[i];
+  double d2 = dx * dx + dy * dy;
+  vbox_bond *bond = 0;
+  if (cfg->features & (VBOX_FEAT_CONTACT_BONDS | VBOX_FEAT_ELASTIC_BONDS)) {
+    int32_t b = v->pairBond[k];
+    if (b >= 0 && !v->bonds[b].broken)
+      bond = v->bonds + b;
+  }
+  double rSum = rA + rB;
+  if (!bond && d2 >= rSum * rSum) {
+    v->pairFs[k] = 0.0;
+    v->pairFx[k] = 0.0;
+    v->pairFy[k] = 0.0;
+    v->pairMa[k] = 0.0;
+    v->pairMb[k] = 0.0;
+    return;
+  }
+  double d = sqrt(d2);
+  double nx = dx / d, ny = dy / d;
+  double sx = -ny, sy = nx;
+  double U = rSum - d;
+  double leverA = rA - 0.5 * U, leverB = rB - 0.5 * U;
+  double dvx = v->vx[j] - v->vx[i], dvy = v->vy[j] - v->vy[i];
+  double vn = dvx * nx + dvy * ny;
+  double vs = dvx * sx + dvy * sy - (v->spin[i] * leverA + v->spin[j] * leverB);
+  double dt = cfg->dt;
+  double dU = -vn * dt, dUs = vs * dt;
+
+  if (U > 0.5 * fmin(rA, rB))
+    flagStatus(v, chunk, VBOX_GUARD_OVERLAP, i);
+
+  Material mA = materialOf(cfg, v, i), mB = materialOf(cfg, v, j);
+  double mu = fmin(mA.fric, mB.fric);
+  bool contactBonded = bond && bond->kind == VBOX_BOND_CONTACT;
+  double fn = 0.0, fs = 0.0, ks = 0.0, strain = 0.0, slip = 0.0;
+  if (U > 0.0 || contactBonded) {
+    ContactStiffness c;
+    bool hertz = useHertz(cfg, mA.model, mB.model);
+    if (hertz) {
+      c = hertzMindlin(0.5 * (mA.shear + mB.shear), 0.5 * (mA.poiss + mB.poiss),
+                       hertzRadiusBallBall(rA, rB), U);
+    } else {
+      c = linearSpring(seriesStiffness(mA.kn, mB.kn), seriesStiffness(mA.ks, mB.ks), U);
+    }
+    fn = c.fn;
+    ks = c.ks;
+    double fsTrial = shearIncrement(v->pairFs[k], ks, dUs);
+    if (contactBonded) {
+      ContactBondResult r = contactBond(fn, fsTrial, bond->fnc, bond->fsc, mu);
+      fn = r.fn;
+      fs = r.fs;
+      if (r.broken) {
+        bond->broken = 1u;
+        ledger[VBOX_LEDGER_BONDS_BROKEN] += 1.0;
+        if (cfg->features & VBOX_FEAT_LEDGER) {
+          double kn = seriesStiffness(mA.kn, mB.kn);
+          double before = (kn > 0.0 ? 0.5 * c.fn * c.fn / kn : 0.0) +
+                          (ks > 0.0 ? 0.5 * fsTrial * fsTrial / ks : 0.0);
+          double after = (kn > 0.0 ? 0.5 * fn * fn / kn : 0.0) +
+                         (ks > 0.0 ? 0.5 * fs * fs / ks : 0.0);
+          ledger[VBOX_LEDGER_BOND_BREAK] += before - after;
+        }
+      }
+    } else {
+      fs = coulombSlip(v->pairFs[k], fsTrial, ks, dUs, mu, fn, &slip);
+    }
+    if (cfg->features & VBOX_FEAT_LEDGER) {
+      if (hertz)
+        strain = 0.4 * fn * U;
+      else {
+        double kn = seriesStiffness(mA.kn, mB.kn);
+        strain = kn > 0.0 ? 0.5 * fn * fn / kn : 0.0;
+      }
+      if (ks > 0.0)
+        strain += 0.5 * fs * fs / ks;
+    }
+  }
+  v->pairFs[k] = fs;
+
+  double bondMoment = 0.0;
+  if ((cfg->features & VBOX_FEAT_ELASTIC_BONDS) && bond && bond->kind == VBOX_BOND_ELASTIC) {
+    double dTheta = (v->spin[j] - v->spin[i]) * dt;
+    double before = (cfg->features & VBOX_FEAT_LEDGER) ? elasticBondStrain(bond) : 0.0;
+    if (elasticBondStep(bond, dU, dUs, dTheta)) {
+      ledger[VBOX_LEDGER_BONDS_BROKEN] += 1.0;
+      ledger[VBOX_LEDGER_BOND_BREAK] += before;
+    } else {
+      fn += bond->fn;
+      fs += bond->fs;
+      bondMoment = bond->m;
+      if (cfg->features & VBOX_FEAT_LEDGER)
+        ledger[VBOX_LEDGER_BOND_STRAIN] += elasticBondStrain(bond);
+    }
+  }
+  ledger[VBOX_LEDGER_CONTACT_STRAIN] += strain;
+  ledger[VBOX_LEDGER_SLIP] += slip;
+
+  v->pairFx[k] = fn * nx + fs * sx;
+  v->pairFy[k] = fn * ny + fs * sy;
+  v->pairMa[k] = -leverA * fs - bondMoment;
+  v->pairMb[k] = -leverB * fs + bondMoment;
+}
+
+// Ball-wall entry e of particle p (wall = body A, ball = body B, §3.2).
+inline void wallForce(const KernelConfig *cfg, KernelView *v, uint64_t chunk, uint64_t p,
+                      uint32_t e, double *ledger) {
+  const WallSegment *w = v->walls + v->wallIndex[e];
+  double bx = v->x[p], by = v->y[p], r = v->radius[p];
+  double relx = bx - w->x1, rely = by - w->y1;
+  double nwx = -w->ey, nwy = w->ex;
+  double tau = relx * w->ex + rely * w->ey;
+  double h = relx * nwx + rely * nwy;
+  double nx = nwx, ny = nwy, dist = h;
+  bool touching = h > 0.0;
+  if (touching && (tau < 0.0 || tau > w->len)) {
+    bool atP1 = tau < 0.0;
+    double qx = atP1 ? w->x1 : w->x2, qy = atP1 ? w->y1 : w->y2;
+    int32_t partner = atP1 ? w->partner1 : w->partner2;
+    if (partner >= 0) {
+      // A shared node: the partner's face takes the ball if it covers it, else the lower
+      // index takes the end contact, so the joint pushes once (no tunnelling, no doubling).
+      const WallSegment *o = v->walls + partner;
+      double ox = bx - o->x1, oy = by - o->y1;
+      double oTau = ox * o->ex + oy * o->ey;
+      double oH = -ox * o->ey + oy * o->ex;
+      if (oH > 0.0 && (oTau >= 0.0 && oTau <= o->len))
+        touching = false;
+      else if (oH > 0.0 && (uint32_t)partner < v->wallIndex[e])
+        touching = false;
+    }
+    double ex = bx - qx, ey = by - qy;
+    dist = sqrt(ex * ex + ey * ey);
+    if (dist > 0.0) {
+      nx = ex / dist;
+      ny = ey / dist;
+    }
+  }
+  double delta = r - dist;
+  if (!touching || delta <= 0.0) {
+    v->wallFs[e] = 0.0;
+    v->wallFx[e] = 0.0;
+    v->wallFy[e] = 0.0;
+    v->wallM[e] = 0.0;
+    return;
+  }
+  if (delta > 0.5 * r)
+    flagStatus(v, chunk, VBOX_GUARD_OVERLAP, p);
+  double sx = -ny, sy = nx;
+  double lever = r - 0.5 * delta;
+  double dvx = v->vx[p] - w->vx, dvy = v->vy[p] - w->vy;
+  double vn = dvx * nx + dvy * ny;
+  double vs = dvx * sx + dvy * sy - v->spin[p] * lever;
+  double dUs = vs * cfg->dt;
+  (void)vn;
+
+  Material m = materialOf(cfg, v, p);
+  double mu = fmin(m.fric, w->fric);
+  ContactStiffness c;
+  double strain;
+  if (useHertz(cfg, m.model, m.model)) {
+    double rTilde, uEff;
+    hertzWallGeometry(cfg->hertzWallMode, r, delta, &rTilde, &uEff);
+    c = hertzMindlin(m.shear, m.poiss, rTilde, uEff);
+    strain = 0.4 * c.fn * uEff;
+  } else {
+    double kn = seriesStiffness(m.kn, w->kn);
+    c = linearSpring(kn, seriesStiffness(m.ks, w->ks), delta);
+    strain = kn > 0.0 ? 0.5 * c.fn * c.fn / kn : 0.0;
+  }
+  double slip = 0.0;
+  double fs = coulombSlip(v->wallFs[e], shearIncrement(v->wallFs[e], c.ks, dUs), c.ks, dUs,
+                          mu, c.fn, &slip);
+  v->wallFs[e] = fs;
+  double fx = c.fn * nx + fs * sx, fy = c.fn * ny + fs * sy;
+  v->wallFx[e] = fx;
+  v->wallFy[e] = fy;
+  v->wallM[e] = -lever * fs;
+  if (cfg->features & VBOX_FEAT_LEDGER) {
+    if (c.ks > 0.0)
+      strain += 0.5 * fs * fs / c.ks;
+    ledger[VBOX_LEDGER_CONTACT_STRAIN] += strain;
+    ledger[VBOX_LEDGER_SLIP] += slip;
+    ledger[VBOX_LEDGER_WALL_WORK] += (fx * w->vx + fy * w->vy) * cfg->dt;
+  }
+}
+
+} // namespace
+
+extern "C" void vbox_kernel_contact_forces(const vbox_kernel_config *cfg, vbox_kernel_view *v,
+                                           uint64_t begin, uint64_t end) {
+  uint64_t chunk = begin / cfg->chunkSize;
+  double *ledger = v->chunkLedger + chunk * VBOX_LEDGER_SLOTS;
+  for (uint64_t i = begin; i < end; ++i) {
+    for (uint32_t k = v->pairOffset[i], kEnd = v->pairOffset[i + 1]; k < kEnd; ++k)
+      pairForce(cfg, v, chunk, i, k, ledger);
+    if (cfg->features & VBOX_FEAT_WALLS)
+      for (uint32_t e = v->wallOffset[i], eEnd = v->wallOffset[i + 1]; e < eEnd; ++e)
+        wallForce(cfg, v, chunk, i, e, ledger);
+  }
+}

@@ -1,0 +1,99 @@
+// Phase 2 of a step: per particle, gather the contact forces in a fixed order (own row, then
+// incoming pairs, then walls: no atomics, identical for any thread count), add gravity, apply
+// local damping and the leapfrog update of PHYSICS.md §2.1 steps 3-5, §2.3, §6.
+// Same kernel rules as ContactForceKernel.cpp.
+#include "contact/LocalDamping.h"
+#include "vbox_kernel.h"
+
+#include <math.h>
+
+namespace {
+
+using namespace vbox;
+
+// Advance one degree of freedom: damping from the total force F and v^{n-1/2}, then
+// v^{n+1/2} = v + (F + F_d) dt / M for a free DOF; a fixed DOF keeps its velocity and the
+// prescribed motion does the work -F v dt. Returns v^{n+1/2}.
+inline double advance(const KernelConfig *cfg, bool fixed, double alpha, double force,
+                      double velocity, double inertia, double *ledger) {
+  if (fixed) {
+    if (cfg->features & VBOX_FEAT_LEDGER) {
+      ledger[VBOX_LEDGER_PRESCRIBED] -= force * velocity * cfg->dt;
+      ledger[VBOX_LEDGER_KINETIC] += 0.5 * inertia * velocity * velocity;
+    }
+    return velocity;
+  }
+  double damping = 0.0;
+  if (cfg->features & VBOX_FEAT_DAMPING)
+    damping = localDampingForce(alpha, force, velocity);
+  double next = velocity + (force + damping) * cfg->dt / inertia;
+  if (cfg->features & VBOX_FEAT_LEDGER) {
+    ledger[VBOX_LEDGER_DAMPING] -= damping * 0.5 * (velocity + next) * cfg->dt;
+    ledger[VBOX_LEDGER_KINETIC] += 0.5 * inertia * velocity * next;
+  }
+  return next;
+}
+
+} // namespace
+
+extern "C" void vbox_kernel_integrate(const vbox_kernel_config *cfg, vbox_kernel_view *v,
+                                      uint64_t begin, uint64_t end) {
+  uint64_t chunk = begin / cfg->chunkSize;
+  double *ledger = v->chunkLedger + chunk * VBOX_LEDGER_SLOTS;
+  bool uniform = (cfg->features & VBOX_FEAT_UNIFORM_MATERIAL) != 0;
+  double maxDisp2 = ledger[VBOX_LEDGER_MAX_DISP2];
+  for (uint64_t i = begin; i < end; ++i) {
+    double fx = 0.0, fy = 0.0, m = 0.0;
+    for (uint32_t k = v->pairOffset[i], kEnd = v->pairOffset[i + 1]; k < kEnd; ++k) {
+      fx -= v->pairFx[k];
+      fy -= v->pairFy[k];
+      m += v->pairMa[k];
+    }
+    for (uint32_t q = v->inOffset[i], qEnd = v->inOffset[i + 1]; q < qEnd; ++q) {
+      uint32_t k = v->inPair[q];
+      fx += v->pairFx[k];
+      fy += v->pairFy[k];
+      m += v->pairMb[k];
+    }
+    if (cfg->features & VBOX_FEAT_WALLS)
+      for (uint32_t e = v->wallOffset[i], eEnd = v->wallOffset[i + 1]; e < eEnd; ++e) {
+        fx += v->wallFx[e];
+        fy += v->wallFy[e];
+        m += v->wallM[e];
+      }
+    double mass = v->mass[i];
+    if (cfg->features & VBOX_FEAT_GRAVITY) {
+      fx += mass * cfg->gx;
+      fy += mass * cfg->gy;
+      if (cfg->features & VBOX_FEAT_LEDGER)
+        ledger[VBOX_LEDGER_GRAVITY] -= mass * (cfg->gx * v->x[i] + cfg->gy * v->y[i]);
+    }
+    v->fx[i] = fx;
+    v->fy[i] = fy;
+    v->moment[i] = m;
+
+    unsigned fix = (cfg->features & VBOX_FEAT_FIXITIES) ? v->fixFlags[i] : 0u;
+    double alpha = uniform ? cfg->damp : v->damp[i];
+    double vx = advance(cfg, fix & VBOX_FIX_X, alpha, fx, v->vx[i], mass, ledger);
+    double vy = advance(cfg, fix & VBOX_FIX_Y, alpha, fy, v->vy[i], mass, ledger);
+    double w = advance(cfg, fix & VBOX_FIX_SPIN, alpha, m, v->spin[i], v->inertia[i], ledger);
+    double x = v->x[i] + vx * cfg->dt;
+    double y = v->y[i] + vy * cfg->dt;
+    v->vx[i] = vx;
+    v->vy[i] = vy;
+    v->spin[i] = w;
+    v->x[i] = x;
+    v->y[i] = y;
+    double ddx = x - v->x0[i], ddy = y - v->y0[i];
+    maxDisp2 = fmax(maxDisp2, ddx * ddx + ddy * ddy);
+    // x - x == 0 fails exactly for NaN and Inf; one test covers position and velocity.
+    if (!(x - x == 0.0 && y - y == 0.0 && w - w == 0.0)) {
+      int64_t *s = v->chunkStatus + 2 * chunk;
+      if (s[0] == VBOX_GUARD_OK) {
+        s[0] = VBOX_GUARD_NOT_FINITE;
+        s[1] = (int64_t)i;
+      }
+    }
+  }
+  ledger[VBOX_LEDGER_MAX_DISP2] = maxDisp2;
+}

@@ -1,0 +1,215 @@
+// Verlet list build (cell grid search, bonded pairs, walls, history merge) and history re-keying.
+#include "neighbour/VerletList.h"
+
+#include "engine/ParallelFor.h"
+#include "particles/ParticleStore.h"
+#include "particles/Walls.h"
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+
+namespace vbox {
+
+namespace {
+
+struct ChunkRows {
+  std::vector<uint32_t> count, j, wallCount, wall;
+  std::vector<double> fs, wallFs;
+  std::vector<int32_t> bond;
+};
+
+// Distance from (px, py) to the segment and the signed side of the wall's left normal.
+double segmentDistance(const WallSegment &w, double px, double py, double *side) {
+  double rx = px - w.x1, ry = py - w.y1;
+  double tau = std::clamp(rx * w.ex + ry * w.ey, 0.0, w.len);
+  *side = -rx * w.ey + ry * w.ex;
+  double dx = rx - tau * w.ex, dy = ry - tau * w.ey;
+  return std::sqrt(dx * dx + dy * dy);
+}
+
+} // namespace
+
+void VerletList::build(const ParticleStore &p, const Walls &walls,
+                       const std::vector<BondState> &bonds, double skin, uint64_t chunkSize,
+                       int threads) {
+  const std::size_t n = p.size();
+  double rMax = 0.0;
+  for (double r : p.radius)
+    rMax = std::max(rMax, r);
+  grid_.build(p.x.data(), p.y.data(), n, 2.0 * rMax + skin);
+
+  std::vector<uint32_t> bondStart(n + 1, 0);
+  for (const BondState &b : bonds)
+    if (!b.broken)
+      ++bondStart[b.a + 1];
+  for (std::size_t i = 1; i <= n; ++i)
+    bondStart[i] += bondStart[i - 1];
+  std::vector<uint32_t> bondOf(bondStart[n]);
+  {
+    std::vector<uint32_t> fill(bondStart.begin(), bondStart.end() - 1);
+    for (std::size_t b = 0; b < bonds.size(); ++b)
+      if (!bonds[b].broken)
+        bondOf[fill[bonds[b].a]++] = static_cast<uint32_t>(b);
+  }
+
+  // The old lists, in the current indexing, supply the history.
+  std::vector<uint32_t> oldOffset, oldJ, oldWallOffset, oldWall;
+  std::vector<double> oldFs, oldWallFs;
+  if (pairOffset.size() == n + 1) {
+    oldOffset.swap(pairOffset);
+    oldJ.swap(pairJ);
+    oldFs.swap(pairFs);
+  }
+  if (wallOffset.size() == n + 1) {
+    oldWallOffset.swap(wallOffset);
+    oldWall.swap(wallIndex);
+    oldWallFs.swap(wallFs);
+  }
+  const bool hasOld = !oldOffset.empty(), hasOldWall = !oldWallOffset.empty();
+  const std::vector<WallSegment> &segs = walls.segments();
+
+  uint64_t nChunks = (n + chunkSize - 1) / chunkSize;
+  std::vector<ChunkRows> rows(nChunks);
+  parallelFor(nChunks, threads, [&](uint64_t c) {
+    ChunkRows &out = rows[c];
+    std::size_t begin = c * chunkSize, end = std::min<std::size_t>(n, begin + chunkSize);
+    std::vector<std::pair<uint32_t, int32_t>> cand;
+    for (std::size_t i = begin; i < end; ++i) {
+      cand.clear();
+      double xi = p.x[i], yi = p.y[i], ri = p.radius[i];
+      int64_t cx = grid_.cellX(xi), cy = grid_.cellY(yi);
+      for (int64_t gy = std::max<int64_t>(0, cy - 1); gy <= std::min(grid_.ny() - 1, cy + 1); ++gy)
+        for (int64_t gx = std::max<int64_t>(0, cx - 1); gx <= std::min(grid_.nx() - 1, cx + 1); ++gx)
+          for (const uint32_t *it = grid_.begin(gx, gy), *e = grid_.end(gx, gy); it != e; ++it) {
+            uint32_t j = *it;
+            if (j <= i)
+              continue;
+            double dx = p.x[j] - xi, dy = p.y[j] - yi, cut = ri + p.radius[j] + skin;
+            if (dx * dx + dy * dy < cut * cut)
+              cand.emplace_back(j, -1);
+          }
+      for (uint32_t q = bondStart[i]; q < bondStart[i + 1]; ++q)
+        cand.emplace_back(bonds[bondOf[q]].b, static_cast<int32_t>(bondOf[q]));
+      // Sort by partner; a bonded duplicate (bond index >= 0) sorts after its plain twin.
+      std::sort(cand.begin(), cand.end());
+      uint32_t o = hasOld ? oldOffset[i] : 0, oEnd = hasOld ? oldOffset[i + 1] : 0;
+      uint32_t count = 0;
+      for (std::size_t q = 0; q < cand.size(); ++q) {
+        if (q + 1 < cand.size() && cand[q + 1].first == cand[q].first)
+          continue;
+        uint32_t j = cand[q].first;
+        while (o < oEnd && oldJ[o] < j)
+          ++o;
+        out.j.push_back(j);
+        out.bond.push_back(cand[q].second);
+        out.fs.push_back(o < oEnd && oldJ[o] == j ? oldFs[o] : 0.0);
+        ++count;
+      }
+      out.count.push_back(count);
+
+      uint32_t wo = hasOldWall ? oldWallOffset[i] : 0, woEnd = hasOldWall ? oldWallOffset[i + 1] : 0;
+      uint32_t wallCount = 0;
+      for (std::size_t w = 0; w < segs.size(); ++w) {
+        double side;
+        double dist = segmentDistance(segs[w], xi, yi, &side);
+        if (dist >= ri + skin || side <= -skin)
+          continue;
+        while (wo < woEnd && oldWall[wo] < w)
+          ++wo;
+        out.wall.push_back(static_cast<uint32_t>(w));
+        out.wallFs.push_back(wo < woEnd && oldWall[wo] == w ? oldWallFs[wo] : 0.0);
+        ++wallCount;
+      }
+      out.wallCount.push_back(wallCount);
+    }
+  });
+
+  pairOffset.assign(n + 1, 0);
+  wallOffset.assign(n + 1, 0);
+  pairJ.clear();
+  pairFs.clear();
+  pairBond.clear();
+  wallIndex.clear();
+  wallFs.clear();
+  std::size_t i = 0;
+  for (const ChunkRows &r : rows) {
+    for (std::size_t q = 0; q < r.count.size(); ++q, ++i) {
+      pairOffset[i + 1] = pairOffset[i] + r.count[q];
+      wallOffset[i + 1] = wallOffset[i] + r.wallCount[q];
+    }
+    pairJ.insert(pairJ.end(), r.j.begin(), r.j.end());
+    pairFs.insert(pairFs.end(), r.fs.begin(), r.fs.end());
+    pairBond.insert(pairBond.end(), r.bond.begin(), r.bond.end());
+    wallIndex.insert(wallIndex.end(), r.wall.begin(), r.wall.end());
+    wallFs.insert(wallFs.end(), r.wallFs.begin(), r.wallFs.end());
+  }
+  const std::size_t nPairs = pairJ.size(), nWall = wallIndex.size();
+  pairFx.assign(nPairs, 0.0);
+  pairFy.assign(nPairs, 0.0);
+  pairMa.assign(nPairs, 0.0);
+  pairMb.assign(nPairs, 0.0);
+  wallFx.assign(nWall, 0.0);
+  wallFy.assign(nWall, 0.0);
+  wallM.assign(nWall, 0.0);
+
+  inOffset.assign(n + 1, 0);
+  for (uint32_t j : pairJ)
+    ++inOffset[j + 1];
+  for (std::size_t k = 1; k <= n; ++k)
+    inOffset[k] += inOffset[k - 1];
+  inPair.resize(nPairs);
+  std::vector<uint32_t> fill(inOffset.begin(), inOffset.end() - 1);
+  for (std::size_t k = 0; k < nPairs; ++k)
+    inPair[fill[pairJ[k]]++] = static_cast<uint32_t>(k);
+
+  x0 = p.x;
+  y0 = p.y;
+  ++builds_;
+}
+
+void VerletList::remap(const std::vector<int64_t> &oldToNew, std::size_t newCount) {
+  std::vector<std::tuple<uint32_t, uint32_t, double>> pairs, wallEntries;
+  if (!pairOffset.empty())
+    for (std::size_t i = 0; i + 1 < pairOffset.size(); ++i)
+      for (uint32_t k = pairOffset[i]; k < pairOffset[i + 1]; ++k) {
+        int64_t a = oldToNew[i], b = oldToNew[pairJ[k]];
+        if (a < 0 || b < 0 || pairFs[k] == 0.0)
+          continue;
+        pairs.emplace_back(static_cast<uint32_t>(std::min(a, b)),
+                           static_cast<uint32_t>(std::max(a, b)), pairFs[k]);
+      }
+  if (!wallOffset.empty())
+    for (std::size_t i = 0; i + 1 < wallOffset.size(); ++i)
+      for (uint32_t e = wallOffset[i]; e < wallOffset[i + 1]; ++e)
+        if (oldToNew[i] >= 0 && wallFs[e] != 0.0)
+          wallEntries.emplace_back(static_cast<uint32_t>(oldToNew[i]), wallIndex[e], wallFs[e]);
+  std::sort(pairs.begin(), pairs.end());
+  std::sort(wallEntries.begin(), wallEntries.end());
+  auto toCsr = [newCount](const auto &entries, std::vector<uint32_t> &offset,
+                          std::vector<uint32_t> &partner, std::vector<double> &fs) {
+    offset.assign(newCount + 1, 0);
+    partner.clear();
+    fs.clear();
+    for (const auto &[a, b, f] : entries) {
+      ++offset[a + 1];
+      partner.push_back(b);
+      fs.push_back(f);
+    }
+    for (std::size_t i = 1; i <= newCount; ++i)
+      offset[i] += offset[i - 1];
+  };
+  toCsr(pairs, pairOffset, pairJ, pairFs);
+  toCsr(wallEntries, wallOffset, wallIndex, wallFs);
+}
+
+void VerletList::clear() {
+  pairOffset.clear();
+  wallOffset.clear();
+  pairJ.clear();
+  pairFs.clear();
+  wallIndex.clear();
+  wallFs.clear();
+}
+
+} // namespace vbox

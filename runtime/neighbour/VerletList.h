@@ -1,0 +1,54 @@
+// Verlet neighbour lists with a skin (ARCHITECTURE.md §3): half ball-ball list in CSR, the
+// incoming transpose for the fixed-order gather, ball-wall candidates, and contact history.
+#ifndef VBOX_NEIGHBOUR_VERLETLIST_H
+#define VBOX_NEIGHBOUR_VERLETLIST_H
+
+#include "neighbour/CellGrid.h"
+#include "vbox_kernel.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace vbox {
+
+class ParticleStore;
+class Walls;
+
+/// Contact history invariant: the shear force of pair (i, j), i < j, and of ball-wall entry
+/// (i, wall) is keyed by the pair, not by its slot. A rebuild merges the old rows into the
+/// new ones (rows are sorted by partner, so a two-pointer walk suffices), and a particle
+/// reordering (`remap`) re-keys the history before the next build. So history survives
+/// rebuilds, re-sorting and deletion, and no result depends on the list's slot order.
+class VerletList {
+public:
+  std::vector<uint32_t> pairOffset, pairJ, inOffset, inPair;
+  std::vector<double> pairFs, pairFx, pairFy, pairMa, pairMb;
+  std::vector<int32_t> pairBond;
+  std::vector<uint32_t> wallOffset, wallIndex;
+  std::vector<double> wallFs, wallFx, wallFy, wallM;
+  std::vector<double> x0, y0;
+
+  /// Build the lists for the current positions: pairs within R_i + R_j + skin, every intact
+  /// bonded pair whatever its distance, walls within R + skin. `bonds` must be sorted by
+  /// (a, b). Parallel over fixed chunks of `chunkSize` particles.
+  void build(const ParticleStore &p, const Walls &walls, const std::vector<BondState> &bonds,
+             double skin, uint64_t chunkSize, int threads);
+
+  /// Re-key the history after particles moved from index old to oldToNew[old] (-1: deleted).
+  /// The next call must be build().
+  void remap(const std::vector<int64_t> &oldToNew, std::size_t newCount);
+
+  /// Drop all history (e.g. after a restore that brings its own).
+  void clear();
+
+  std::size_t pairCount() const { return pairJ.size(); }
+  uint64_t builds() const { return builds_; }
+
+private:
+  CellGrid grid_;
+  uint64_t builds_ = 0;
+};
+
+} // namespace vbox
+
+#endif

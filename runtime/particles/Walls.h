@@ -1,0 +1,46 @@
+// Walls (PHYSICS.md §3.2, §2.4): one-sided directed segments with velocity, kn, ks, fric.
+#ifndef VBOX_PARTICLES_WALLS_H
+#define VBOX_PARTICLES_WALLS_H
+
+#include "vbox_kernel.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace vbox {
+
+/// The walls of a world, in creation order. The kernel reads `segments()` directly.
+class Walls {
+public:
+  /// Create wall `id` from P1 to P2 (the active side is the left of P1 -> P2). Returns false
+  /// if the id exists or the nodes coincide.
+  bool create(int32_t id, double x1, double y1, double x2, double y2, double kn, double ks,
+              double fric);
+  /// Index of wall `id`, or -1.
+  int32_t find(int32_t id) const;
+  WallSegment &segment(int32_t index) { return segs_[index]; }
+  const std::vector<WallSegment> &segments() const { return segs_; }
+  const std::vector<int32_t> &ids() const { return ids_; }
+  std::size_t size() const { return segs_.size(); }
+
+  /// Move every wall by its velocity for one step (§2.4) and add to its travelled distance.
+  void advance(double dt);
+  /// Distance wall `index` has travelled since creation, m.
+  double travelled(int32_t index) const { return travelled_[index]; }
+  /// Recompute the shared-node partners used by end contacts.
+  void linkPartners();
+  /// Largest node displacement since `markBuilt()`.
+  double maxDisplacementSinceBuild() const;
+  void markBuilt();
+
+private:
+  static void derive(WallSegment &w);
+  std::vector<WallSegment> segs_;
+  std::vector<int32_t> ids_;
+  std::vector<double> travelled_;
+  std::vector<double> builtX1_, builtY1_;
+};
+
+} // namespace vbox
+
+#endif

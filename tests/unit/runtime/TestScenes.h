@@ -1,0 +1,61 @@
+// Small scene builders shared by the engine tests (particles by stable id, materials).
+#ifndef VBOX_TESTS_UNIT_RUNTIME_TESTSCENES_H
+#define VBOX_TESTS_UNIT_RUNTIME_TESTSCENES_H
+
+#include "engine/World.h"
+
+#include <gtest/gtest.h>
+
+namespace vbox::test {
+
+inline Material linear(double density, double kn, double ks, double fric = 0.0,
+                       double damp = 0.0) {
+  Material m;
+  m.density = density;
+  m.kn = kn;
+  m.ks = ks;
+  m.fric = fric;
+  m.damp = damp;
+  m.model = VBOX_MODEL_LINEAR;
+  return m;
+}
+
+inline Material hertz(double density, double shear, double poiss, double fric = 0.0,
+                      double damp = 0.0) {
+  Material m;
+  m.density = density;
+  m.shear = shear;
+  m.poiss = poiss;
+  m.fric = fric;
+  m.damp = damp;
+  m.model = VBOX_MODEL_HERTZ;
+  return m;
+}
+
+/// Add a ball with material m; returns its stable id.
+inline uint64_t addBall(World &w, double x, double y, double r, const Material &m) {
+  w.setDefaultMaterial(m);
+  uint64_t id = 0;
+  EXPECT_EQ(w.addParticle(x, y, r, -1, &id), Status::Ok) << w.lastError();
+  return id;
+}
+
+/// Current index of a stable id (the engine may re-sort).
+inline std::size_t at(const World &w, uint64_t id) {
+  int64_t i = w.particles().indexOfId(id);
+  EXPECT_GE(i, 0);
+  return static_cast<std::size_t>(i);
+}
+
+inline Selection only(const World &w, uint64_t id) { return {static_cast<uint32_t>(at(w, id))}; }
+
+inline Selection all(const World &w) {
+  Selection s(w.particles().size());
+  for (uint32_t i = 0; i < s.size(); ++i)
+    s[i] = i;
+  return s;
+}
+
+} // namespace vbox::test
+
+#endif
