@@ -163,7 +163,7 @@ inline void wallForce(const KernelConfig *cfg, KernelView *v, uint64_t chunk, ui
   double h = relx * nwx + rely * nwy;
   double nx = nwx, ny = nwy, dist = h;
   bool touching = h > 0.0;
-  if (touching && (tau < 0.0 || tau > w->len)) {
+  if (touching && (tau < 0.0 || tau >= w->len)) { // face is [0, len): a joint pushes once
     bool atP1 = tau < 0.0;
     double qx = atP1 ? w->x1 : w->x2, qy = atP1 ? w->y1 : w->y2;
     int32_t partner = atP1 ? w->partner1 : w->partner2;

@@ -2,8 +2,17 @@
 # Other runtime areas append their add_subdirectory lines below.
 add_executable(vboxrt_engine_tests
   CApiTest.cpp
-  FreeFallTest.cpp)
+  ContactBondTest.cpp
+  DeterminismTest.cpp
+  ElasticBondTest.cpp
+  EnergyTest.cpp
+  FreeFallTest.cpp
+  FrictionTest.cpp
+  HertzMindlinTest.cpp
+  LinearSpringTest.cpp
+  LocalDampingTest.cpp
+  ParticleStoreTest.cpp
+  VerletListTest.cpp
+  WallTest.cpp)
 target_link_libraries(vboxrt_engine_tests PRIVATE vboxrt GTest::gtest_main)
-target_compile_definitions(vboxrt_engine_tests PRIVATE
-  VBOX_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data/contact")
 gtest_discover_tests(vboxrt_engine_tests DISCOVERY_TIMEOUT 60)

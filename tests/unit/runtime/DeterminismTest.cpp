@@ -1,0 +1,64 @@
+// Determinism (ARCHITECTURE.md §3): a 5,000-particle settling scene gives bit-identical
+// particle states for 1 and 2 threads and for any chunk size (the plan never changes results).
+#include "TestScenes.h"
+
+#include <cstring>
+
+namespace vbox::test {
+namespace {
+
+// 100 x 50 lattice of disks with deterministic radius jitter, falling into a walled box.
+void settlingScene(World &w, const ExecutionPlan &plan) {
+  w.setPlan(plan);
+  ASSERT_EQ(w.createWall(0, 0.0, 0.0, 112.0, 0.0, 1e7, 1e7, 0.3), Status::Ok);
+  ASSERT_EQ(w.createWall(1, 0.0, 200.0, 0.0, 0.0, 1e7, 1e7, 0.3), Status::Ok);
+  ASSERT_EQ(w.createWall(2, 112.0, 0.0, 112.0, 200.0, 1e7, 1e7, 0.3), Status::Ok);
+  Material m = linear(2500.0, 1e7, 1e7, 0.3, 0.4);
+  for (int j = 0; j < 50; ++j)
+    for (int i = 0; i < 100; ++i) {
+      double r = 0.4 + 0.1 * static_cast<double>((i * 7919 + j * 104729) % 13) / 12.0;
+      addBall(w, 1.0 + 1.1 * i + 0.3 * (j % 2), 1.0 + 1.15 * j, r, m);
+    }
+  ASSERT_EQ(w.setGravity(0.0, -9.8), Status::Ok);
+  ASSERT_EQ(w.setTimeStep(1e-3), Status::Ok);
+}
+
+template <typename T> bool sameBits(const std::vector<T> &a, const std::vector<T> &b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+TEST(Determinism, OneVersusTwoThreadsBitForBit) {
+  ExecutionPlan one, two, small;
+  one.threads = 1;
+  one.chunkSize = 256;
+  two.threads = 2;
+  two.chunkSize = 256;
+  small.threads = 2;
+  small.chunkSize = 100;
+  World a, b, c;
+  settlingScene(a, one);
+  settlingScene(b, two);
+  settlingScene(c, small);
+  ASSERT_EQ(a.cycle(1500), Status::Ok) << a.lastError();
+  ASSERT_EQ(b.cycle(1500), Status::Ok) << b.lastError();
+  ASSERT_EQ(c.cycle(1500), Status::Ok) << c.lastError();
+  EXPECT_GT(a.neighbours().builds(), 10u);
+  EXPECT_EQ(a.particles().size(), 5000u);
+  EXPECT_TRUE(sameBits(a.particles().x, b.particles().x));
+  EXPECT_TRUE(sameBits(a.particles().y, b.particles().y));
+  EXPECT_TRUE(sameBits(a.particles().vx, b.particles().vx));
+  EXPECT_TRUE(sameBits(a.particles().vy, b.particles().vy));
+  EXPECT_TRUE(sameBits(a.particles().spin, b.particles().spin));
+  EXPECT_TRUE(sameBits(a.particles().id, b.particles().id));
+  EXPECT_EQ(a.ledger().kinetic, b.ledger().kinetic);
+  // Another chunking: the same physics, particle by particle.
+  ASSERT_EQ(c.particles().size(), a.particles().size());
+  for (std::size_t k = 0; k < a.particles().size(); ++k) {
+    std::size_t i = at(c, a.particles().id[k]);
+    ASSERT_EQ(a.particles().x[k], c.particles().x[i]) << "particle id " << a.particles().id[k];
+    ASSERT_EQ(a.particles().vy[k], c.particles().vy[i]);
+  }
+}
+
+} // namespace
+} // namespace vbox::test

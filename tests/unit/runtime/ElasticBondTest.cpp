@@ -1,0 +1,100 @@
+// V9 elastic (parallel-type) bond (PHYSICS.md §8, §12): stiffness, tension, shear and rotation
+// breakage, slab vs circle break forces.
+#include "TestScenes.h"
+
+#include "contact/ElasticBond.h"
+
+#include <cmath>
+
+namespace vbox::test {
+namespace {
+
+constexpr double kR = 70.0, kEb = 2e8, kSigma = 2e7, kTau = 4e7;
+
+struct BondedPair {
+  World w;
+  uint64_t a = 0, b = 0;
+  explicit BondedPair(bool disk) {
+    EXPECT_EQ(w.setDisk(disk), Status::Ok);
+    Material m = linear(2500.0, 1e8, 1e8);
+    a = addBall(w, 0.0, 0.0, kR, m);
+    b = addBall(w, 2 * kR, 0.0, kR, m);
+    EXPECT_EQ(w.createElasticBonds(all(w), kEb, kEb, kSigma, kTau, 1e-6, 1.0, true, 0.3),
+              Status::Ok);
+    EXPECT_EQ(w.intactBondCount(), 1u);
+    EXPECT_EQ(w.fix(all(w), VBOX_FIX_X | VBOX_FIX_Y | VBOX_FIX_SPIN), Status::Ok);
+    EXPECT_EQ(w.setTimeStep(1e-3), Status::Ok);
+  }
+  // Steps until the bond breaks; the bond's force just before is kept in lastFn/lastFs.
+  uint64_t stepsUntilBroken(double *lastFn = nullptr, double *lastFs = nullptr) {
+    uint64_t k = 0;
+    while (w.intactBondCount() == 1 && k < 100000) {
+      if (lastFn) *lastFn = w.bonds()[0].fn;
+      if (lastFs) *lastFs = w.bonds()[0].fs;
+      EXPECT_EQ(w.cycle(1), Status::Ok);
+      ++k;
+    }
+    return k;
+  }
+};
+
+TEST(ElasticBond, StiffnessV9) {
+  vbox_bond b{};
+  elasticBondSprings(&b, true, kR, kR, kEb, kEb);
+  EXPECT_NEAR(b.knA / b.area, 1.428571e6, 1.0);
+  EXPECT_DOUBLE_EQ(b.area, 140.0);
+  EXPECT_NEAR(b.knA, 2.0e8, 1e-3);
+  EXPECT_NEAR(b.knI, 3.266667e11, 1e5);
+  elasticBondSprings(&b, false, kR, kR, kEb, kEb);
+  EXPECT_NEAR(b.area, 1.539380e4, 0.1);
+  EXPECT_NEAR(b.knA, 2.199115e10, 1e4);
+  EXPECT_NEAR(b.knI, 2.693916e13, 1e7);
+}
+
+TEST(ElasticBond, TensionBreaksAtElongationV9) {
+  BondedPair s(true);
+  ASSERT_EQ(s.w.setVelocity(only(s.w, s.b), 1u, 1.0, 0.0, 0.0), Status::Ok);
+  double fn = 0.0;
+  uint64_t k = s.stepsUntilBroken(&fn);
+  EXPECT_NEAR(k * 1e-3, 14.0, 2e-3);
+  EXPECT_NEAR(-fn, 2.8e9, 2.8e9 * 2e-4); // slab break force
+  ASSERT_EQ(s.w.cycle(1), Status::Ok);
+  EXPECT_EQ(s.w.particles().fx[at(s.w, s.b)], 0.0);
+}
+
+TEST(ElasticBond, CircleSectionBreakForceV9) {
+  BondedPair s(false);
+  ASSERT_EQ(s.w.setVelocity(only(s.w, s.b), 1u, 1.0, 0.0, 0.0), Status::Ok);
+  double fn = 0.0;
+  uint64_t k = s.stepsUntilBroken(&fn);
+  EXPECT_NEAR(k * 1e-3, 14.0, 2e-3);
+  EXPECT_NEAR(-fn, 3.078761e11, 3.078761e11 * 2e-4);
+}
+
+TEST(ElasticBond, ShearBreaksAtSlipV9) {
+  BondedPair s(true);
+  ASSERT_EQ(s.w.setVelocity(only(s.w, s.b), 2u, 0.0, 2.0, 0.0), Status::Ok);
+  double fs = 0.0;
+  uint64_t k = s.stepsUntilBroken(nullptr, &fs);
+  // The slip of 28 m is measured along the tangent, which turns as b moves: the offset y
+  // reaches it at 140 sinh(28/140) = 28.1875 m.
+  EXPECT_NEAR(k * 1e-3 * 2.0, 140.0 * std::sinh(0.2), 4e-3);
+  EXPECT_NEAR(std::fabs(fs), 5.6e9, 5.6e9 * 5e-3);
+}
+
+TEST(ElasticBond, RotationBreaksAtAngleV9) {
+  BondedPair s(true);
+  // Opposite spins: the contact point does not slide, the pair only bends.
+  ASSERT_EQ(s.w.setVelocity(only(s.w, s.a), 4u, 0.0, 0.0, -0.005), Status::Ok);
+  ASSERT_EQ(s.w.setVelocity(only(s.w, s.b), 4u, 0.0, 0.0, 0.005), Status::Ok);
+  uint64_t k = s.stepsUntilBroken();
+  EXPECT_NEAR(k * 1e-3 * 0.01, 0.2, 0.2 * 1e-3);
+}
+
+TEST(ElasticBond, FricSetsBallFriction) {
+  BondedPair s(true);
+  EXPECT_EQ(s.w.particles().fric[at(s.w, s.a)], 0.3);
+}
+
+} // namespace
+} // namespace vbox::test
