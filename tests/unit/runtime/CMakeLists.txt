@@ -1,5 +1,11 @@
-# Unit tests of the DEM engine (runtime/): PHYSICS.md §12 validation cases, lists, determinism.
-# Other runtime areas append their add_subdirectory lines below.
+# Unit tests of the runtime, one subdirectory per area (present areas only).
+foreach(area stability select generate engine)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt")
+    add_subdirectory(${area})
+  endif()
+endforeach()
+
+# The DEM engine (runtime/): PHYSICS.md §12 validation cases, lists, determinism.
 add_executable(vboxrt_engine_tests
   CApiTest.cpp
   ContactBondTest.cpp
