@@ -90,6 +90,8 @@ int vbox_set_param(vbox_world *w, int param, double value) {
       return world.setHertzWallMode(static_cast<unsigned>(value));
     case VBOX_PARAM_BOND_SECTION:
       return world.setBondSection(static_cast<int>(value));
+    case VBOX_PARAM_FRAC:
+      return world.setTimeFraction(value);
     case VBOX_PARAM_THREADS:
       if (!(value >= 0.0 && value < 4096.0))
         break;
@@ -205,6 +207,16 @@ double vbox_top(vbox_world *w, const vbox_selection *sel) {
   Selection s = resolve(w->world, sel);
   return w->world.top(&s);
 }
+double vbox_critical_time_step(vbox_world *w) {
+  try {
+    return w->world.criticalTimeStep();
+  } catch (const std::exception &e) {
+    w->world.reportFailure(std::string("internal error: ") + e.what());
+    return 0.0;
+  }
+}
+double vbox_time_step(const vbox_world *w) { return w->world.params().dt; }
+
 uint64_t vbox_particle_count(const vbox_world *w) { return w->world.particles().size(); }
 uint64_t vbox_removed_count(const vbox_world *w) { return w->world.removedCount(); }
 uint64_t vbox_step(const vbox_world *w) { return w->world.step(); }

@@ -6,6 +6,7 @@
 #include "engine/ParallelFor.h"
 #include "integrate/InstabilityGuard.h"
 #include "neighbour/CellGrid.h"
+#include "stability/CriticalTimeStep.h"
 
 #include <algorithm>
 #include <cmath>
@@ -232,7 +233,100 @@ Status World::setTimeStep(double dt) {
   if (!finite(dt) || dt <= 0.0)
     return fail(Status::InvalidInput, "DT must be a finite time step > 0 s");
   params_.dt = dt;
+  params_.frac = 0.0;
   return Status::Ok;
+}
+
+Status World::setTimeFraction(double frac) {
+  if (!finite(frac) || frac <= 0.0 || frac > 1.0)
+    return fail(Status::InvalidInput, "FRAC must lie in (0, 1]");
+  params_.frac = frac;
+  return Status::Ok;
+}
+
+double World::criticalTimeStep() {
+  if (listDirty_)
+    rebuildLists();
+  const std::size_t n = p_.size();
+  std::vector<stability::StiffnessSum> sum(n);
+  std::vector<uint8_t> touched(n, 0);
+  auto hertzContact = [&](double rTilde, double g, double nu) {
+    return stability::HertzContact{stability::hertzNormalCoefficient(rTilde, g, nu), rTilde, g, nu};
+  };
+  // Normal tangent stiffness and shear stiffness of a contact at overlap u.
+  auto springs = [&](std::size_t i, std::size_t j, double u, double *kn, double *ks) {
+    if (p_.model[i] == VBOX_MODEL_HERTZ) {
+      stability::HertzContact c = hertzContact(2.0 * p_.radius[i] * p_.radius[j] / (p_.radius[i] + p_.radius[j]),
+                                               0.5 * (p_.shear[i] + p_.shear[j]),
+                                               0.5 * (p_.poiss[i] + p_.poiss[j]));
+      *kn = stability::hertzTangentNormalStiffness(c, u);
+      *ks = stability::hertzShearStiffness(c, c.hn * u * std::sqrt(u));
+    } else {
+      *kn = stability::seriesStiffness(p_.kn[i], p_.kn[j]);
+      *ks = stability::seriesStiffness(p_.ks[i], p_.ks[j]);
+    }
+  };
+  for (std::size_t i = 0; i < n; ++i)
+    for (uint32_t k = list_.pairOffset[i]; k < list_.pairOffset[i + 1]; ++k) {
+      uint32_t j = list_.pairJ[k];
+      double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i];
+      double u = p_.radius[i] + p_.radius[j] - std::sqrt(dx * dx + dy * dy);
+      int32_t b = list_.pairBond[k];
+      const BondState *bond = b >= 0 && !bonds_[b].broken ? &bonds_[b] : nullptr;
+      if (u <= 0.0 && !bond)
+        continue;
+      double kn = 0.0, ks = 0.0;
+      if (u > 0.0 || (bond && bond->kind == VBOX_BOND_CONTACT))
+        springs(i, j, std::fabs(u), &kn, &ks);
+      double bend = 0.0;
+      if (bond && bond->kind == VBOX_BOND_ELASTIC) {
+        kn += bond->knA;
+        ks += bond->ksA;
+        bend = bond->knI;
+      }
+      stability::addContactStiffness(sum[i], kn, ks, p_.radius[i] - 0.5 * u, bend);
+      stability::addContactStiffness(sum[j], kn, ks, p_.radius[j] - 0.5 * u, bend);
+      touched[i] = touched[j] = 1;
+    }
+  const std::vector<WallSegment> &segs = walls_.segments();
+  for (std::size_t i = 0; i < n; ++i)
+    for (uint32_t e = list_.wallOffset[i]; e < list_.wallOffset[i + 1]; ++e) {
+      const WallSegment &w = segs[list_.wallIndex[e]];
+      double rx = p_.x[i] - w.x1, ry = p_.y[i] - w.y1;
+      double tau = std::clamp(rx * w.ex + ry * w.ey, 0.0, w.len);
+      double dx = rx - tau * w.ex, dy = ry - tau * w.ey;
+      double u = p_.radius[i] - std::sqrt(dx * dx + dy * dy);
+      if (u <= 0.0)
+        continue;
+      double kn, ks;
+      if (p_.model[i] == VBOX_MODEL_HERTZ) {
+        stability::HertzContact c = stability::hertzBallWall(
+            p_.radius[i], p_.shear[i], p_.poiss[i],
+            static_cast<stability::HertzWallMode>(params_.hertzWallMode));
+        kn = stability::hertzTangentNormalStiffness(c, u);
+        ks = stability::hertzShearStiffness(c, c.hn * u * std::sqrt(u));
+      } else {
+        kn = stability::seriesStiffness(p_.kn[i], w.kn);
+        ks = stability::seriesStiffness(p_.ks[i], w.ks);
+      }
+      stability::addContactStiffness(sum[i], kn, ks, p_.radius[i] - 0.5 * u);
+      touched[i] = 1;
+    }
+  double g = std::sqrt(params_.gx * params_.gx + params_.gy * params_.gy);
+  double best = INFINITY;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!touched[i]) {
+      double u = 0.01 * p_.radius[i], kn, ks;
+      if (p_.model[i] == VBOX_MODEL_HERTZ && g > 0.0) {
+        stability::HertzContact c = hertzContact(p_.radius[i], p_.shear[i], p_.poiss[i]);
+        u = stability::hertzOverlapAtForce(c, p_.mass[i] * g);
+      }
+      springs(i, i, u, &kn, &ks);
+      stability::addContactStiffness(sum[i], kn, ks, p_.radius[i]);
+    }
+    best = std::min(best, stability::particleCriticalStep(p_.mass[i], p_.inertia[i], sum[i]));
+  }
+  return best;
 }
 
 Status World::setGravity(double gx, double gy) {
@@ -472,7 +566,7 @@ void World::setStepKernels(uint32_t supported, vbox_chunk_kernel forces,
 }
 
 Status World::validateForCycle() {
-  if (!(params_.dt > 0.0))
+  if (!(params_.dt > 0.0) && !(params_.frac > 0.0))
     return fail(Status::InvalidInput, "no time step: SET DT (or FRAC) before CYC");
   bool linear = false, hertz = false;
   for (std::size_t i = 0; i < p_.size(); ++i) {
@@ -620,8 +714,10 @@ void World::restoreGood() {
 
 Status World::guardFailure(int64_t code, int64_t particle) {
   std::size_t i = static_cast<std::size_t>(std::max<int64_t>(0, particle));
-  error_ = instabilityMessage(p_, step_, code, i, params_.dt);
+  ParticleStore bad = p_;
+  uint64_t badStep = step_;
   restoreGood();
+  error_ = instabilityMessage(bad, badStep, code, i, params_.dt, criticalTimeStep());
   if (hook_)
     hook_(*this);
   return Status::Instability;
@@ -713,7 +809,7 @@ Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
         }
       }
       kineticGrowthSteps_ = 0;
-      return guardFailure(3, static_cast<int64_t>(fastest));
+      return guardFailure(kGuardKineticGrowth, static_cast<int64_t>(fastest));
     }
   } else {
     kineticGrowthSteps_ = 0;
@@ -737,15 +833,22 @@ Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
 Status World::runUntil(uint64_t maxSteps, const std::function<bool()> &done) {
   if (Status s = validateForCycle(); s != Status::Ok)
     return s;
-  const KernelConfig cfg = kernelConfig();
+  KernelConfig cfg = kernelConfig();
   usedSpecialised_ = specialisedForces_ && specialisedIntegrate_ &&
                      (cfg.features & ~specialisedFeatures_) == 0;
   vbox_chunk_kernel forces = usedSpecialised_ ? specialisedForces_ : vbox_kernel_contact_forces;
   vbox_chunk_kernel integrate = usedSpecialised_ ? specialisedIntegrate_ : vbox_kernel_integrate;
   saveGood();
-  for (uint64_t k = 0; k < maxSteps && !done(); ++k)
+  for (uint64_t k = 0; k < maxSteps && !done(); ++k) {
+    if (params_.frac > 0.0 && (listDirty_ || k == 0)) {
+      double crit = criticalTimeStep();
+      if (!(crit < INFINITY))
+        return fail(Status::InvalidInput, "SET FRAC: no stiffness to estimate a time step from");
+      params_.dt = cfg.dt = params_.frac * crit;
+    }
     if (Status s = stepOnce(cfg, forces, integrate); s != Status::Ok)
       return s;
+  }
   return Status::Ok;
 }
 

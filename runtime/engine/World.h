@@ -34,6 +34,7 @@ struct ExecutionPlan {
 /// Physical parameters set by SET (PHYSICS.md §1.3, §2, §5.3, §8.1).
 struct WorldParams {
   double dt = 0.0, gx = 0.0, gy = 0.0;
+  double frac = 0.0; ///< SET FRAC safety factor, 0 when DT is fixed
   bool disk = true;
   unsigned hertzWallMode = VBOX_HERTZ_WALL_A;
   /// Elastic-bond cross-section: -1 follows SET DISK (slab when on), 0 circle, 1 slab.
@@ -70,6 +71,10 @@ public:
   Status deleteParticles(const Selection &sel);
 
   Status setTimeStep(double dt);
+  /// SET FRAC f: DT = f x the PFC critical step (min over particles of sqrt(m/k_tran),
+  /// sqrt(I/k_rot) from the current contacts, stability/CriticalTimeStep.h), recomputed at
+  /// every neighbour-list build. SET DT switches it off again.
+  Status setTimeFraction(double frac);
   Status setGravity(double gx, double gy);
   Status setDisk(bool disk);
   Status setHertzWallMode(unsigned mode);
@@ -119,6 +124,11 @@ public:
   bool hasBox() const { return hasBox_; }
   /// Box as xmin, ymin, xmax, ymax.
   const double *box() const { return box_; }
+
+  /// The PFC critical time step of the current state, s (PHYSICS.md §9). Particles without
+  /// contacts count one like contact at the force of their own weight (1 % of R overlap
+  /// without gravity), so a loose pack still gets a finite estimate.
+  double criticalTimeStep();
 
   /// The feature set of the current state (KernelConfig::features).
   uint32_t features() const;

@@ -52,7 +52,8 @@ enum {
   VBOX_PARAM_BOND_SECTION = 5,    /* -1 follow DISK, 0 circle, 1 slab */
   VBOX_PARAM_THREADS = 6,         /* 0: OpenMP default */
   VBOX_PARAM_SKIN = 7,            /* Verlet skin / largest radius */
-  VBOX_PARAM_RESORT_EVERY = 8     /* list builds between Morton re-sorts, 0 never */
+  VBOX_PARAM_RESORT_EVERY = 8,    /* list builds between Morton re-sorts, 0 never */
+  VBOX_PARAM_FRAC = 9             /* SET FRAC: DT = frac x critical step (SET DT clears it) */
 };
 
 /* The energy ledger (ARCHITECTURE.md §5), J. */
@@ -123,6 +124,10 @@ uint64_t vbox_bond_count_broken(const vbox_world *w);
 /* CYC n; and cycling until wall id has moved `distance` from now (maxSteps 0: no cap). */
 int vbox_cycle(vbox_world *w, uint64_t steps);
 int vbox_run_wall_distance(vbox_world *w, int32_t id, double distance, uint64_t maxSteps);
+
+/* The PFC critical time step of the current state (s), PHYSICS.md §9; the current DT. */
+double vbox_critical_time_step(vbox_world *w);
+double vbox_time_step(const vbox_world *w);
 
 /* Queries. {top} is the highest particle top y + r (over sel when not NULL). */
 double vbox_top(vbox_world *w, const vbox_selection *sel);

@@ -1,43 +1,29 @@
-// Instability guard: single-particle critical-step estimate and the stop message.
+// Instability guard: the stop message naming step, particle, cause and the time-step verdict.
 #include "integrate/InstabilityGuard.h"
 
 #include "particles/ParticleStore.h"
 #include "vbox_kernel.h"
 
-#include <cmath>
 #include <cstdio>
 
 namespace vbox {
 
-double particleCriticalStep(const ParticleStore &p, std::size_t i, double overlap) {
-  double k;
-  if (p.model[i] == VBOX_MODEL_HERTZ) {
-    double r = p.radius[i];
-    double u = overlap > 0.0 ? overlap : 0.01 * r;
-    double hn = 2.0 * p.shear[i] * std::sqrt(2.0 * r) / (3.0 * (1.0 - p.poiss[i]));
-    k = 1.5 * hn * std::sqrt(u);
-  } else {
-    k = p.kn[i];
-  }
-  return k > 0.0 ? std::sqrt(p.mass[i] / k) : INFINITY;
-}
-
 std::string instabilityMessage(const ParticleStore &p, uint64_t step, int64_t code,
-                               std::size_t particle, double dt) {
+                               std::size_t particle, double dt, double criticalStep) {
   const char *what = code == VBOX_GUARD_NOT_FINITE ? "position or velocity is not finite (NaN or Inf)"
                      : code == VBOX_GUARD_OVERLAP ? "overlap exceeds half the smaller radius"
                                                   : "kinetic energy grows without energy input";
-  double crit = particleCriticalStep(p, particle, p.model[particle] == VBOX_MODEL_HERTZ
-                                                       ? 0.5 * p.radius[particle]
-                                                       : 0.0);
-  char buf[512];
+  const char *verdict = dt > criticalStep ? "DT exceeds it: lower DT or use SET FRAC"
+                                          : "DT is below it, so look for overlapping initial "
+                                            "particles or an impact too fast for the stiffness";
+  char buf[640];
   std::snprintf(buf, sizeof buf,
                 "instability at step %llu: particle id %llu at (%g, %g): %s; likely cause: the "
-                "time step DT = %g s against the critical time step of about %g s "
-                "(sqrt(m/k) of this particle); lower DT or use SET FRAC",
+                "time step DT = %g s against the critical time step of about %g s (PFC "
+                "estimate min sqrt(m/k) of the last good state); %s",
                 static_cast<unsigned long long>(step),
                 static_cast<unsigned long long>(p.id[particle]), p.x[particle], p.y[particle],
-                what, dt, crit);
+                what, dt, criticalStep, verdict);
   return buf;
 }
 

@@ -9,16 +9,14 @@ namespace vbox {
 
 class ParticleStore;
 
-/// A rough single-particle critical step sqrt(m/k) of particle i, s: linear k = k_n, Hertz
-/// the tangent stiffness 1.5 h_n U^{1/2} against a like ball at overlap `overlap` (or 1 % of
-/// R when no overlap is known), PHYSICS §9.
-double particleCriticalStep(const ParticleStore &p, std::size_t i, double overlap);
+/// Guard code for energy created from nothing (beside the kernels' VBOX_GUARD_* codes).
+inline constexpr int64_t kGuardKineticGrowth = 3;
 
 /// The message of an instability stop: step, particle id and position, what went wrong
-/// (guard code of vbox_kernel.h, or 3 for kinetic-energy growth), and the time step
-/// against the critical estimate.
+/// (a VBOX_GUARD_* code or kGuardKineticGrowth), and DT against `criticalStep`, the PFC
+/// estimate of the last good state (stability/CriticalTimeStep.h).
 std::string instabilityMessage(const ParticleStore &p, uint64_t step, int64_t code,
-                               std::size_t particle, double dt);
+                               std::size_t particle, double dt, double criticalStep);
 
 } // namespace vbox
 

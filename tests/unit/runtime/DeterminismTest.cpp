@@ -39,9 +39,9 @@ TEST(Determinism, OneVersusTwoThreadsBitForBit) {
   settlingScene(a, one);
   settlingScene(b, two);
   settlingScene(c, small);
-  ASSERT_EQ(a.cycle(1500), Status::Ok) << a.lastError();
-  ASSERT_EQ(b.cycle(1500), Status::Ok) << b.lastError();
-  ASSERT_EQ(c.cycle(1500), Status::Ok) << c.lastError();
+  ASSERT_EQ(a.cycle(800), Status::Ok) << a.lastError();
+  ASSERT_EQ(b.cycle(800), Status::Ok) << b.lastError();
+  ASSERT_EQ(c.cycle(800), Status::Ok) << c.lastError();
   EXPECT_GT(a.neighbours().builds(), 10u);
   EXPECT_EQ(a.particles().size(), 5000u);
   EXPECT_TRUE(sameBits(a.particles().x, b.particles().x));

@@ -98,5 +98,19 @@ TEST(LinearSpring, StaticOverlapOnWallV2) {
   EXPECT_NEAR(0.5 - w.particles().y[at(w, b)], 3.848451e-3, 3.848451e-3 * 1e-5);
 }
 
+TEST(LinearSpring, SetFracUsesTheCriticalStep) {
+  World w;
+  ASSERT_EQ(w.createWall(0, -10.0, 0.0, 10.0, 0.0, 1e7, 1e7, 0.0), Status::Ok);
+  uint64_t b = addBall(w, 0.0, 0.5, 0.5, linear(2500.0, 1e7, 1e7, 0.0, 0.7));
+  ASSERT_EQ(w.setGravity(0.0, -9.8), Status::Ok);
+  ASSERT_EQ(w.setTimeFraction(0.5), Status::Ok);
+  // k_tran = K_n + k_s = 5e6 + 5e6 against the wall; sqrt(m / k_tran) = 0.0140125 s.
+  double m = w.particles().mass[at(w, b)];
+  EXPECT_NEAR(w.criticalTimeStep(), std::sqrt(m / 1e7), 1e-12);
+  ASSERT_EQ(w.cycle(10000), Status::Ok) << w.lastError();
+  EXPECT_NEAR(w.params().dt, 0.5 * std::sqrt(m / 1e7), 1e-4);
+  EXPECT_NEAR(0.5 - w.particles().y[at(w, b)], 3.848451e-3, 3.848451e-3 * 1e-5);
+}
+
 } // namespace
 } // namespace vbox::test
