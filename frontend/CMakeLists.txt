@@ -1,1 +1,23 @@
-# frontend: targets are added here by the work that fills this directory.
+# vboxc_frontend: SourceManager, Lexer, Parser, AST, Diagnostics, Checker (docs/language.md).
+# The source list is shared with the fuzz target, which compiles it again with clang-19.
+set(VBOXC_FRONTEND_SOURCES
+  SourceManager.cpp
+  Diagnostic.cpp
+  TextDiagnosticRenderer.cpp
+  JsonDiagnosticRenderer.cpp
+  Spelling.cpp
+  Lexer.cpp
+  Parser.cpp
+  AstDump.cpp
+  XyrFile.cpp
+  Checker.cpp
+  CheckRange.cpp
+  CheckTimeStep.cpp
+)
+list(TRANSFORM VBOXC_FRONTEND_SOURCES PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")
+set(VBOXC_FRONTEND_SOURCES "${VBOXC_FRONTEND_SOURCES}" CACHE INTERNAL "front-end sources")
+
+add_library(vboxc_frontend STATIC ${VBOXC_FRONTEND_SOURCES})
+target_include_directories(vboxc_frontend PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(vboxc_frontend PUBLIC nlohmann_json::nlohmann_json vboxrt_stability)
+target_compile_options(vboxc_frontend PRIVATE -Wall -Wextra)

@@ -1,0 +1,172 @@
+//===- CheckTimeStep.cpp - materials per population and the time step (§5, §9) -===//
+// What PROP sets is tracked per particle population (one GEN, BALL, GLINE or
+// LOAD) as the range of values it may hold, since a RANGE other than a GROUP
+// reaches particles only the run can tell. At each CYC and IMPLE the
+// populations must have a complete material, and the scene's critical time
+// step (vbox::stability, PHYSICS.md §9) bounds DT: above the limit is an error,
+// above the safe fraction a warning. Extremes are combined (lightest density,
+// stiffest modulus), so the estimate errs on the safe side.
+#include "CheckerImpl.h"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace vbox {
+
+namespace {
+void apply(PossibleValue &v, const std::optional<Num> &n, bool certain) {
+  if (n) v.assign(n->value, certain);
+}
+
+std::string signature(const Population &p) {
+  std::ostringstream s;
+  s.precision(17);
+  for (double r : p.radii) s << r << ",";
+  s << "|";
+  for (const std::string &g : p.groups) s << g << ",";
+  for (const PossibleValue *v : {&p.density, &p.shear, &p.poiss, &p.kn, &p.ks, &p.fric, &p.ebmod, &p.gbmod})
+    s << "|" << v->maybeUnset << v->lo << ":" << v->hi;
+  s << "|" << p.maybeHertz << p.maybeLinear << p.modelMaybeUnset << p.maybeContactBond << p.reportedMissing;
+  return s.str();
+}
+
+/// Two significant digits, rounded down: a DT the user can type that is below the bound.
+double roundDown(double v) {
+  if (!(v > 0) || !std::isfinite(v)) return v;
+  double scale = std::pow(10.0, std::floor(std::log10(v)) - 1);
+  return std::floor(v / scale) * scale;
+}
+} // namespace
+
+void Checker::mergePopulations() {
+  populationIndex_.clear();
+  std::vector<Population> kept;
+  kept.reserve(populations_.size());
+  for (Population &p : populations_) {
+    auto [it, inserted] = populationIndex_.try_emplace(signature(p), kept.size());
+    if (inserted) {
+      kept.push_back(std::move(p));
+    } else {
+      Population &into = kept[it->second];
+      into.yLow = std::min(into.yLow, p.yLow);
+      into.yHigh = std::max(into.yHigh, p.yHigh);
+    }
+  }
+  populations_ = std::move(kept);
+}
+
+void Checker::applyMaterial(const PropCmd &p) {
+  std::vector<bool> may, all;
+  rangeReach(p.selection, may, all);
+  for (size_t i = 0; i < populations_.size(); ++i) {
+    if (!may[i]) continue;
+    Population &pop = populations_[i];
+    bool certain = all[i];
+    apply(pop.density, p.density, certain);
+    apply(pop.shear, p.shear, certain);
+    apply(pop.poiss, p.poiss, certain);
+    apply(pop.kn, p.kn, certain);
+    apply(pop.ks, p.ks, certain);
+    apply(pop.fric, p.fric, certain);
+    apply(pop.ebmod, p.ebmod, certain);
+    apply(pop.gbmod, p.gbmod, certain);
+    bool linear = !p.hertz && (p.kn || p.ks);
+    if (p.hertz || linear) {
+      if (certain) {
+        pop.maybeHertz = bool(p.hertz);
+        pop.maybeLinear = linear;
+        pop.modelMaybeUnset = false;
+      } else {
+        pop.maybeHertz |= bool(p.hertz);
+        pop.maybeLinear |= linear;
+      }
+    }
+    if (p.setsContactBond()) pop.maybeContactBond = true;
+    if (p.group) {
+      std::string g;
+      for (char ch : p.group->text) g += char(std::tolower(static_cast<unsigned char>(ch)));
+      if (certain) pop.groups = {g};
+      else pop.groups.insert(g);
+    }
+  }
+  mergePopulations();
+}
+
+void Checker::checkRunPhase(const Command &run) {
+  RunPhaseFacts phase;
+  phase.command = &run;
+  phase.dt = frac_ ? std::nullopt : dt_;
+  phase.frac = frac_;
+  phase.diskMasses = diskMasses_;
+  if (facts_.restoredState || populations_.empty()) {
+    facts_.phases.push_back(phase);
+    return;
+  }
+  bool complete = true;
+  for (Population &pop : populations_) {
+    const char *missing = nullptr;
+    if (pop.density.maybeUnset) missing = "DENSITY";
+    else if (pop.modelMaybeUnset) missing = "contact model (HERTZ with SHEAR and POISS, or KN and KS)";
+    else if (pop.maybeHertz && pop.shear.maybeUnset) missing = "SHEAR (the HERTZ model needs it)";
+    else if (pop.maybeHertz && pop.poiss.maybeUnset) missing = "POISS (the HERTZ model needs it)";
+    else if (pop.maybeLinear && pop.kn.maybeUnset) missing = "KN (the linear model needs it)";
+    if (!missing) continue;
+    complete = false;
+    if (pop.reportedMissing) continue;
+    pop.reportedMissing = true;
+    diags_.report(pop.origin->nameRange.begin, diag::err_material_missing) << missing << pop.origin->nameRange;
+    diags_.report(run.nameRange.begin, diag::note_run_starts_here) << run.nameRange;
+  }
+  if (!complete) {
+    facts_.phases.push_back(phase);
+    return;
+  }
+
+  stability::SceneInput scene;
+  for (const Population &pop : populations_)
+    for (double r : pop.radii) {
+      auto add = [&](stability::ContactModel model) {
+        stability::MaterialKind k;
+        k.model = model;
+        k.density = pop.density.lo;
+        k.kn = pop.kn.everSet() ? pop.kn.hi : 0.0;
+        k.ks = pop.ks.everSet() ? pop.ks.hi : 0.0;
+        k.shear = pop.shear.everSet() ? pop.shear.hi : 0.0;
+        k.poiss = pop.poiss.everSet() ? pop.poiss.hi : 0.0;
+        k.radius = r;
+        k.fric = pop.fric.everSet() ? pop.fric.hi : 0.0;
+        k.bondEbmod = pop.ebmod.everSet() ? pop.ebmod.hi : 0.0;
+        k.bondGbmod = pop.gbmod.everSet() ? pop.gbmod.hi : 0.0;
+        k.contactBond = pop.maybeContactBond;
+        scene.kinds.push_back(k);
+      };
+      if (pop.maybeHertz) add(stability::ContactModel::Hertz);
+      if (pop.maybeLinear) add(stability::ContactModel::Linear);
+    }
+  for (const auto &[id, w] : walls_)
+    if (w.created) scene.walls.push_back({w.kn, w.ks, w.fric});
+  scene.mass = diskMasses_ ? stability::MassConvention::Disk : stability::MassConvention::Sphere;
+  scene.load.gravity = gravity_;
+  scene.load.pileHeight = std::max(0.0, pileTop_ - pileBottom_);
+  scene.load.impactSpeed = fastestSpeed_;
+  stability::SceneEstimate estimate = stability::estimateScene(scene);
+  phase.estimate = estimate;
+  if (phase.dt) {
+    stability::Verdict verdict = stability::classifyTimeStep(*phase.dt, estimate);
+    phase.verdict = verdict;
+    std::pair<double, double> key{*phase.dt, estimate.critical};
+    if (verdict != stability::Verdict::Stable && lastReportedStep_ != key) {
+      lastReportedStep_ = key;
+      bool refused = verdict == stability::Verdict::Refused;
+      double bound = refused ? estimate.critical : estimate.safeStep;
+      diags_.report(dtRange_.begin, refused ? diag::err_time_step_unstable : diag::warn_time_step_large)
+          << *phase.dt << roundDown(bound) << dtRange_;
+      diags_.report(dtRange_.begin, diag::note_time_step_reason) << estimate.reason << roundDown(estimate.safeStep);
+      diags_.report(run.nameRange.begin, diag::note_run_starts_here) << run.nameRange;
+    }
+  }
+  facts_.phases.push_back(phase);
+}
+
+} // namespace vbox

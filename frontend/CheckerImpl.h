@@ -1,0 +1,149 @@
+//===- CheckerImpl.h - the checker's program state (internal) -------------===//
+// Shared by Checker.cpp (commands, in order), CheckRange.cpp (RANGE terms and
+// {..} expressions) and CheckTimeStep.cpp (materials and the time step).
+#pragma once
+
+#include "Checker.h"
+
+#include <limits>
+#include <set>
+#include <unordered_map>
+
+namespace vbox {
+
+/// A material property over a population: which values it may hold.
+/// `maybeUnset` stays true until a PROP that certainly reaches every particle sets it.
+struct PossibleValue {
+  bool maybeUnset = true;
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -std::numeric_limits<double>::infinity();
+  bool everSet() const { return lo <= hi; }
+  void assign(double v, bool certain) {
+    if (certain) {
+      lo = hi = v;
+      maybeUnset = false;
+    } else {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  }
+};
+
+/// Particles made by one GEN, BALL, GLINE or LOAD.
+struct Population {
+  const Command *origin = nullptr;
+  std::vector<double> radii;          // the distinct radii (LOAD: smallest and largest)
+  double yLow = 0, yHigh = 0;         // the region the particles start in
+  std::set<std::string> groups;       // lower-case names its particles may carry ("" = none)
+  PossibleValue density, shear, poiss, kn, ks, fric, ebmod, gbmod;
+  bool maybeHertz = false, maybeLinear = false, modelMaybeUnset = true, maybeContactBond = false;
+  bool reportedMissing = false;
+};
+
+struct BoxBounds {
+  double left, right, bottom, top;
+  const BoxCmd *command;
+};
+
+class Checker {
+public:
+  Checker(Program &program, SourceManager &sm, DiagnosticsEngine &diags, const CheckOptions &options,
+          ProgramFacts &facts);
+  void run();
+
+  // CheckRange.cpp
+  /// Checks a RANGE and marks its groups used. Returns true when it is valid.
+  void checkRange(const RangeExpr &range);
+  /// The value of a coordinate now, if known ({top} is known only at run time).
+  std::optional<double> evaluate(const Coord &c, bool report);
+  void checkInterval(const Interval &iv);
+  /// Which populations a RANGE may reach, and which it certainly covers whole.
+  void rangeReach(const std::optional<RangeExpr> &range, std::vector<bool> &may, std::vector<bool> &all) const;
+
+  // CheckTimeStep.cpp
+  void applyMaterial(const PropCmd &p);
+  void checkRunPhase(const Command &run);
+
+private:
+  void checkCommand(const Command &c);
+  void checkStart(const Command &c);
+  void checkLoad(const LoadCmd &c);
+  void checkRestore(const RestoreCmd &c);
+  void checkBox(const BoxCmd &c);
+  void checkWall(const WallCmd &c);
+  void checkBall(const BallCmd &c);
+  void checkGen(const GenCmd &c);
+  void checkGline(const GlineCmd &c);
+  void checkSet(const SetCmd &c);
+  void checkProp(const PropCmd &c);
+  void checkImple(const ImpleCmd &c);
+  void checkHist(const HistCmd &c);
+  void checkRunCommon(const Command &c);
+  void finish();
+
+  void positive(const std::optional<Num> &n, const char *what);
+  void nonNegative(const std::optional<Num> &n, const char *what);
+  void outputInterval(const std::optional<Num> &n, const char *what);
+  void outputInterval(const std::optional<Int> &n, const char *what);
+  void assignGroup(const Word &group, const Command &by);
+  void addPopulation(Population p);
+  std::optional<std::string> resolveFile(const Word &name, const Command &c, bool isCheckpoint);
+  void checkWallInBox(const WallCmd &w);
+  void checkGenInBox(const GenCmd &g);
+
+
+public:
+  Program &program_;
+  SourceManager &sm_;
+  DiagnosticsEngine &diags_;
+  const CheckOptions &options_;
+  ProgramFacts &facts_;
+
+  // Program state, in script order.
+  const Command *startCommand_ = nullptr;
+  const Command *stopCommand_ = nullptr;
+  bool reportedAfterStop_ = false;
+  bool reportedNoDt_ = false;
+  std::optional<BoxBounds> box_;
+  struct WallState {
+    const WallCmd *created = nullptr;
+    bool velocityKnown = true;
+    double xv = 0, yv = 0;
+    double kn = 0, ks = 0, fric = 0;
+  };
+  std::map<int64_t, WallState> walls_;
+  std::unordered_map<int64_t, const BallCmd *> balls_;
+  struct GroupState {
+    std::string spelling;
+    const Command *firstAssigned = nullptr;
+    SourceRange range;
+    bool used = false;
+    bool fromFile = false;
+  };
+  std::unordered_map<std::string, GroupState> groups_;
+  std::vector<std::string> groupOrder_;
+  bool allGroupsUsed_ = false; // EXP ... GROUP writes every group
+  std::unordered_map<int64_t, const HistCmd *> hists_;
+  std::vector<Population> populations_;
+  /// Populations in the same state are one (keeps the checker linear in script size).
+  std::unordered_map<std::string, size_t> populationIndex_;
+  void mergePopulations();
+  double pileTop_ = -std::numeric_limits<double>::infinity();
+  double pileBottom_ = std::numeric_limits<double>::infinity();
+  double fastestSpeed_ = 0; // m/s: walls, INI and PROP velocities
+  std::optional<double> dt_, frac_;
+  SourceRange dtRange_;
+  bool diskMasses_ = true;
+  double gravity_ = 0;
+  struct PendingOutput {
+    const char *key;
+    int64_t interval;
+    SourceRange range;
+  };
+  std::vector<PendingOutput> pendingOutputs_;
+  std::vector<const WallCmd *> wallsAwaitingBox_;
+  std::vector<const GenCmd *> gensAwaitingBox_;
+  std::optional<std::pair<double, double>> lastReportedStep_;
+};
+
+} // namespace vbox

@@ -1,0 +1,27 @@
+//===- XyrFile.h - read the `x y r [group]` particle files of LOAD --------===//
+// LANGUAGE.md §3 LOAD and the manual's `init_xyr.dat` (written by EXP): one
+// particle per line, fields separated by blanks or commas, blank lines and
+// `#`/`!`/`;` comment lines ignored. Errors point into the data file itself.
+#pragma once
+
+#include "Diagnostic.h"
+
+#include <string>
+#include <vector>
+
+namespace vbox {
+
+struct XyrParticle {
+  double x = 0, y = 0, r = 0; // m
+  std::string group;          // empty when the line has three fields
+};
+
+struct XyrContents {
+  std::vector<XyrParticle> particles;
+  unsigned errors = 0;
+};
+
+/// Reads buffer `file`, reporting each bad line at its own file:line:col.
+XyrContents readXyrFile(const SourceManager &sm, FileId file, DiagnosticsEngine &diags);
+
+} // namespace vbox

@@ -1,0 +1,6 @@
+# Unit tests of the front end (frontend/): one file per source file.
+add_executable(vboxc_frontend_tests
+  LexerTest.cpp
+)
+target_link_libraries(vboxc_frontend_tests PRIVATE vboxc_frontend GTest::gtest_main)
+gtest_discover_tests(vboxc_frontend_tests)
