@@ -1,2 +1,6 @@
-# bench: targets are added here by the work that fills this directory.
-add_subdirectory(compile)
+# bench: benchmarks, one folder each (present ones only); results are reported in docs/.
+foreach(bench check compile engine generate)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${bench}/CMakeLists.txt")
+    add_subdirectory(${bench})
+  endif()
+endforeach()
