@@ -367,7 +367,14 @@ private:
   void lower(const std::monostate &) {}
   void lower(const ir::StartSceneOp &) {}
   void lower(const ir::RestoreOp &) { unsupported("RES (restore from a checkpoint)"); }
-  void lower(const ir::LoadOp &) { unsupported("LOAD"); }
+  void lower(const ir::LoadOp &o) {
+    auto bound = [&](const std::optional<ir::Range> &r, bool high) {
+      return r ? value(high ? r->hi : r->lo) : f(0);
+    };
+    op("vboxc_load", {builder_.CreateGlobalStringPtr(o.path, "path"), f(o.scale), n(o.x ? 1 : 0),
+                      bound(o.x, false), bound(o.x, true), n(o.y ? 1 : 0), bound(o.y, false),
+                      bound(o.y, true)});
+  }
   void lower(const ir::SetBoxOp &o) {
     op("vboxc_box", {f(o.left), f(o.right), f(o.bottom), f(o.height)});
   }
@@ -483,7 +490,7 @@ private:
     case Key::Disk: op("vboxc_set_param", {n(VBOX_PARAM_DISK), f(o.value)}); break;
     case Key::Gravity: op("vboxc_set_gravity", {f(o.value), f(o.value2)}); break;
     case Key::Seed: op("vboxc_seed", {f(o.value)}); break;
-    case Key::Frac: unsupported("SET FRAC"); break;
+    case Key::Frac: op("vboxc_set_param", {n(VBOX_PARAM_FRAC), f(o.value)}); break;
     case Key::StepBar: ignored("SET STEPBAR (progress)"); break;
     case Key::SaveInterval:
     case Key::PrintInterval:

@@ -1,17 +1,17 @@
 // SceneSupport: the support code of generated scene programs, compiled to bitcode and linked
 // into each scene module, so its small functions inline into `main` with the scene's literal
 // arguments (STYLE.md §4). It owns the program's options, the error reports at script lines,
-// RANGE terms as the scene area's Selector, GEN/GLINE/BALL placement and EXP.
+// RANGE terms as the scene area's Selector, GEN/GLINE/BALL placement, EXP and LOAD files.
 #include "SceneSupport.h"
 
 #include "generate/GenPlacement.h"
+#include "io/XyrFile.h"
 #include "select/Selector.h"
 
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <string>
 #include <sys/stat.h>
 #include <vector>
@@ -360,26 +360,41 @@ int vboxc_export(vboxc_program *p, uint32_t line, const vboxc_term *terms, int32
                  const char *path, int32_t withGroup) {
   if (int status = buildSelector(p, line, terms, count))
     return status;
-  mkdir(p->outDir.c_str(), 0777); // an existing directory is fine; fopen reports the rest
-  const std::string file = p->outDir + "/" + path;
-  const std::string temporary = file + ".tmp";
-  std::FILE *out = std::fopen(temporary.c_str(), "w");
-  if (!out)
-    return fail(p, line, VBOX_ERR_IO, ("cannot write '" + file + "': " + std::strerror(errno)).c_str());
   vbox_particle_view view{};
   vbox_particles_view(p->world, &view);
-  for (uint64_t i = 0; i < view.n; ++i) {
-    if (!p->selector.empty() && !p->selector.contains(view.x[i], view.y[i], view.group[i]))
+  vbox::io::ParticleColumns columns;
+  columns.x = {view.x, view.n};
+  columns.y = {view.y, view.n};
+  columns.radius = {view.radius, view.n};
+  columns.group = {view.group, view.n};
+  std::vector<std::size_t> chosen;
+  p->selector.select(columns.x, columns.y, columns.group, chosen);
+  std::vector<std::uint32_t> indices(chosen.begin(), chosen.end());
+  mkdir(p->outDir.c_str(), 0777); // an existing directory is fine; the writer reports the rest
+  const vbox::io::IoStatus written = vbox::io::writeXyr(columns, p->groups, indices, withGroup != 0,
+                                                        p->outDir + "/" + path);
+  return written.ok() ? 0 : fail(p, line, VBOX_ERR_IO, written.message().c_str());
+}
+
+int vboxc_load(vboxc_program *p, uint32_t line, const char *path, double scale, int32_t hasX,
+               double xlo, double xhi, int32_t hasY, double ylo, double yhi) {
+  std::vector<vbox::io::XyrRow> rows;
+  const vbox::io::IoStatus read = vbox::io::readXyr(path, rows);
+  if (!read.ok())
+    return fail(p, line, VBOX_ERR_IO, read.message().c_str());
+  for (const vbox::io::XyrRow &row : rows) {
+    const double x = row.x * scale, y = row.y * scale, r = row.r * scale;
+    if ((hasX && !(x >= xlo && x < xhi)) || (hasY && !(y >= ylo && y < yhi)))
       continue;
-    // %.17g: the file reads back to the same doubles (LOAD of an EXP is exact).
-    std::fprintf(out, "%.17g %.17g %.17g", view.x[i], view.y[i], view.radius[i]);
-    if (withGroup && view.group[i] >= 0 && static_cast<std::size_t>(view.group[i]) < p->groups.size())
-      std::fprintf(out, " %s", p->groups[view.group[i]].c_str());
-    std::fputc('\n', out);
+    int32_t group = -1;
+    if (!row.group.empty()) {
+      group = vbox_group_index(p->world, row.group.c_str());
+      if (group == static_cast<int32_t>(p->groups.size()))
+        p->groups.push_back(row.group);
+    }
+    if (int status = checked(p, line, vbox_add_particle(p->world, x, y, r, group, nullptr)))
+      return status;
   }
-  const bool written = std::fflush(out) == 0 && std::ferror(out) == 0;
-  if (std::fclose(out) != 0 || !written || std::rename(temporary.c_str(), file.c_str()) != 0)
-    return fail(p, line, VBOX_ERR_IO, ("cannot write '" + file + "'").c_str());
   return 0;
 }
 

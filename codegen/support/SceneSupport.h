@@ -85,6 +85,9 @@ int vboxc_free(vboxc_program *p, uint32_t line, const vboxc_term *terms, int32_t
 int vboxc_velocity(vboxc_program *p, uint32_t line, const vboxc_term *terms, int32_t count,
                    uint32_t mask, double xv, double yv, double spin);
 int vboxc_delete(vboxc_program *p, uint32_t line, const vboxc_term *terms, int32_t count);
+/* LOAD file [SCALE] [X lo hi] [Y lo hi]: particles of an "x y r [group]" file. */
+int vboxc_load(vboxc_program *p, uint32_t line, const char *path, double scale, int32_t hasX,
+               double xlo, double xhi, int32_t hasY, double ylo, double yhi);
 int vboxc_export(vboxc_program *p, uint32_t line, const vboxc_term *terms, int32_t count,
                  const char *path, int32_t withGroup);
 
