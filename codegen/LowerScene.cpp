@@ -98,6 +98,9 @@ public:
     }
     module_ = std::move(*kernels);
     module_->setModuleIdentifier(scene_.name);
+    // Both are generic x86-64 bitcode; retargetModule sets the real target after linking.
+    (*support)->setTargetTriple(module_->getTargetTriple());
+    (*support)->setDataLayout(module_->getDataLayout());
     if (llvm::Linker::linkModules(*module_, std::move(*support))) {
       error({}, "cannot link the scene support bitcode into the kernels");
       return nullptr;
@@ -110,10 +113,10 @@ public:
 
 private:
   void error(ir::Location loc, std::string message) {
-    issues_.push_back({Issue::Error, loc.line, loc.column, std::move(message)});
+    issues_.push_back({Issue::Error, loc, std::move(message)});
   }
   void warning(ir::Location loc, std::string message) {
-    issues_.push_back({Issue::Warning, loc.line, loc.column, std::move(message)});
+    issues_.push_back({Issue::Warning, loc, std::move(message)});
   }
 
   // ---- types and constants

@@ -8,13 +8,29 @@
 #include "codegen/JitSession.h"
 #include "codegen/LowerScene.h"
 #include "codegen/ObjectEmitter.h"
+#include "generate/GenPlacement.h"
+#include "io/XyrFile.h"
 #include "ir/Passes.h"
+#include "select/Selector.h"
+#include "vboxrt.h"
 
 #include <llvm/IR/Verifier.h>
 #include <llvm/Support/FileSystem.h>
 #include <llvm/Support/raw_ostream.h>
 
 namespace vbox::codegen {
+namespace {
+
+/// One function of each runtime object the scene support code calls, so a host of the JIT
+/// (vboxc, built with ENABLE_EXPORTS) links those objects and exports their symbols.
+[[gnu::used]] const void *const kRuntimeAnchors[] = {
+    reinterpret_cast<const void *>(&vbox_create),
+    reinterpret_cast<const void *>(&vbox::placeParticles),
+    reinterpret_cast<const void *>(&vbox::validateInterval),
+    reinterpret_cast<const void *>(&vbox::io::readXyr),
+};
+
+} // namespace
 
 bool runScenePasses(ir::Scene &scene, std::vector<ir::Issue> &issues) {
   ir::ScenePassManager passes;

@@ -13,6 +13,7 @@ const DiagInfo kDiagTable[] = {
 #include "LexDiagnostics.def"
 #include "ParseDiagnostics.def"
 #include "CheckDiagnostics.def"
+#include "../ir/CompileDiagnostics.def"
 #undef DIAG
 };
 static_assert(sizeof(kDiagTable) / sizeof(kDiagTable[0]) == diag::NUM_DIAGNOSTICS);

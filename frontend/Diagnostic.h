@@ -21,6 +21,7 @@ enum DiagId : uint16_t {
 #include "LexDiagnostics.def"
 #include "ParseDiagnostics.def"
 #include "CheckDiagnostics.def"
+#include "../ir/CompileDiagnostics.def"
 #undef DIAG
   NUM_DIAGNOSTICS
 };

@@ -55,7 +55,7 @@ private:
 
   Location location(SourceRange range) const {
     const PresumedLoc p = sm_.decode(range.begin);
-    return {p.line, p.column};
+    return {p.line, p.column, range.begin.raw()};
   }
 
   template <class T> void add(T op) { scene_.add(std::move(op), loc_); }

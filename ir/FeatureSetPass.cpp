@@ -27,7 +27,7 @@ public:
   void run(Scene &scene, std::vector<Issue> &issues) override {
     if (!scene.ops.empty() && std::count_if(scene.ops.begin(), scene.ops.end(), isRun) !=
                                   static_cast<std::ptrdiff_t>(scene.phases.size())) {
-      issues.push_back({Issue::Error, 0, 0, "feature-set needs the material-table pass first"});
+      issues.push_back({Issue::Error, {}, "feature-set needs the material-table pass first"});
       return;
     }
     std::size_t phase = 0;

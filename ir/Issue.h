@@ -8,9 +8,17 @@
 
 namespace vbox::ir {
 
+/// Where an op came from in the script (1-based line and column, 0 when built by hand), and
+/// the front end's raw SourceLoc of its command (0: none), so drivers can show the line.
+struct Location {
+  std::uint32_t line = 0;
+  std::uint32_t column = 0;
+  std::uint32_t source = 0;
+};
+
 struct Issue {
   enum Severity { Error, Warning, Note } severity = Error;
-  std::uint32_t line = 0, column = 0;
+  Location loc;
   std::string message;
 };
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "ir/Analyses.h"
+#include "ir/Issue.h"
 #include "ir/Value.h"
 
 #include <array>
@@ -15,12 +16,6 @@
 #include <vector>
 
 namespace vbox::ir {
-
-/// Where an op came from in the script (1-based; 0 when built by hand).
-struct Location {
-  std::uint32_t line = 0;
-  std::uint32_t column = 0;
-};
 
 /// Half-open interval [lo, hi) of one coordinate, metres (the Selector's rule).
 struct Range {

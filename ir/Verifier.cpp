@@ -40,7 +40,7 @@ public:
 
 private:
   void error(Location loc, std::string message) {
-    issues_.push_back({Issue::Error, loc.line, loc.column, std::move(message)});
+    issues_.push_back({Issue::Error, loc, std::move(message)});
   }
 
   void finite(Location loc, const char *what, double value) {

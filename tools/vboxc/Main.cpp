@@ -1,17 +1,22 @@
 //===- Main.cpp - the vboxc driver: options, actions, exit codes ----------===//
 // One pipeline, run as far as the chosen Action (MLIR Toy's `-emit=` driver):
-//   tokens -> ast -> check
-// Each later stage (scene, llvm, object, run) is one more enumerator after
-// Check and one more step in runPipeline(); the options that select them go in
-// addActionOptions(). Exit codes (TEAM.md): 0 clean, 1 script errors, 2 usage.
+//   tokens -> ast -> check -> scene -> llvm -> executable | run
+// Each stage is one enumerator and one step in runPipeline(); the options that
+// select them go in addActionOptions(). The stages after the checker are
+// codegen/Pipeline.h. Exit codes (TEAM.md): 0 clean, 1 script errors, 2 usage;
+// --run returns the scene program's own exit code.
 #include "Ast.h"
 #include "Checker.h"
 #include "DiagnosticRenderer.h"
 #include "Lexer.h"
 #include "Parser.h"
+#include "codegen/Pipeline.h"
+#include "ir/BuildScene.h"
+#include "ir/Printer.h"
 
 #include <CLI/CLI.hpp>
 
+#include <functional>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -19,7 +24,7 @@
 namespace {
 
 /// How far to run the pipeline, in pipeline order.
-enum class Action { Tokens, Ast, Check };
+enum class Action { Tokens, Ast, Check, Scene, Llvm, Executable, Run };
 
 enum ExitCode { ExitClean = 0, ExitScriptErrors = 1, ExitUsage = 2 };
 
@@ -31,12 +36,83 @@ struct DriverOptions {
   unsigned errorLimit = 100;
   bool warningsAsErrors = false;
   bool showDiagnosticIds = false;
+  // code generation
+  bool emitScene = false, emitIr = false, run = false, noSpecialize = false;
+  std::string output;    // -o
+  std::string optLevel = "3";
+  std::string targetCpu; // --target-cpu
+  std::vector<std::string> programArgs; // after `--`, for --run
 };
 
 void addActionOptions(CLI::App &app, DriverOptions &o) {
   app.add_flag("--check", o.check, "Check the scripts (syntax, meaning, time step) and report every problem");
-  app.add_option("--emit", o.emit, "Stop after a stage and print it: tokens or ast")
-      ->check(CLI::IsMember({"tokens", "ast"}));
+  app.add_option("--emit", o.emit, "Stop after a stage and print it: tokens, ast, scene or ir")
+      ->check(CLI::IsMember({"tokens", "ast", "scene", "ir"}));
+  app.add_flag("--emit-scene", o.emitScene, "Print the Scene IR with its analyses (same as --emit=scene)");
+  app.add_flag("--emit-ir", o.emitIr, "Print the optimised LLVM IR (-O0: unoptimised; same as --emit=ir)");
+  app.add_option("-o", o.output, "Compile to a standalone executable")->type_name("FILE");
+  app.add_flag("--run", o.run, "Compile in-process (JIT) and run; program options follow `--`");
+  app.add_option("-O", o.optLevel, "Optimisation level: 3 (default) or 0")
+      ->check(CLI::IsMember({"0", "3"}));
+  app.add_flag("--no-specialize", o.noSpecialize, "Run every phase on the runtime's generic reference kernels");
+  app.add_option("--target-cpu", o.targetCpu, "CPU to generate code for (default: this machine's)")
+      ->type_name("CPU");
+}
+
+/// IR-pass and lowering problems as diagnostics at their commands.
+void reportIssues(const std::vector<vbox::ir::Issue> &issues, vbox::DiagnosticsEngine &diags) {
+  for (const vbox::ir::Issue &issue : issues)
+    diags.report(vbox::SourceLoc::fromRaw(issue.loc.source),
+                 issue.severity == vbox::ir::Issue::Error ? vbox::diag::err_scene_compile
+                                                           : vbox::diag::warn_scene_compile)
+        << issue.message;
+}
+
+/// The stages after the checker for one script; returns the exit code of --run, else -1.
+int compileScript(Action action, const DriverOptions &o, vbox::CheckedProgram &checked,
+                  const vbox::SourceManager &sm, const std::string &path,
+                  vbox::DiagnosticsEngine &diags, std::function<void()> flushDiagnostics) {
+  vbox::ir::Scene scene = vbox::ir::buildScene(checked, sm, path);
+  std::vector<vbox::ir::Issue> issues;
+  const bool analysed = vbox::codegen::runScenePasses(scene, issues);
+  reportIssues(issues, diags);
+  if (!analysed)
+    return -1;
+  if (action == Action::Scene) {
+    std::cout << vbox::ir::printScene(scene);
+    return -1;
+  }
+  vbox::codegen::CompileOptions options;
+  options.specialise = !o.noSpecialize;
+  options.level = o.optLevel == "0" ? vbox::codegen::OptLevel::O0 : vbox::codegen::OptLevel::O3;
+  options.targetCpu = o.targetCpu;
+  issues.clear();
+  auto compiled = vbox::codegen::compileScene(scene, options, issues);
+  reportIssues(issues, diags);
+  if (!compiled) {
+    diags.report(vbox::SourceLoc(), vbox::diag::err_codegen_internal) << llvm::toString(compiled.takeError());
+    return -1;
+  }
+  if (!*compiled)
+    return -1;
+  switch (action) {
+  case Action::Llvm:
+    std::cout << vbox::codegen::moduleText(**compiled);
+    return -1;
+  case Action::Executable:
+    if (llvm::Error error = vbox::codegen::writeExecutable(**compiled, o.output))
+      diags.report(vbox::SourceLoc(), vbox::diag::err_program_build) << llvm::toString(std::move(error));
+    return -1;
+  default: {
+    flushDiagnostics();
+    auto status = vbox::codegen::runInProcess(std::move(*compiled), path, o.programArgs);
+    if (!status) {
+      diags.report(vbox::SourceLoc(), vbox::diag::err_jit_run) << llvm::toString(status.takeError());
+      return -1;
+    }
+    return *status;
+  }
+  }
 }
 
 void printTokens(const vbox::SourceManager &sm, vbox::FileId file, vbox::DiagnosticsEngine &diags) {
@@ -53,6 +129,21 @@ void printTokens(const vbox::SourceManager &sm, vbox::FileId file, vbox::Diagnos
 int runPipeline(Action action, const DriverOptions &o) {
   vbox::SourceManager sm;
   vbox::DiagnosticsEngine diags;
+  int runStatus = -1;
+  bool flushed = false;
+  // Diagnostics print once: before a --run program starts, else at the end.
+  auto flush = [&] {
+    if (flushed)
+      return;
+    flushed = true;
+    diags.sortByLocation();
+    if (o.diagnosticsFormat == "json") {
+      vbox::renderJson(diags, sm, std::cout);
+    } else {
+      vbox::renderText(diags, sm, std::cerr, o.showDiagnosticIds);
+      vbox::renderSummary(diags, std::cerr);
+    }
+  };
   diags.setErrorLimit(o.errorLimit);
   diags.setWarningsAsErrors(o.warningsAsErrors);
   for (const std::string &path : o.inputs) {
@@ -71,16 +162,14 @@ int runPipeline(Action action, const DriverOptions &o) {
       vbox::dumpAst(program, sm, std::cout);
       continue;
     }
-    vbox::checkProgram(std::move(program), sm, diags);
+    vbox::CheckedProgram checked = vbox::checkProgram(std::move(program), sm, diags);
+    if (action > Action::Check && checked.ok && !diags.hasErrors())
+      runStatus = compileScript(action, o, checked, sm, path, diags, flush);
   }
-  diags.sortByLocation();
-  if (o.diagnosticsFormat == "json") {
-    vbox::renderJson(diags, sm, std::cout);
-  } else {
-    vbox::renderText(diags, sm, std::cerr, o.showDiagnosticIds);
-    vbox::renderSummary(diags, std::cerr);
-  }
-  return diags.hasErrors() ? ExitScriptErrors : ExitClean;
+  flush();
+  if (diags.hasErrors())
+    return ExitScriptErrors;
+  return runStatus >= 0 ? runStatus : ExitClean;
 }
 
 } // namespace
@@ -89,6 +178,13 @@ int main(int argc, char **argv) {
   CLI::App app{"vboxc: the compiler for VBOX 2D discrete-element scripts (VBOX 1.4)", "vboxc"};
   app.set_version_flag("--version", std::string("vboxc ") + VBOXC_VERSION + " (VBOX 1.4 scripts)");
   DriverOptions o;
+  // Everything after `--` belongs to the scene program that --run starts.
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]) == "--") {
+      o.programArgs.assign(argv + i + 1, argv + argc);
+      argc = i;
+      break;
+    }
   app.add_option("scripts", o.inputs, "VBOX scripts (push.py ...)")->required();
   addActionOptions(app, o);
   app.add_option("--diagnostics-format", o.diagnosticsFormat, "text (clang style, on stderr) or json (on stdout)")
@@ -101,16 +197,27 @@ int main(int argc, char **argv) {
   } catch (const CLI::ParseError &e) {
     return app.exit(e) == 0 ? ExitClean : ExitUsage;
   }
-  if (o.check && !o.emit.empty()) {
-    std::cerr << "vboxc: error: --check and --emit choose different actions; give one\n";
+  if (o.emitScene) o.emit = o.emit.empty() ? "scene" : o.emit + ",";
+  if (o.emitIr) o.emit = o.emit.empty() ? "ir" : o.emit + ",";
+  const int chosen = (o.check ? 1 : 0) + (o.emit.empty() ? 0 : 1) + (o.output.empty() ? 0 : 1) + (o.run ? 1 : 0);
+  if (chosen > 1 || o.emit.find(',') != std::string::npos) {
+    std::cerr << "vboxc: error: --check, --emit, -o and --run choose different actions; give one\n";
     return ExitUsage;
   }
   Action action;
   if (o.emit == "tokens") action = Action::Tokens;
   else if (o.emit == "ast") action = Action::Ast;
+  else if (o.emit == "scene") action = Action::Scene;
+  else if (o.emit == "ir") action = Action::Llvm;
+  else if (!o.output.empty()) action = Action::Executable;
+  else if (o.run) action = Action::Run;
   else if (o.check) action = Action::Check;
   else {
-    std::cerr << "vboxc: error: no action given; use --check (or --emit=tokens|ast)\n";
+    std::cerr << "vboxc: error: no action given; use --check, -o FILE, --run or --emit=tokens|ast|scene|ir\n";
+    return ExitUsage;
+  }
+  if (action > Action::Check && o.inputs.size() != 1) {
+    std::cerr << "vboxc: error: -o, --run and --emit=scene|ir take one script\n";
     return ExitUsage;
   }
   return runPipeline(action, o);

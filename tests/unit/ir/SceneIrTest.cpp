@@ -98,7 +98,7 @@ bool analyse(Scene &scene, std::vector<Issue> &issues) {
 std::string messages(const std::vector<Issue> &issues) {
   std::string text;
   for (const Issue &issue : issues)
-    text += std::to_string(issue.line) + ": " + issue.message + "\n";
+    text += std::to_string(issue.loc.line) + ": " + issue.message + "\n";
   return text;
 }
 
