@@ -9,6 +9,7 @@
 #include "select/Selector.h"
 
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -127,6 +128,23 @@ bool parseThreads(const char *text, long &threads) {
   errno = 0;
   threads = std::strtol(text, &end, 10);
   return errno == 0 && end && *end == '\0' && threads >= 1 && threads <= 4096;
+}
+
+/// Runs `cycle` and, unless quiet, reports the phase's speed: steps, seconds and
+/// particle-steps per second (the benchmark figure of docs/compiler.md).
+template <class Cycle> int timedRun(vboxc_program *p, uint32_t line, Cycle cycle) {
+  const uint64_t step0 = vbox_step(p->world);
+  const uint64_t particles = vbox_particle_count(p->world);
+  const auto start = std::chrono::steady_clock::now();
+  const int status = checked(p, line, cycle());
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const uint64_t steps = vbox_step(p->world) - step0;
+  if (!p->quiet && status == 0)
+    std::printf("%s:%u: %llu steps of %llu particles in %.3f s, %.3g particle-steps/s\n",
+                p->script.c_str(), line, static_cast<unsigned long long>(steps),
+                static_cast<unsigned long long>(particles), seconds,
+                seconds > 0 ? static_cast<double>(steps) * static_cast<double>(particles) / seconds : 0.0);
+  return status;
 }
 
 } // namespace
@@ -424,13 +442,13 @@ static void useKernels(vboxc_program *p, uint32_t line, const vboxc_kernel_plan 
 
 int vboxc_run(vboxc_program *p, uint32_t line, const vboxc_kernel_plan *plan, uint64_t steps) {
   useKernels(p, line, plan);
-  return checked(p, line, vbox_cycle(p->world, steps));
+  return timedRun(p, line, [&] { return vbox_cycle(p->world, steps); });
 }
 
 int vboxc_run_wall(vboxc_program *p, uint32_t line, const vboxc_kernel_plan *plan, int32_t wall,
                    double distance) {
   useKernels(p, line, plan);
-  return checked(p, line, vbox_run_wall_distance(p->world, wall, distance, 0));
+  return timedRun(p, line, [&] { return vbox_run_wall_distance(p->world, wall, distance, 0); });
 }
 
 } // extern "C"
