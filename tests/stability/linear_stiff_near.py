@@ -7,7 +7,7 @@
 #   DT 9e-8 s lies between the guaranteed step and the critical step: warned.
 # Observed: LAMMPS, the same lattice (periodic): limit 1.023e-7..1.046e-7 s, so it runs;
 #   the frictional variant (FRIC 0.5) diverges at 5.23e-8 s, which the warning band covers.
-# The walls just touch the lattice (inputs/ from make_lattices.py).
+# The walls just touch the lattice (inputs/make_lattices.py).
 START
 SET disk on
 BOX left 0.0 right 0.027 bottom 0.0 height 0.023 kn=1e12 ks=1e12 fric 0.0

@@ -8,7 +8,7 @@
 #   the bonds (ebmod 2e8, circular section for spheres) add stiffness; rotation limits:
 #   guaranteed 0.0472 s, critical 0.0668 s. DT 0.05 lies between them: a warning, not an error.
 # Observed: LAMMPS, settled 4 km pile of these spheres, FRIC 0.3, undamped, no bonds: limit
-#   0.082-0.084 s (x0.845 for DAMP 0.4 gives about 0.07 s), so the manual's DT 0.05 runs, at
+#   0.085-0.087 s (x0.845 for DAMP 0.4 gives about 0.072 s), so the manual's DT 0.05 runs, at
 #   about 0.7 of the limit. VBOX itself ran this scene at DT 0.05.
 START
 SET disk off

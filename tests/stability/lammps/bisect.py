@@ -209,8 +209,9 @@ def pile_settle_input(s, restart, dt_settle):
              f"set type 3 diameter {2 * r2:.12g}",
              f"set type 1 mass {m1:.12g}", f"set type 2 mass {m2:.12g}",
              f"set type 3 mass {m2:.12g}",
-             "displace_atoms all random 1.0 0.0 0.0 99 units box",
              "group floor type 3", "group mobile subtract all floor",
+             # break the square lattice's symmetry: x jitter of 1 % of the spacing
+             f"displace_atoms mobile random {0.01 * spacing:.9g} 0.0 0.0 99 units box",
              "pair_style granular", pair_coeff(s, 2.0),
              integrator(s, "mobile"),
              "fix grav mobile gravity 9.8 vector 0 -1 0",

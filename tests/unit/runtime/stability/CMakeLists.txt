@@ -1,4 +1,7 @@
-# Unit tests of the critical time step estimates (PHYSICS.md §9, §12 V2, V10).
-add_executable(stability_tests CriticalTimeStepTest.cpp)
+# Unit tests of the critical time step estimates (PHYSICS.md §9, §12 V2, V3, V4, V10) and of
+# the predictions written in the stability suite (tests/stability/*.py).
+add_executable(stability_tests CriticalTimeStepTest.cpp SuitePredictionTest.cpp)
 target_link_libraries(stability_tests PRIVATE vboxrt_stability GTest::gtest_main)
+target_compile_definitions(stability_tests PRIVATE
+  VBOX_STABILITY_SUITE_DIR="${PROJECT_SOURCE_DIR}/tests/stability")
 gtest_discover_tests(stability_tests)

@@ -164,7 +164,7 @@ TEST(Scene, PushWithSpheresIsStableWithMargin) {
   EXPECT_NEAR(e.rayleigh, 0.192488, 5e-7);
   // Bonded phase after DEL above 4 km, fric 0.3, ebmod = gbmod = 2e8: the manual runs it at
   // DT 0.05, so it must not be refused (LAMMPS puts the undamped limit of this pile near
-  // 0.083 s; with DAMP 0.4 about 0.07 s).
+  // 0.086 s; with DAMP 0.4 about 0.072 s).
   SceneInput bonded = pushScene(MassConvention::Sphere, 0.3, 2e8);
   bonded.load.pileHeight = 4000.0 - 10.0;
   EXPECT_NE(classifyTimeStep(0.05, estimateScene(bonded)), Verdict::Refused);

@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
-"""Writes the LOAD files of the stability suite (inputs/*.dat): compressed triangular
+"""Writes the LOAD files of the stability suite (*.dat beside it): compressed triangular
 lattices, `x y r [group]` per line, so that every particle starts with six loaded contacts
 (the stiff scenes then show their instability within a few hundred steps instead of after a
 long settling). Also prints the wall nodes that just touch the lattice.
 
-Usage: make_lattices.py   (rewrites inputs/; deterministic)
+Usage: make_lattices.py   (rewrites the .dat files here; deterministic)
 """
 import math
 import os
@@ -28,7 +28,7 @@ def lattice(radius, overlap_ratio, nx, ny, groups=None, seed=4711):
 
 
 def write(name, rows):
-    with open(os.path.join(HERE, "inputs", name), "w") as f:
+    with open(os.path.join(HERE, name), "w") as f:
         for x, y, r, g in rows:
             f.write(f"{x:.12g} {y:.12g} {r:.12g}" + (f" {g}\n" if g else "\n"))
     xs = [x for x, _, _, _ in rows]
