@@ -6,7 +6,9 @@ Writes one LAMMPS input per scene into this folder (<scene>.in, plus <scene>.set
 gravity piles), runs `lmp` with one process, and prints a table (docs/stability.md).
 
 Usage: bisect.py --estimator BUILD/tests/stability/stability_estimate [--scene NAME ...]
-       [--write-only] [--out results.json]
+       [--write-only] [--out results.json] [--inputs DIR] [--dt DT ...] [--verify]
+--verify (the ctest): each scene must be stable at the estimator's guaranteed step and
+diverge at 1.5x its critical step; exit status 1 otherwise.
 
 Conventions, and how they map onto VBOX (PHYSICS.md):
 * LAMMPS `hertz/material` takes Young's modulus E and uses E_eff = E/(2(1-nu^2)) for like
@@ -339,7 +341,7 @@ def hertz_impact_time(s):
 
 def prepare(name, s, args, workdir):
     """Writes the scene's inputs; settles a pile. Returns (test input, v_ref, factor, top)."""
-    path = os.path.join(HERE, f"{name}.in")
+    path = os.path.join(args.inputs, f"{name}.in")
     if s["kind"] == "lattice":
         open(path, "w").write(lattice_input(s))
         return path, s["v0"], 10.0, None
@@ -347,7 +349,7 @@ def prepare(name, s, args, workdir):
         s = dict(s, tc=hertz_impact_time(s))
         open(path, "w").write(impact_input(s))
         return path, s["v0"], 2.0, None
-    settle = os.path.join(HERE, f"{name}.settle.in")
+    settle = os.path.join(args.inputs, f"{name}.settle.in")
     first = estimate(args.estimator, s)
     open(settle, "w").write(pile_settle_input(s, "settled.restart", 0.25 * float(first["pfc"])))
     open(path, "w").write(pile_test_input(s, "settled.restart"))
@@ -375,7 +377,12 @@ def main():
     ap.add_argument("--dt", type=float, action="append", default=[],
                     help="run the scene(s) at these DT only and report stable/diverged")
     ap.add_argument("--out")
+    ap.add_argument("--inputs", default=HERE, help="where to write the LAMMPS inputs")
+    ap.add_argument("--verify", action="store_true",
+                    help="stable at the guaranteed step, diverged at 1.5x critical")
     args = ap.parse_args()
+    os.makedirs(args.inputs, exist_ok=True)
+    failures = 0
     names = args.scene or list(SCENES)
     results = {}
     for name in names:
@@ -386,6 +393,15 @@ def main():
             continue
         est = estimate(args.estimator, s, top)
         critical, safe = float(est["critical"]), float(est["safe"])
+        if args.verify:
+            for dt, want in ((safe, False), (1.5 * critical, True)):
+                bad = diverged(run_lammps(path, dt, workdir), v_ref, factor)
+                ok = bad == want
+                failures += not ok
+                print(f"{name:20s} DT {dt:.4g} s: {'diverged' if bad else 'stable'}, expected "
+                      f"{'diverged' if want else 'stable'}: {'ok' if ok else 'MISMATCH'}",
+                      flush=True)
+            continue
         if args.dt:
             for dt in args.dt:
                 bad = diverged(run_lammps(path, dt, workdir), v_ref, factor)
@@ -404,6 +420,7 @@ def main():
               f"{measured / safe:.3f}  ({est['label']}: {est['reason']})", flush=True)
     if args.out:
         json.dump(results, open(args.out, "w"), indent=1)
+    return 1 if failures else 0
 
 
 if __name__ == "__main__":
