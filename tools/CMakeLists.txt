@@ -1,1 +1,6 @@
-# tools: targets are added here by the work that fills this directory.
+# tools: the drivers (vboxc, vbox, vboxplot, vboxsim) and tool libraries, one folder each.
+foreach(tool jobs vboxc vboxplot vboxsim)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${tool}/CMakeLists.txt")
+    add_subdirectory(${tool})
+  endif()
+endforeach()

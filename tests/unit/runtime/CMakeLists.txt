@@ -1,2 +1,24 @@
-# Runtime unit tests, one subdirectory per runtime area.
-add_subdirectory(stability)
+# Unit tests of the runtime, one subdirectory per area (present areas only).
+foreach(area stability select generate engine)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt")
+    add_subdirectory(${area})
+  endif()
+endforeach()
+
+# The DEM engine (runtime/): PHYSICS.md §12 validation cases, lists, determinism.
+add_executable(vboxrt_engine_tests
+  CApiTest.cpp
+  ContactBondTest.cpp
+  DeterminismTest.cpp
+  ElasticBondTest.cpp
+  EnergyTest.cpp
+  FreeFallTest.cpp
+  FrictionTest.cpp
+  HertzMindlinTest.cpp
+  LinearSpringTest.cpp
+  LocalDampingTest.cpp
+  ParticleStoreTest.cpp
+  VerletListTest.cpp
+  WallTest.cpp)
+target_link_libraries(vboxrt_engine_tests PRIVATE vboxrt GTest::gtest_main)
+gtest_discover_tests(vboxrt_engine_tests DISCOVERY_TIMEOUT 60)
