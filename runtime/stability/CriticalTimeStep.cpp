@@ -286,7 +286,7 @@ SceneEstimate estimateScene(const SceneInput& scene) {
     std::snprintf(text, sizeof text,
                   "rotation: %d contacts of shear and bending stiffness %.3g N*m/rad each",
                   scene.coordination, best.kRot / z);
-  best.reason = text;
+  best.reason = best.label + ": " + text;
   if (k.damp > 0.0)
     best.reason += "; DAMP " + formatSeconds(k.damp) + " lowers the limit by " +
                    formatSeconds(best.dampingFactor);

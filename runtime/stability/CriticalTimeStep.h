@@ -166,7 +166,7 @@ struct SceneEstimate {
   double kTran = 0.0;        // N/m, that kind's sum
   double kRot = 0.0;         // N·m/rad
   std::string label;  // "60 m Hertz disks (disc masses are 80x lighter than spheres)"
-  std::string reason; // how the limit arises: contacts, load, stiffness
+  std::string reason; // label + how the limit arises: contacts, load, stiffness, damping
 };
 
 /// Mean normal force per contact on a particle of `kind` at the bottom of the pile, in N.
