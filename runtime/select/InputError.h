@@ -5,14 +5,20 @@
 #include "io/NumberText.h"
 
 #include <string>
+#include <utility>
 
 namespace vbox {
 
-/// What went wrong, in words a script author can act on. The message carries no script
-/// location: the caller (engine C ABI) prefixes the command's `file:line:col`. Messages about
-/// a data file (LOAD) carry that file's own `path:line:col` because only the reader knows it.
+/// What went wrong, in words a script author can act on. Printed clang-style as
+/// `<location>: error: <message>`, where location is the error's own when set (a LOAD data
+/// file's `path:line:col`, known only to the reader) and otherwise the script command's,
+/// which the caller (engine C ABI) knows.
 struct InputError {
+  explicit InputError(std::string what, std::string where = {})
+      : message(std::move(what)), location(std::move(where)) {}
+
   std::string message;
+  std::string location; // empty: the location of the command being run
 };
 
 /// A number as messages show it: the shortest text that reads back to it (0.03, 1e+300).

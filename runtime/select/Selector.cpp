@@ -9,17 +9,6 @@ namespace vbox {
 
 namespace {
 
-bool equalsIgnoreCase(const std::string& a, const std::string& b) {
-  if (a.size() != b.size())
-    return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    auto lower = [](unsigned char c) { return (c >= 'A' && c <= 'Z') ? c + ('a' - 'A') : c; };
-    if (lower(static_cast<unsigned char>(a[i])) != lower(static_cast<unsigned char>(b[i])))
-      return false;
-  }
-  return true;
-}
-
 /// Twice the signed area of triangle (a, b, p): > 0 when p is left of a->b. The smaller
 /// endpoint (lexicographic) is always the base, so edge (a, b) and edge (b, a) give exactly
 /// opposite values: two quads sharing an edge agree, bit for bit, on which side a point is.
@@ -107,6 +96,16 @@ std::string pointText(double x, double y) {
 }
 
 } // namespace
+
+bool sameGroupName(std::string_view a, std::string_view b) {
+  if (a.size() != b.size())
+    return false;
+  auto lower = [](unsigned char c) { return (c >= 'A' && c <= 'Z') ? c + ('a' - 'A') : c; };
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (lower(static_cast<unsigned char>(a[i])) != lower(static_cast<unsigned char>(b[i])))
+      return false;
+  return true;
+}
 
 std::optional<InputError> validateInterval(const char* axis, Interval v) {
   if (!std::isfinite(v.lo) || !std::isfinite(v.hi))
@@ -219,7 +218,7 @@ std::optional<InputError> Selector::resolveGroups(std::span<const std::string> g
       continue;
     t.groupIndex = kNoGroup;
     for (std::size_t g = 0; g < groupNames.size(); ++g)
-      if (equalsIgnoreCase(groupNames[g], t.groupName)) {
+      if (sameGroupName(groupNames[g], t.groupName)) {
         t.groupIndex = static_cast<std::int32_t>(g);
         break;
       }

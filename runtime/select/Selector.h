@@ -27,6 +27,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace vbox {
@@ -96,6 +97,9 @@ public:
 private:
   std::vector<Term> terms_;
 };
+
+/// Do two group names name the same group? ASCII case-insensitive (LANGUAGE.md §1).
+bool sameGroupName(std::string_view a, std::string_view b);
 
 /// Checks a P4 quadrilateral: every coordinate finite, not self-intersecting (opposite edges
 /// neither cross nor touch), positive signed area (counter-clockwise). Collinear consecutive
