@@ -3,10 +3,11 @@ target_include_directories(RandomTest PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
 target_link_libraries(RandomTest PRIVATE GTest::gtest_main)
 gtest_discover_tests(RandomTest)
 
-# Object libraries link their objects only into direct consumers: name all three.
-foreach(test GenPlacementTest GLineTest BallCommandTest BoxCheckTest LoadXyrTest ExportXyrTest)
+# Linked against the whole runtime (libvboxrt.a): SceneCommands calls into the engine's World.
+foreach(test GenPlacementTest GLineTest BallCommandTest BoxCheckTest LoadXyrTest ExportXyrTest
+             SceneCommandsTest)
   add_executable(${test} ${test}.cpp)
-  target_link_libraries(${test} PRIVATE vboxrt_generate vboxrt_select vboxrt_io GTest::gtest_main)
+  target_link_libraries(${test} PRIVATE vboxrt GTest::gtest_main)
   gtest_discover_tests(${test})
 endforeach()
 target_compile_definitions(LoadXyrTest PRIVATE
@@ -14,4 +15,4 @@ target_compile_definitions(LoadXyrTest PRIVATE
 
 # Not a test: prints GEN times and packing fractions for docs/generation.md.
 add_executable(gen_placement_bench GenPlacementBench.cpp)
-target_link_libraries(gen_placement_bench PRIVATE vboxrt_generate vboxrt_select vboxrt_io)
+target_link_libraries(gen_placement_bench PRIVATE vboxrt)
