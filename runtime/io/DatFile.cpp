@@ -247,7 +247,7 @@ IoStatus parseDat(const std::string &text, const std::string &path, FrameData &o
       case Column::Vy: okValue = parseNumber(words[c], vy); break;
       case Column::Spin: okValue = parseNumber(words[c], spin); break;
       case Column::Colour: okValue = parseNumber(words[c], colour) && colour <= 9; break;
-      case Column::Group: okValue = parseNumber(words[c], group) && group >= 0; break;
+      case Column::Group: okValue = parseNumber(words[c], group) && group >= -1; break;
       case Column::Fx: okValue = parseNumber(words[c], fx); break;
       case Column::Fy: okValue = parseNumber(words[c], fy); break;
       case Column::Fix: okValue = parseNumber(words[c], fix) && fix <= 7; break;
@@ -259,7 +259,7 @@ IoStatus parseDat(const std::string &text, const std::string &path, FrameData &o
         return bad("bad value '" + std::string(words[c]) + "' in column " + std::to_string(c + 1) + " (" +
                    std::string(kColumns[static_cast<size_t>(columns[c])].name) + ")");
     }
-    if (!out.groupNames.empty() && static_cast<size_t>(group) >= out.groupNames.size())
+    if (!out.groupNames.empty() && group >= 0 && static_cast<size_t>(group) >= out.groupNames.size())
       return bad("group index " + std::to_string(group) + " is not in the '# groups' line");
     out.addParticle(pid, px, py, r, static_cast<std::uint8_t>(colour), group);
     out.vx.back() = vx;

@@ -21,7 +21,7 @@ FrameData sampleFrame() {
   f.groupNames = {"ball_rand", "top"};
   f.addParticle(7, 0.1, 1.0 / 3.0, 60.0, 2, 0);
   f.addParticle(9, 40000.0, 9999.999999999998, 80.0, 9, 1);
-  f.addParticle(11, -1e-300, 5e-324, 1e-3, 0, 1);
+  f.addParticle(11, -1e-300, 5e-324, 1e-3, 0, -1); // -1: in no group
   f.vx = {1.5, -2.0, 0.0};
   f.vy = {std::nextafter(1.0, 2.0), 0.0, -0.0};
   f.spin = {0.25, 1e10, -3.0};
