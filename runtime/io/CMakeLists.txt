@@ -8,8 +8,10 @@ add_library(vboxrt_io OBJECT
   SavReader.cpp
   SavWriter.cpp
   StopSignal.cpp
+  WorldFrame.cpp
   XyrFile.cpp
 )
-target_include_directories(vboxrt_io PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
+target_include_directories(vboxrt_io PUBLIC ${PROJECT_SOURCE_DIR}/runtime ${PROJECT_SOURCE_DIR}/runtime/include)
+target_compile_options(vboxrt_io PUBLIC ${OpenMP_CXX_FLAGS})
 target_link_libraries(vboxrt_io PUBLIC ZLIB::ZLIB PkgConfig::XXHASH)
 set_target_properties(vboxrt_io PROPERTIES POSITION_INDEPENDENT_CODE ON)

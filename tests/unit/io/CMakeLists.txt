@@ -7,7 +7,8 @@ add_executable(vboxrt_io_tests
   ProgressTest.cpp
   SavFormatTest.cpp
   JobScriptTest.cpp
+  WorldFrameTest.cpp
   XyrFileTest.cpp
 )
-target_link_libraries(vboxrt_io_tests PRIVATE vboxrt_io vboxrt_draw vboxrt_progress vboxc_jobs GTest::gtest_main)
+target_link_libraries(vboxrt_io_tests PRIVATE vboxrt vboxc_jobs GTest::gtest_main)
 gtest_discover_tests(vboxrt_io_tests DISCOVERY_TIMEOUT 30)
