@@ -1,1 +1,2 @@
 # tools: targets are added here by the work that fills this directory.
+add_subdirectory(vboxsim)

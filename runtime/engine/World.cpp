@@ -678,7 +678,8 @@ void World::rebuildLists() {
   for (double r : p_.radius)
     rMax = std::max(rMax, r);
   walls_.linkPartners();
-  list_.build(p_, walls_, bonds_, plan_.skinFactor * rMax, plan_.chunkSize, plan_.threads);
+  skin_ = plan_.skinFactor * rMax;
+  list_.build(p_, walls_, bonds_, skin_, plan_.chunkSize, plan_.threads);
   walls_.markBuilt();
   listDirty_ = false;
 }
@@ -819,11 +820,8 @@ Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
   double maxDisp2 = 0.0;
   for (uint64_t c = 0; c < nChunks; ++c)
     maxDisp2 = std::max(maxDisp2, chunkLedger_[c * VBOX_LEDGER_SLOTS + VBOX_LEDGER_MAX_DISP2]);
-  double rMax = 0.0;
-  if (n > 0)
-    rMax = *std::max_element(p_.radius.begin(), p_.radius.end());
-  double skin = plan_.skinFactor * rMax, disp = std::sqrt(maxDisp2);
-  if (2.0 * disp > skin || disp + walls_.maxDisplacementSinceBuild() > skin)
+  double disp = std::sqrt(maxDisp2);
+  if (2.0 * disp > skin_ || disp + walls_.maxDisplacementSinceBuild() > skin_)
     listDirty_ = true;
   if (step_ % kGoodStateEvery == 0)
     saveGood();

@@ -167,6 +167,7 @@ private:
   double time_ = 0.0;
   uint64_t removed_ = 0;
   bool listDirty_ = true;
+  double skin_ = 0.0; ///< Verlet skin of the current lists, m
   bool edited_ = false;
   std::string error_;
   std::vector<double> chunkLedger_;

@@ -36,6 +36,8 @@ inline bool useHertz(const KernelConfig *cfg, unsigned modelA, unsigned modelB) 
   return modelA == VBOX_MODEL_HERTZ && modelB == VBOX_MODEL_HERTZ;
 }
 
+inline double smaller(double a, double b) { return a < b ? a : b; }
+
 inline void flagStatus(KernelView *v, uint64_t chunk, int64_t code, uint64_t particle) {
   int64_t *s = v->chunkStatus + 2 * chunk;
   if (s[0] == VBOX_GUARD_OK) {
@@ -77,11 +79,11 @@ inline void pairForce(const KernelConfig *cfg, KernelView *v, uint64_t chunk, ui
   double dt = cfg->dt;
   double dU = -vn * dt, dUs = vs * dt;
 
-  if (U > 0.5 * fmin(rA, rB))
+  if (U > 0.5 * smaller(rA, rB))
     flagStatus(v, chunk, VBOX_GUARD_OVERLAP, i);
 
   Material mA = materialOf(cfg, v, i), mB = materialOf(cfg, v, j);
-  double mu = fmin(mA.fric, mB.fric);
+  double mu = smaller(mA.fric, mB.fric);
   bool contactBonded = bond && bond->kind == VBOX_BOND_CONTACT;
   double fn = 0.0, fs = 0.0, ks = 0.0, strain = 0.0, slip = 0.0;
   if (U > 0.0 || contactBonded) {
@@ -205,7 +207,7 @@ inline void wallForce(const KernelConfig *cfg, KernelView *v, uint64_t chunk, ui
   (void)vn;
 
   Material m = materialOf(cfg, v, p);
-  double mu = fmin(m.fric, w->fric);
+  double mu = smaller(m.fric, w->fric);
   ContactStiffness c;
   double strain;
   if (useHertz(cfg, m.model, m.model)) {
@@ -237,8 +239,15 @@ inline void wallForce(const KernelConfig *cfg, KernelView *v, uint64_t chunk, ui
 
 } // namespace
 
-extern "C" void vbox_kernel_contact_forces(const vbox_kernel_config *cfg, vbox_kernel_view *v,
-                                           uint64_t begin, uint64_t end) {
+// Local copies of the config and the view: stores through the arrays cannot alias them, so
+// constants and array bases stay in registers across the loop.
+extern "C" void vbox_kernel_contact_forces(const vbox_kernel_config *config,
+                                           vbox_kernel_view *view, uint64_t begin,
+                                           uint64_t end) {
+  const KernelConfig local = *config;
+  KernelView localView = *view;
+  const KernelConfig *cfg = &local;
+  KernelView *v = &localView;
   uint64_t chunk = begin / cfg->chunkSize;
   double *ledger = v->chunkLedger + chunk * VBOX_LEDGER_SLOTS;
   for (uint64_t i = begin; i < end; ++i) {

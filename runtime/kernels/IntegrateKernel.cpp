@@ -36,8 +36,13 @@ inline double advance(const KernelConfig *cfg, bool fixed, double alpha, double 
 
 } // namespace
 
-extern "C" void vbox_kernel_integrate(const vbox_kernel_config *cfg, vbox_kernel_view *v,
+// Local copies of the config and the view, as in ContactForceKernel.cpp.
+extern "C" void vbox_kernel_integrate(const vbox_kernel_config *config, vbox_kernel_view *view,
                                       uint64_t begin, uint64_t end) {
+  const KernelConfig local = *config;
+  KernelView localView = *view;
+  const KernelConfig *cfg = &local;
+  KernelView *v = &localView;
   uint64_t chunk = begin / cfg->chunkSize;
   double *ledger = v->chunkLedger + chunk * VBOX_LEDGER_SLOTS;
   bool uniform = (cfg->features & VBOX_FEAT_UNIFORM_MATERIAL) != 0;
@@ -85,7 +90,8 @@ extern "C" void vbox_kernel_integrate(const vbox_kernel_config *cfg, vbox_kernel
     v->x[i] = x;
     v->y[i] = y;
     double ddx = x - v->x0[i], ddy = y - v->y0[i];
-    maxDisp2 = fmax(maxDisp2, ddx * ddx + ddy * ddy);
+    double disp2 = ddx * ddx + ddy * ddy;
+    maxDisp2 = disp2 > maxDisp2 ? disp2 : maxDisp2;
     // x - x == 0 fails exactly for NaN and Inf; one test covers position and velocity.
     if (!(x - x == 0.0 && y - y == 0.0 && w - w == 0.0)) {
       int64_t *s = v->chunkStatus + 2 * chunk;

@@ -1,0 +1,162 @@
+// vboxsim: builds the push-like benchmark scene (issue 3 "Speed") through the C ABI vboxrt.h
+// and reports particle-steps per second per phase: settling, then bonded push at 2 m/s.
+//
+// Scene: `columns` x `rows` spheres of radius 60/80 m (deterministic mix) on a staggered
+// lattice in a box with a floor and two side walls; Hertz G = 2.9e9 Pa, nu = 0.2,
+// rho = 2500 kg/m^3, SET DISK off, DT = 0.05 s. Settling: gravity, DAMP 0.4, FRIC 0. Then
+// elastic bonds (EBMOD = GBMOD = 2e8 Pa, TSTRENGTH 2e7, SSTRENGTH 4e7, FRIC 0.3) and the
+// left wall pushes at 2 m/s.
+#include "vboxrt.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <string>
+
+namespace {
+
+struct Options {
+  int columns = 250, rows = 40;
+  uint64_t settleSteps = 2000, pushSteps = 2000;
+  int threads = 0;
+  bool json = false;
+};
+
+[[noreturn]] void usage(const char *argv0) {
+  std::fprintf(stderr,
+               "usage: %s [--columns N] [--rows N] [--settle STEPS] [--push STEPS] "
+               "[--threads N] [--json]\n",
+               argv0);
+  std::exit(2);
+}
+
+Options parse(int argc, char **argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    auto next = [&]() -> const char * {
+      if (i + 1 >= argc)
+        usage(argv[0]);
+      return argv[++i];
+    };
+    char *end = nullptr;
+    auto number = [&](const char *s) {
+      long long v = std::strtoll(s, &end, 10);
+      if (*end != '\0' || v < 0)
+        usage(argv[0]);
+      return v;
+    };
+    if (a == "--columns") o.columns = static_cast<int>(number(next()));
+    else if (a == "--rows") o.rows = static_cast<int>(number(next()));
+    else if (a == "--settle") o.settleSteps = static_cast<uint64_t>(number(next()));
+    else if (a == "--push") o.pushSteps = static_cast<uint64_t>(number(next()));
+    else if (a == "--threads") o.threads = static_cast<int>(number(next()));
+    else if (a == "--json") o.json = true;
+    else usage(argv[0]);
+  }
+  if (o.columns < 2 || o.rows < 1)
+    usage(argv[0]);
+  return o;
+}
+
+int check(vbox_world *w, int status) {
+  if (status != VBOX_OK) {
+    std::fprintf(stderr, "vboxsim: %s\n", vbox_last_error(w));
+    std::exit(status);
+  }
+  return status;
+}
+
+double residentMiB() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+    if (line.rfind("VmRSS:", 0) == 0)
+      return std::strtod(line.c_str() + 6, nullptr) / 1024.0;
+  return 0.0;
+}
+
+double seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+} // namespace
+
+int main(int argc, char **argv) {
+  Options o = parse(argc, argv);
+  double rssStart = residentMiB();
+  vbox_world *w = vbox_create();
+  if (!w)
+    return 4;
+  const double spacing = 165.0, rowHeight = 150.0;
+  const double width = spacing * (o.columns + 1), height = rowHeight * (o.rows + 2);
+  check(w, vbox_set_param(w, VBOX_PARAM_THREADS, o.threads));
+  check(w, vbox_set_param(w, VBOX_PARAM_DISK, 0.0));
+  check(w, vbox_set_param(w, VBOX_PARAM_DT, 0.05));
+  check(w, vbox_set_param(w, VBOX_PARAM_GRAVITY_Y, -9.8));
+  check(w, vbox_set_box(w, -1000.0, -1000.0, width + 1000.0, height + 1000.0));
+  check(w, vbox_wall_create(w, 0, 0.0, 0.0, width, 0.0, 0.0, 0.0, 0.0));
+  check(w, vbox_wall_create(w, 1, 0.0, height, 0.0, 0.0, 0.0, 0.0, 0.0));
+  check(w, vbox_wall_create(w, 2, width, 0.0, width, height, 0.0, 0.0, 0.0));
+  vbox_material m{};
+  m.density = 2500.0;
+  m.shear = 2.9e9;
+  m.poiss = 0.2;
+  m.damp = 0.4;
+  m.model = VBOX_MODEL_HERTZ;
+  check(w, vbox_set_default_material(w, &m));
+  int32_t sand = vbox_group_index(w, "sand");
+  for (int j = 0; j < o.rows; ++j)
+    for (int i = 0; i < o.columns; ++i) {
+      double r = ((i * 7919 + j * 104729) % 3 == 0) ? 80.0 : 60.0;
+      double x = spacing * (i + 1) - (j % 2 ? 0.0 : spacing * 0.25);
+      check(w, vbox_add_particle(w, x, 85.0 + rowHeight * j, r, sand, nullptr));
+    }
+  const double n = static_cast<double>(vbox_particle_count(w));
+
+  auto t0 = std::chrono::steady_clock::now();
+  check(w, vbox_cycle(w, o.settleSteps));
+  auto t1 = std::chrono::steady_clock::now();
+
+  vbox_material fric{};
+  fric.fric = 0.3;
+  check(w, vbox_set_material(w, nullptr, VBOX_MAT_FRIC, &fric));
+  check(w, vbox_bond_elastic(w, nullptr, 2e8, 2e8, 2e7, 4e7, 10.0, 1.0, 1, 0.3));
+  uint64_t bonds = vbox_bond_count_intact(w);
+  check(w, vbox_wall_set_velocity(w, 1, 2.0, 0.0));
+  auto t2 = std::chrono::steady_clock::now();
+  check(w, vbox_cycle(w, o.pushSteps));
+  auto t3 = std::chrono::steady_clock::now();
+
+  vbox_energy e;
+  vbox_energy_get(w, &e);
+  double settle = seconds(t0, t1), push = seconds(t2, t3);
+  double settleRate = settle > 0 ? n * o.settleSteps / settle : 0.0;
+  double pushRate = push > 0 ? n * o.pushSteps / push : 0.0;
+  double bytesPerParticle = (residentMiB() - rssStart) * 1048576.0 / n;
+  if (o.json) {
+    std::printf("{\"particles\": %.0f, \"threads\": %d, \"settle_steps\": %llu, "
+                "\"settle_pss\": %.0f, \"push_steps\": %llu, \"push_pss\": %.0f, "
+                "\"bonds\": %llu, \"bonds_intact_end\": %llu, \"bytes_per_particle\": %.0f, "
+                "\"top\": %.3f, \"energy_residual\": %.3e}\n",
+                n, o.threads, static_cast<unsigned long long>(o.settleSteps), settleRate,
+                static_cast<unsigned long long>(o.pushSteps), pushRate,
+                static_cast<unsigned long long>(bonds),
+                static_cast<unsigned long long>(vbox_bond_count_intact(w)), bytesPerParticle,
+                vbox_top(w, nullptr), e.relativeResidual);
+  } else {
+    std::printf("particles %.0f, threads %d\n", n, o.threads);
+    std::printf("settling: %llu steps in %.3f s = %.3g particle-steps/s\n",
+                static_cast<unsigned long long>(o.settleSteps), settle, settleRate);
+    std::printf("push:     %llu steps in %.3f s = %.3g particle-steps/s (%llu bonds, %llu intact)\n",
+                static_cast<unsigned long long>(o.pushSteps), push, pushRate,
+                static_cast<unsigned long long>(bonds),
+                static_cast<unsigned long long>(vbox_bond_count_intact(w)));
+    std::printf("memory:   %.0f bytes per particle (resident growth)\n", bytesPerParticle);
+    std::printf("top %.1f m, energy residual %.2e\n", vbox_top(w, nullptr), e.relativeResidual);
+  }
+  vbox_destroy(w);
+  return 0;
+}
