@@ -36,6 +36,12 @@ inline bool useHertz(const KernelConfig *cfg, unsigned modelA, unsigned modelB) 
   return modelA == VBOX_MODEL_HERTZ && modelB == VBOX_MODEL_HERTZ;
 }
 
+// This chunk's ledger sums, kept in registers and written once at the end.
+struct Sums {
+  double contactStrain = 0.0, bondStrain = 0.0, slip = 0.0, bondBreak = 0.0, wallWork = 0.0;
+  double bondsBroken = 0.0;
+};
+
 inline double smaller(double a, double b) { return a < b ? a : b; }
 
 inline void flagStatus(KernelView *v, uint64_t chunk, int64_t code, uint64_t particle) {
@@ -48,7 +54,7 @@ inline void flagStatus(KernelView *v, uint64_t chunk, int64_t code, uint64_t par
 
 // Ball-ball pair k of row i (A = i, B = j; n from A to B, s = (-n_y, n_x), §3.1, §3.3-§3.4).
 inline void pairForce(const KernelConfig *cfg, KernelView *v, uint64_t chunk, uint64_t i,
-                      uint32_t k, double *ledger) {
+                      uint32_t k, Sums &sums) {
   uint32_t j = v->pairJ[k];
   double rA = v->radius[i], rB = v->radius[j];
   double dx = v->x[j] - v->x[i], dy = v->y[j] - v->y[i];
@@ -104,14 +110,14 @@ inline void pairForce(const KernelConfig *cfg, KernelView *v, uint64_t chunk, ui
       fs = r.fs;
       if (r.broken) {
         bond->broken = 1u;
-        ledger[VBOX_LEDGER_BONDS_BROKEN] += 1.0;
+        sums.bondsBroken += 1.0;
         if (cfg->features & VBOX_FEAT_LEDGER) {
           double kn = seriesStiffness(mA.kn, mB.kn);
           double before = (kn > 0.0 ? 0.5 * c.fn * c.fn / kn : 0.0) +
                           (ks > 0.0 ? 0.5 * fsTrial * fsTrial / ks : 0.0);
           double after = (kn > 0.0 ? 0.5 * fn * fn / kn : 0.0) +
                          (ks > 0.0 ? 0.5 * fs * fs / ks : 0.0);
-          ledger[VBOX_LEDGER_BOND_BREAK] += before - after;
+          sums.bondBreak += before - after;
         }
       }
     } else {
@@ -135,18 +141,18 @@ inline void pairForce(const KernelConfig *cfg, KernelView *v, uint64_t chunk, ui
     double dTheta = (v->spin[j] - v->spin[i]) * dt;
     double before = (cfg->features & VBOX_FEAT_LEDGER) ? elasticBondStrain(bond) : 0.0;
     if (elasticBondStep(bond, dU, dUs, dTheta)) {
-      ledger[VBOX_LEDGER_BONDS_BROKEN] += 1.0;
-      ledger[VBOX_LEDGER_BOND_BREAK] += before;
+      sums.bondsBroken += 1.0;
+      sums.bondBreak += before;
     } else {
       fn += bond->fn;
       fs += bond->fs;
       bondMoment = bond->m;
       if (cfg->features & VBOX_FEAT_LEDGER)
-        ledger[VBOX_LEDGER_BOND_STRAIN] += elasticBondStrain(bond);
+        sums.bondStrain += elasticBondStrain(bond);
     }
   }
-  ledger[VBOX_LEDGER_CONTACT_STRAIN] += strain;
-  ledger[VBOX_LEDGER_SLIP] += slip;
+  sums.contactStrain += strain;
+  sums.slip += slip;
 
   v->pairFx[k] = fn * nx + fs * sx;
   v->pairFy[k] = fn * ny + fs * sy;
@@ -156,7 +162,7 @@ inline void pairForce(const KernelConfig *cfg, KernelView *v, uint64_t chunk, ui
 
 // Ball-wall entry e of particle p (wall = body A, ball = body B, §3.2).
 inline void wallForce(const KernelConfig *cfg, KernelView *v, uint64_t chunk, uint64_t p,
-                      uint32_t e, double *ledger) {
+                      uint32_t e, Sums &sums) {
   const WallSegment *w = v->walls + v->wallIndex[e];
   double bx = v->x[p], by = v->y[p], r = v->radius[p];
   double relx = bx - w->x1, rely = by - w->y1;
@@ -231,9 +237,9 @@ inline void wallForce(const KernelConfig *cfg, KernelView *v, uint64_t chunk, ui
   if (cfg->features & VBOX_FEAT_LEDGER) {
     if (c.ks > 0.0)
       strain += 0.5 * fs * fs / c.ks;
-    ledger[VBOX_LEDGER_CONTACT_STRAIN] += strain;
-    ledger[VBOX_LEDGER_SLIP] += slip;
-    ledger[VBOX_LEDGER_WALL_WORK] += (fx * w->vx + fy * w->vy) * cfg->dt;
+    sums.contactStrain += strain;
+    sums.slip += slip;
+    sums.wallWork += (fx * w->vx + fy * w->vy) * cfg->dt;
   }
 }
 
@@ -250,11 +256,18 @@ extern "C" void vbox_kernel_contact_forces(const vbox_kernel_config *config,
   KernelView *v = &localView;
   uint64_t chunk = begin / cfg->chunkSize;
   double *ledger = v->chunkLedger + chunk * VBOX_LEDGER_SLOTS;
+  Sums sums;
   for (uint64_t i = begin; i < end; ++i) {
     for (uint32_t k = v->pairOffset[i], kEnd = v->pairOffset[i + 1]; k < kEnd; ++k)
-      pairForce(cfg, v, chunk, i, k, ledger);
+      pairForce(cfg, v, chunk, i, k, sums);
     if (cfg->features & VBOX_FEAT_WALLS)
       for (uint32_t e = v->wallOffset[i], eEnd = v->wallOffset[i + 1]; e < eEnd; ++e)
-        wallForce(cfg, v, chunk, i, e, ledger);
+        wallForce(cfg, v, chunk, i, e, sums);
   }
+  ledger[VBOX_LEDGER_CONTACT_STRAIN] += sums.contactStrain;
+  ledger[VBOX_LEDGER_BOND_STRAIN] += sums.bondStrain;
+  ledger[VBOX_LEDGER_SLIP] += sums.slip;
+  ledger[VBOX_LEDGER_BOND_BREAK] += sums.bondBreak;
+  ledger[VBOX_LEDGER_WALL_WORK] += sums.wallWork;
+  ledger[VBOX_LEDGER_BONDS_BROKEN] += sums.bondsBroken;
 }

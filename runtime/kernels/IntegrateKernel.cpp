@@ -14,12 +14,16 @@ using namespace vbox;
 // Advance one degree of freedom: damping from the total force F and v^{n-1/2}, then
 // v^{n+1/2} = v + (F + F_d) dt / M for a free DOF; a fixed DOF keeps its velocity and the
 // prescribed motion does the work -F v dt. Returns v^{n+1/2}.
+struct Sums {
+  double prescribed = 0.0, kinetic = 0.0, damping = 0.0, gravity = 0.0;
+};
+
 inline double advance(const KernelConfig *cfg, bool fixed, double alpha, double force,
-                      double velocity, double inertia, double *ledger) {
+                      double velocity, double inertia, Sums &sums) {
   if (fixed) {
     if (cfg->features & VBOX_FEAT_LEDGER) {
-      ledger[VBOX_LEDGER_PRESCRIBED] -= force * velocity * cfg->dt;
-      ledger[VBOX_LEDGER_KINETIC] += 0.5 * inertia * velocity * velocity;
+      sums.prescribed -= force * velocity * cfg->dt;
+      sums.kinetic += 0.5 * inertia * velocity * velocity;
     }
     return velocity;
   }
@@ -28,8 +32,8 @@ inline double advance(const KernelConfig *cfg, bool fixed, double alpha, double 
     damping = localDampingForce(alpha, force, velocity);
   double next = velocity + (force + damping) * cfg->dt / inertia;
   if (cfg->features & VBOX_FEAT_LEDGER) {
-    ledger[VBOX_LEDGER_DAMPING] -= damping * 0.5 * (velocity + next) * cfg->dt;
-    ledger[VBOX_LEDGER_KINETIC] += 0.5 * inertia * velocity * next;
+    sums.damping -= damping * 0.5 * (velocity + next) * cfg->dt;
+    sums.kinetic += 0.5 * inertia * velocity * next;
   }
   return next;
 }
@@ -47,6 +51,7 @@ extern "C" void vbox_kernel_integrate(const vbox_kernel_config *config, vbox_ker
   double *ledger = v->chunkLedger + chunk * VBOX_LEDGER_SLOTS;
   bool uniform = (cfg->features & VBOX_FEAT_UNIFORM_MATERIAL) != 0;
   double maxDisp2 = ledger[VBOX_LEDGER_MAX_DISP2];
+  Sums sums;
   for (uint64_t i = begin; i < end; ++i) {
     double fx = 0.0, fy = 0.0, m = 0.0;
     for (uint32_t k = v->pairOffset[i], kEnd = v->pairOffset[i + 1]; k < kEnd; ++k) {
@@ -71,7 +76,7 @@ extern "C" void vbox_kernel_integrate(const vbox_kernel_config *config, vbox_ker
       fx += mass * cfg->gx;
       fy += mass * cfg->gy;
       if (cfg->features & VBOX_FEAT_LEDGER)
-        ledger[VBOX_LEDGER_GRAVITY] -= mass * (cfg->gx * v->x[i] + cfg->gy * v->y[i]);
+        sums.gravity -= mass * (cfg->gx * v->x[i] + cfg->gy * v->y[i]);
     }
     v->fx[i] = fx;
     v->fy[i] = fy;
@@ -79,9 +84,9 @@ extern "C" void vbox_kernel_integrate(const vbox_kernel_config *config, vbox_ker
 
     unsigned fix = (cfg->features & VBOX_FEAT_FIXITIES) ? v->fixFlags[i] : 0u;
     double alpha = uniform ? cfg->damp : v->damp[i];
-    double vx = advance(cfg, fix & VBOX_FIX_X, alpha, fx, v->vx[i], mass, ledger);
-    double vy = advance(cfg, fix & VBOX_FIX_Y, alpha, fy, v->vy[i], mass, ledger);
-    double w = advance(cfg, fix & VBOX_FIX_SPIN, alpha, m, v->spin[i], v->inertia[i], ledger);
+    double vx = advance(cfg, fix & VBOX_FIX_X, alpha, fx, v->vx[i], mass, sums);
+    double vy = advance(cfg, fix & VBOX_FIX_Y, alpha, fy, v->vy[i], mass, sums);
+    double w = advance(cfg, fix & VBOX_FIX_SPIN, alpha, m, v->spin[i], v->inertia[i], sums);
     double x = v->x[i] + vx * cfg->dt;
     double y = v->y[i] + vy * cfg->dt;
     v->vx[i] = vx;
@@ -102,4 +107,8 @@ extern "C" void vbox_kernel_integrate(const vbox_kernel_config *config, vbox_ker
     }
   }
   ledger[VBOX_LEDGER_MAX_DISP2] = maxDisp2;
+  ledger[VBOX_LEDGER_PRESCRIBED] += sums.prescribed;
+  ledger[VBOX_LEDGER_KINETIC] += sums.kinetic;
+  ledger[VBOX_LEDGER_DAMPING] += sums.damping;
+  ledger[VBOX_LEDGER_GRAVITY] += sums.gravity;
 }

@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <fstream>
 #include <string>
 
@@ -22,12 +23,13 @@ struct Options {
   uint64_t settleSteps = 2000, pushSteps = 2000;
   int threads = 0;
   bool json = false;
+  std::string lammpsData; // write the initial lattice as a LAMMPS data file and stop
 };
 
 [[noreturn]] void usage(const char *argv0) {
   std::fprintf(stderr,
                "usage: %s [--columns N] [--rows N] [--settle STEPS] [--push STEPS] "
-               "[--threads N] [--json]\n",
+               "[--threads N] [--json] [--lammps-data FILE]\n",
                argv0);
   std::exit(2);
 }
@@ -54,6 +56,7 @@ Options parse(int argc, char **argv) {
     else if (a == "--push") o.pushSteps = static_cast<uint64_t>(number(next()));
     else if (a == "--threads") o.threads = static_cast<int>(number(next()));
     else if (a == "--json") o.json = true;
+    else if (a == "--lammps-data") o.lammpsData = next();
     else usage(argv[0]);
   }
   if (o.columns < 2 || o.rows < 1)
@@ -80,6 +83,36 @@ double residentMiB() {
 
 double seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
+}
+
+// CPU time of the whole process (all threads), s: on a shared machine it shows the work
+// done even when the wall clock includes time the scheduler gave to others.
+double cpuSeconds() {
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// The same lattice for bench/engine/push.lmp: atom_style sphere lines
+// "id type diameter density x y z".
+int writeLammpsData(vbox_world *w, const std::string &path, double width, double height) {
+  vbox_particle_view v;
+  vbox_particles_view(w, &v);
+  std::FILE *f = std::fopen(path.c_str(), "w");
+  if (!f) {
+    std::fprintf(stderr, "vboxsim: cannot write %s\n", path.c_str());
+    return 4;
+  }
+  std::fprintf(f, "vboxsim push-like lattice\n\n%llu atoms\n1 atom types\n\n",
+               static_cast<unsigned long long>(v.n));
+  std::fprintf(f, "%.1f %.1f xlo xhi\n%.1f %.1f ylo yhi\n-100 100 zlo zhi\n\nAtoms\n\n",
+               -200.0, width + 200.0, -200.0, height + 2000.0);
+  for (uint64_t i = 0; i < v.n; ++i)
+    std::fprintf(f, "%llu 1 %.6f 2500 %.6f %.6f 0\n", static_cast<unsigned long long>(i + 1),
+                 2.0 * v.radius[i], v.x[i], v.y[i]);
+  std::fclose(f);
+  vbox_destroy(w);
+  return 0;
 }
 
 } // namespace
@@ -115,10 +148,14 @@ int main(int argc, char **argv) {
       check(w, vbox_add_particle(w, x, 85.0 + rowHeight * j, r, sand, nullptr));
     }
   const double n = static_cast<double>(vbox_particle_count(w));
+  if (!o.lammpsData.empty())
+    return writeLammpsData(w, o.lammpsData, width, height);
 
   auto t0 = std::chrono::steady_clock::now();
+  double c0 = cpuSeconds();
   check(w, vbox_cycle(w, o.settleSteps));
   auto t1 = std::chrono::steady_clock::now();
+  double c1 = cpuSeconds();
 
   vbox_material fric{};
   fric.fric = 0.3;
@@ -127,8 +164,10 @@ int main(int argc, char **argv) {
   uint64_t bonds = vbox_bond_count_intact(w);
   check(w, vbox_wall_set_velocity(w, 1, 2.0, 0.0));
   auto t2 = std::chrono::steady_clock::now();
+  double c2 = cpuSeconds();
   check(w, vbox_cycle(w, o.pushSteps));
   auto t3 = std::chrono::steady_clock::now();
+  double c3 = cpuSeconds();
 
   vbox_energy e;
   vbox_energy_get(w, &e);
@@ -140,18 +179,19 @@ int main(int argc, char **argv) {
     std::printf("{\"particles\": %.0f, \"threads\": %d, \"settle_steps\": %llu, "
                 "\"settle_pss\": %.0f, \"push_steps\": %llu, \"push_pss\": %.0f, "
                 "\"bonds\": %llu, \"bonds_intact_end\": %llu, \"bytes_per_particle\": %.0f, "
-                "\"top\": %.3f, \"energy_residual\": %.3e}\n",
+                "\"top\": %.3f, \"energy_residual\": %.3e, \"settle_cpu_s\": %.3f, "
+                "\"push_cpu_s\": %.3f, \"settle_wall_s\": %.3f, \"push_wall_s\": %.3f}\n",
                 n, o.threads, static_cast<unsigned long long>(o.settleSteps), settleRate,
                 static_cast<unsigned long long>(o.pushSteps), pushRate,
                 static_cast<unsigned long long>(bonds),
                 static_cast<unsigned long long>(vbox_bond_count_intact(w)), bytesPerParticle,
-                vbox_top(w, nullptr), e.relativeResidual);
+                vbox_top(w, nullptr), e.relativeResidual, c1 - c0, c3 - c2, settle, push);
   } else {
     std::printf("particles %.0f, threads %d\n", n, o.threads);
-    std::printf("settling: %llu steps in %.3f s = %.3g particle-steps/s\n",
-                static_cast<unsigned long long>(o.settleSteps), settle, settleRate);
-    std::printf("push:     %llu steps in %.3f s = %.3g particle-steps/s (%llu bonds, %llu intact)\n",
-                static_cast<unsigned long long>(o.pushSteps), push, pushRate,
+    std::printf("settling: %llu steps in %.3f s (cpu %.3f s) = %.3g particle-steps/s\n",
+                static_cast<unsigned long long>(o.settleSteps), settle, c1 - c0, settleRate);
+    std::printf("push:     %llu steps in %.3f s (cpu %.3f s) = %.3g particle-steps/s (%llu bonds, %llu intact)\n",
+                static_cast<unsigned long long>(o.pushSteps), push, c3 - c2, pushRate,
                 static_cast<unsigned long long>(bonds),
                 static_cast<unsigned long long>(vbox_bond_count_intact(w)));
     std::printf("memory:   %.0f bytes per particle (resident growth)\n", bytesPerParticle);

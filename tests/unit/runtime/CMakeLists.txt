@@ -21,4 +21,6 @@ add_executable(vboxrt_engine_tests
   VerletListTest.cpp
   WallTest.cpp)
 target_link_libraries(vboxrt_engine_tests PRIVATE vboxrt GTest::gtest_main)
-gtest_discover_tests(vboxrt_engine_tests DISCOVERY_TIMEOUT 60)
+# Passive OpenMP waiting: the 2-thread cases stay fast on a machine shared with other builds.
+gtest_discover_tests(vboxrt_engine_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)
