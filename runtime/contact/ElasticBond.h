@@ -31,18 +31,15 @@ inline void elasticBondSprings(vbox_bond *b, bool slab, double rA, double rB, do
   b->knA = knBar * b->area;
   b->ksA = ksBar * b->area;
   b->knI = knBar * b->inertia;
+  b->cn = b->knA > 0.0 ? 1.0 / b->knA : 0.0;
+  b->cs = b->ksA > 0.0 ? 1.0 / b->ksA : 0.0;
+  b->cb = b->knI > 0.0 ? 1.0 / b->knI : 0.0;
 }
 
-/// Strain energy 1/2 [Fn^2/(kn A) + Fs^2/(ks A) + M^2/(kn I)] (§10).
+/// Strain energy 1/2 [Fn^2/(kn A) + Fs^2/(ks A) + M^2/(kn I)] (§10), with the compliances
+/// stored at creation (no division per step).
 inline double elasticBondStrain(const vbox_bond *b) {
-  double e = 0.0;
-  if (b->knA > 0.0)
-    e += b->fn * b->fn / b->knA;
-  if (b->ksA > 0.0)
-    e += b->fs * b->fs / b->ksA;
-  if (b->knI > 0.0)
-    e += b->m * b->m / b->knI;
-  return 0.5 * e;
+  return 0.5 * (b->fn * b->fn * b->cn + b->fs * b->fs * b->cs + b->m * b->m * b->cb);
 }
 
 /// One step (§8.3-§8.4): Fn += kn A dU, Fs -= ks A dUs, M -= kn I dTheta; then break if

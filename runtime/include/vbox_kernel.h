@@ -91,6 +91,7 @@ typedef struct vbox_bond {
   double rbar;             /* bond radius, m */
   double sigc, tauc;       /* tensile and shear strength, Pa */
   double fn, fs, m;        /* elastic bond force (compression positive), shear force, moment */
+  double cn, cs, cb;       /* compliances 1/knA, 1/ksA, 1/knI (0 for a zero spring), for energy */
 } vbox_bond;
 
 /* Raw views of the engine state for one cycle. Arrays indexed by particle have n entries,

@@ -75,7 +75,8 @@ inline void pairForce(const KernelConfig *cfg, KernelView *v, uint64_t chunk, ui
     return;
   }
   double d = sqrt(d2);
-  double nx = dx / d, ny = dy / d;
+  double invD = 1.0 / d;
+  double nx = dx * invD, ny = dy * invD;
   double sx = -ny, sy = nx;
   double U = rSum - d;
   double leverA = rA - 0.5 * U, leverB = rB - 0.5 * U;

@@ -11,15 +11,17 @@ namespace {
 
 using namespace vbox;
 
-// Advance one degree of freedom: damping from the total force F and v^{n-1/2}, then
-// v^{n+1/2} = v + (F + F_d) dt / M for a free DOF; a fixed DOF keeps its velocity and the
-// prescribed motion does the work -F v dt. Returns v^{n+1/2}.
+// This chunk's ledger sums, kept in registers and written once at the end.
 struct Sums {
   double prescribed = 0.0, kinetic = 0.0, damping = 0.0, gravity = 0.0;
 };
 
+// Advance one degree of freedom: damping from the total force F and v^{n-1/2}, then
+// v^{n+1/2} = v + (F + F_d) dt/M for a free DOF (dtOverM = dt/M, one division per body);
+// a fixed DOF keeps its velocity and the prescribed motion does the work -F v dt.
+// Returns v^{n+1/2}.
 inline double advance(const KernelConfig *cfg, bool fixed, double alpha, double force,
-                      double velocity, double inertia, Sums &sums) {
+                      double velocity, double inertia, double dtOverM, Sums &sums) {
   if (fixed) {
     if (cfg->features & VBOX_FEAT_LEDGER) {
       sums.prescribed -= force * velocity * cfg->dt;
@@ -30,7 +32,7 @@ inline double advance(const KernelConfig *cfg, bool fixed, double alpha, double 
   double damping = 0.0;
   if (cfg->features & VBOX_FEAT_DAMPING)
     damping = localDampingForce(alpha, force, velocity);
-  double next = velocity + (force + damping) * cfg->dt / inertia;
+  double next = velocity + (force + damping) * dtOverM;
   if (cfg->features & VBOX_FEAT_LEDGER) {
     sums.damping -= damping * 0.5 * (velocity + next) * cfg->dt;
     sums.kinetic += 0.5 * inertia * velocity * next;
@@ -84,9 +86,11 @@ extern "C" void vbox_kernel_integrate(const vbox_kernel_config *config, vbox_ker
 
     unsigned fix = (cfg->features & VBOX_FEAT_FIXITIES) ? v->fixFlags[i] : 0u;
     double alpha = uniform ? cfg->damp : v->damp[i];
-    double vx = advance(cfg, fix & VBOX_FIX_X, alpha, fx, v->vx[i], mass, sums);
-    double vy = advance(cfg, fix & VBOX_FIX_Y, alpha, fy, v->vy[i], mass, sums);
-    double w = advance(cfg, fix & VBOX_FIX_SPIN, alpha, m, v->spin[i], v->inertia[i], sums);
+    double dtOverMass = cfg->dt / mass, dtOverInertia = cfg->dt / v->inertia[i];
+    double vx = advance(cfg, fix & VBOX_FIX_X, alpha, fx, v->vx[i], mass, dtOverMass, sums);
+    double vy = advance(cfg, fix & VBOX_FIX_Y, alpha, fy, v->vy[i], mass, dtOverMass, sums);
+    double w = advance(cfg, fix & VBOX_FIX_SPIN, alpha, m, v->spin[i], v->inertia[i],
+                       dtOverInertia, sums);
     double x = v->x[i] + vx * cfg->dt;
     double y = v->y[i] + vy * cfg->dt;
     v->vx[i] = vx;
