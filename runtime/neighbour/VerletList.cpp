@@ -74,6 +74,11 @@ void VerletList::build(const ParticleStore &p, const Walls &walls,
   parallelFor(nChunks, threads, [&](uint64_t c) {
     ChunkRows &out = rows[c];
     std::size_t begin = c * chunkSize, end = std::min<std::size_t>(n, begin + chunkSize);
+    out.count.reserve(end - begin);
+    out.wallCount.reserve(end - begin);
+    out.j.reserve(8 * (end - begin));
+    out.fs.reserve(8 * (end - begin));
+    out.bond.reserve(8 * (end - begin));
     std::vector<std::pair<uint32_t, int32_t>> cand;
     for (std::size_t i = begin; i < end; ++i) {
       cand.clear();
@@ -92,7 +97,10 @@ void VerletList::build(const ParticleStore &p, const Walls &walls,
       for (uint32_t q = bondStart[i]; q < bondStart[i + 1]; ++q)
         cand.emplace_back(bonds[bondOf[q]].b, static_cast<int32_t>(bondOf[q]));
       // Sort by partner; a bonded duplicate (bond index >= 0) sorts after its plain twin.
-      std::sort(cand.begin(), cand.end());
+      // Insertion sort: rows are short and, with Morton-ordered cells, nearly sorted.
+      for (std::size_t q = 1; q < cand.size(); ++q)
+        for (std::size_t r = q; r > 0 && cand[r] < cand[r - 1]; --r)
+          std::swap(cand[r], cand[r - 1]);
       uint32_t o = hasOld ? oldOffset[i] : 0, oEnd = hasOld ? oldOffset[i + 1] : 0;
       uint32_t count = 0;
       for (std::size_t q = 0; q < cand.size(); ++q) {
@@ -125,26 +133,21 @@ void VerletList::build(const ParticleStore &p, const Walls &walls,
     }
   });
 
-  pairOffset.assign(n + 1, 0);
-  wallOffset.assign(n + 1, 0);
-  pairJ.clear();
-  pairFs.clear();
-  pairBond.clear();
-  wallIndex.clear();
-  wallFs.clear();
-  std::size_t i = 0;
-  for (const ChunkRows &r : rows) {
-    for (std::size_t q = 0; q < r.count.size(); ++q, ++i) {
-      pairOffset[i + 1] = pairOffset[i] + r.count[q];
-      wallOffset[i + 1] = wallOffset[i] + r.wallCount[q];
-    }
-    pairJ.insert(pairJ.end(), r.j.begin(), r.j.end());
-    pairFs.insert(pairFs.end(), r.fs.begin(), r.fs.end());
-    pairBond.insert(pairBond.end(), r.bond.begin(), r.bond.end());
-    wallIndex.insert(wallIndex.end(), r.wall.begin(), r.wall.end());
-    wallFs.insert(wallFs.end(), r.wallFs.begin(), r.wallFs.end());
+  // Concatenate the chunks: offsets by a prefix over chunks, copies in parallel.
+  std::vector<std::size_t> pairBase(nChunks + 1, 0), wallBase(nChunks + 1, 0);
+  for (uint64_t c = 0; c < nChunks; ++c) {
+    pairBase[c + 1] = pairBase[c] + rows[c].j.size();
+    wallBase[c + 1] = wallBase[c] + rows[c].wall.size();
   }
-  const std::size_t nPairs = pairJ.size(), nWall = wallIndex.size();
+  const std::size_t nPairs = pairBase[nChunks], nWall = wallBase[nChunks];
+  pairOffset.resize(n + 1);
+  wallOffset.resize(n + 1);
+  pairOffset[0] = wallOffset[0] = 0;
+  pairJ.resize(nPairs);
+  pairFs.resize(nPairs);
+  pairBond.resize(nPairs);
+  wallIndex.resize(nWall);
+  wallFs.resize(nWall);
   pairFx.assign(nPairs, 0.0);
   pairFy.assign(nPairs, 0.0);
   pairMa.assign(nPairs, 0.0);
@@ -152,6 +155,22 @@ void VerletList::build(const ParticleStore &p, const Walls &walls,
   wallFx.assign(nWall, 0.0);
   wallFy.assign(nWall, 0.0);
   wallM.assign(nWall, 0.0);
+  parallelFor(nChunks, threads, [&](uint64_t c) {
+    const ChunkRows &r = rows[c];
+    std::size_t i = c * chunkSize;
+    uint32_t po = static_cast<uint32_t>(pairBase[c]), wo = static_cast<uint32_t>(wallBase[c]);
+    for (std::size_t q = 0; q < r.count.size(); ++q, ++i) {
+      po += r.count[q];
+      wo += r.wallCount[q];
+      pairOffset[i + 1] = po;
+      wallOffset[i + 1] = wo;
+    }
+    std::copy(r.j.begin(), r.j.end(), pairJ.begin() + pairBase[c]);
+    std::copy(r.fs.begin(), r.fs.end(), pairFs.begin() + pairBase[c]);
+    std::copy(r.bond.begin(), r.bond.end(), pairBond.begin() + pairBase[c]);
+    std::copy(r.wall.begin(), r.wall.end(), wallIndex.begin() + wallBase[c]);
+    std::copy(r.wallFs.begin(), r.wallFs.end(), wallFs.begin() + wallBase[c]);
+  });
 
   inOffset.assign(n + 1, 0);
   for (uint32_t j : pairJ)
