@@ -32,10 +32,12 @@ std::string signature(const Population &p) {
 }
 
 /// Two significant digits, rounded down: a DT the user can type that is below the bound.
-double roundDown(double v) {
-  if (!(v > 0) || !std::isfinite(v)) return v;
+std::string roundDown(double v) {
+  if (!(v > 0) || !std::isfinite(v)) return formatNumber(v);
   double scale = std::pow(10.0, std::floor(std::log10(v)) - 1);
-  return std::floor(v / scale) * scale;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2g", std::floor(v / scale + 1e-9) * scale);
+  return buf;
 }
 } // namespace
 

@@ -95,9 +95,12 @@ void Checker::checkCommand(const Command &c) {
     return;
   }
   bool starts = c.kind == CommandKind::Start || c.kind == CommandKind::Restore || c.kind == CommandKind::Load;
-  if (!startCommand_) {
+  if (!startCommand_ || (!properlyStarted_ && starts)) {
     if (!starts) diags_.report(c.nameRange.begin, diag::err_program_must_start) << commandName(c.kind) << c.nameRange;
-    startCommand_ = &c; // one report; the rest is checked as if it had started
+    // One report; the rest is checked as if it had started, and a START that
+    // comes later is taken as the intended beginning.
+    startCommand_ = &c;
+    properlyStarted_ = starts;
     facts_.origin = c.kind == CommandKind::Restore ? ProgramFacts::Origin::Restore
                     : c.kind == CommandKind::Load  ? ProgramFacts::Origin::Load
                                                    : ProgramFacts::Origin::Start;
@@ -198,9 +201,7 @@ void Checker::checkLoad(const LoadCmd &c) {
   std::optional<std::string> path = resolveFile(*c.file, c, false);
   if (!path) return;
   FileId file = FileId(sm_.bufferCount() - 1);
-  unsigned before = diags_.errorCount();
-  XyrContents contents = readXyrFile(sm_, file, diags_);
-  if (diags_.errorCount() != before) diags_.report(c.file->range.begin, diag::note_loaded_here) << c.file->range;
+  XyrContents contents = readXyrFile(sm_, file, diags_, c.file->range);
   double scale = c.scale && c.scale->value > 0 ? c.scale->value : 1.0;
   std::vector<XyrParticle> kept;
   for (XyrParticle p : contents.particles) {
@@ -237,6 +238,7 @@ void Checker::checkBox(const BoxCmd &c) {
   nonNegative(c.ks, "BOX KS");
   nonNegative(c.fric, "BOX FRIC");
   if (!(c.left && c.right && c.bottom && c.height)) return;
+  if (!(c.left->value < c.right->value && c.height->value > 0)) return; // reported above
   bool first = !box_;
   box_ = BoxBounds{c.left->value, c.right->value, c.bottom->value, c.bottom->value + c.height->value, &c};
   if (first) {

@@ -101,6 +101,7 @@ public:
 
   // Program state, in script order.
   const Command *startCommand_ = nullptr;
+  bool properlyStarted_ = false;
   const Command *stopCommand_ = nullptr;
   bool reportedAfterStop_ = false;
   bool reportedNoDt_ = false;

@@ -463,6 +463,8 @@ bool Parser::parseValue(const KeySpec &spec, const Token &keyTok, KeyValue &kv) 
     }
     break;
   }
+  // Multi-part values read every part even after a bad one, so that one bad
+  // number does not make its neighbour look like an extra value.
   case VK::Point: {
     Point p;
     if ((ok = parsePoint(what, keyTok, p))) kv.nums = {p.x, p.y};
@@ -470,17 +472,27 @@ bool Parser::parseValue(const KeySpec &spec, const Token &keyTok, KeyValue &kv) 
   }
   case VK::TwoPoints: {
     Point a, b;
-    if ((ok = parsePoint(what, keyTok, a) && parsePoint(what, keyTok, b))) kv.nums = {a.x, a.y, b.x, b.y};
+    bool first = parsePoint(what, keyTok, a);
+    bool second = !atEndOfCommand() && parsePoint(what, keyTok, b);
+    if ((ok = first && second)) kv.nums = {a.x, a.y, b.x, b.y};
+    else if (first && !second && atEndOfCommand() && !currentCmd_->hadParseError) {
+      diags_.report(keyTok.loc, diag::err_missing_value) << what << describe(spec.kind) << keyTok.range();
+      currentCmd_->hadParseError = true;
+    }
     break;
   }
   case VK::Interval: {
     Num a, b;
-    if ((ok = parseNumber(what, keyTok, a) && parseNumber(what, keyTok, b))) kv.nums = {a, b};
+    bool first = parseNumber(what, keyTok, a);
+    bool second = (first || !atEndOfCommand()) && parseNumber(what, keyTok, b);
+    if ((ok = first && second)) kv.nums = {a, b};
     break;
   }
   case VK::CoordInterval: {
     Coord a, b;
-    if ((ok = parseCoord(what, keyTok, a) && parseCoord(what, keyTok, b))) kv.coords = {a, b};
+    bool first = parseCoord(what, keyTok, a);
+    bool second = (first || !atEndOfCommand()) && parseCoord(what, keyTok, b);
+    if ((ok = first && second)) kv.coords = {a, b};
     break;
   }
   case VK::RadiusList: {
@@ -566,6 +578,12 @@ bool Parser::parseKeys(Command &cmd, std::span<const KeySpec> specs, std::vector
       SourceLoc at = t.loc;
       std::string_view whole = t.text;
       spec = splitGluedKey(t, specs);
+      if (!spec && !range && equalsIgnoreCase(t.text, "RANGE")) {
+        diags_.report(t.loc, diag::err_range_not_allowed) << name << t.range();
+        cmd.hadParseError = true;
+        skipLine();
+        return false;
+      }
       if (!spec) {
         reportUnknownKey(t, specs, name, false);
         cmd.hadParseError = true;

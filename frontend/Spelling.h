@@ -15,10 +15,10 @@ bool equalsIgnoreCase(std::string_view a, std::string_view b);
 bool isPrefixIgnoreCase(std::string_view word, std::string_view full);
 std::string toUpper(std::string_view s);
 std::string toLower(std::string_view s);
-/// Levenshtein distance, case-insensitive; stops early above `limit` (returns limit+1).
+/// Edit distance with transpositions (optimal string alignment), case-insensitive; stops early above `limit` (returns limit+1).
 size_t editDistance(std::string_view a, std::string_view b, size_t limit);
 /// The candidate nearest to `word` by edit distance, when close enough to be a
-/// likely typo (distance <= 2 and less than the word's length); empty otherwise.
+/// likely typo (at most max(1, length/3) edits); empty otherwise.
 std::string nearestSpelling(std::string_view word, const std::vector<std::string_view> &candidates);
 /// "A, B or C"
 std::string joinAlternatives(const std::vector<std::string> &items);

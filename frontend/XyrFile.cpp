@@ -5,7 +5,7 @@
 
 namespace vbox {
 
-XyrContents readXyrFile(const SourceManager &sm, FileId file, DiagnosticsEngine &diags) {
+XyrContents readXyrFile(const SourceManager &sm, FileId file, DiagnosticsEngine &diags, SourceRange loadedFrom) {
   static const char *kFieldNames[] = {"first (x)", "second (y)", "third (r)"};
   XyrContents out;
   std::string_view text = sm.bufferText(file);
@@ -36,6 +36,7 @@ XyrContents readXyrFile(const SourceManager &sm, FileId file, DiagnosticsEngine 
         SourceLoc at = lineLoc.advanced(uint32_t(fields.front().second));
         SourceRange whole(at, lineLoc.advanced(uint32_t(fields.back().second + fields.back().first.size())));
         diags.report(at, diag::err_xyr_fields) << int64_t(fields.size()) << whole;
+        diags.report(loadedFrom.begin, diag::note_loaded_here) << loadedFrom;
         ++out.errors;
       } else {
         XyrParticle p;
@@ -60,6 +61,7 @@ XyrContents readXyrFile(const SourceManager &sm, FileId file, DiagnosticsEngine 
           out.particles.push_back(std::move(p));
         } else {
           ++out.errors;
+          diags.report(loadedFrom.begin, diag::note_loaded_here) << loadedFrom;
         }
       }
     }

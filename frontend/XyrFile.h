@@ -21,7 +21,8 @@ struct XyrContents {
   unsigned errors = 0;
 };
 
-/// Reads buffer `file`, reporting each bad line at its own file:line:col.
-XyrContents readXyrFile(const SourceManager &sm, FileId file, DiagnosticsEngine &diags);
+/// Reads buffer `file`, reporting each bad line at its own file:line:col, with a
+/// note pointing at `loadedFrom` (the file name in the LOAD command).
+XyrContents readXyrFile(const SourceManager &sm, FileId file, DiagnosticsEngine &diags, SourceRange loadedFrom);
 
 } // namespace vbox
