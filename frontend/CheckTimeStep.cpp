@@ -8,9 +8,10 @@
 // stiffest modulus), so the estimate errs on the safe side.
 #include "CheckerImpl.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <sstream>
+#include <tuple>
 
 namespace vbox {
 
@@ -19,18 +20,47 @@ void apply(PossibleValue &v, const std::optional<Num> &n, bool certain) {
   if (n) v.assign(n->value, certain);
 }
 
+/// A byte key of everything that distinguishes two populations (doubles as raw bytes:
+/// exact, and cheap enough to build on every PROP of a long script).
 std::string signature(const Population &p) {
-  std::ostringstream s;
-  s.precision(17);
-  for (double r : p.radii) s << r << ",";
-  s << "|";
-  for (const std::string &g : p.groups) s << g << ",";
-  for (const PossibleValue *v : {&p.density, &p.shear, &p.poiss, &p.kn, &p.ks, &p.fric, &p.ebmod, &p.gbmod})
-    s << "|" << v->maybeUnset << v->lo << ":" << v->hi;
-  s << "|" << p.maybeHertz << p.maybeLinear << p.modelMaybeUnset << p.maybeContactBond << p.reportedMissing;
-  return s.str();
+  std::string s;
+  auto put = [&s](const void *data, size_t n) { s.append(static_cast<const char *>(data), n); };
+  size_t n = p.radii.size();
+  put(&n, sizeof n);
+  put(p.radii.data(), n * sizeof(double));
+  for (const std::string &g : p.groups) {
+    s += g;
+    s += '\0';
+  }
+  s += '\1';
+  for (const PossibleValue *v : {&p.density, &p.shear, &p.poiss, &p.kn, &p.ks, &p.fric, &p.ebmod, &p.gbmod}) {
+    put(&v->lo, sizeof v->lo);
+    put(&v->hi, sizeof v->hi);
+    s += char(v->maybeUnset);
+  }
+  s += char(p.maybeHertz) + char(2 * p.maybeLinear) + char(4 * p.modelMaybeUnset) + char(8 * p.maybeContactBond) +
+       char(16 * p.reportedMissing);
+  return s;
 }
 
+auto kindKey(const stability::MaterialKind &k) {
+  return std::tuple(int(k.model), k.density, k.kn, k.ks, k.shear, k.poiss, k.radius, k.fric, k.bondEbmod,
+                    k.bondGbmod, k.contactBond);
+}
+
+bool sameScene(const stability::SceneInput &a, const stability::SceneInput &b) {
+  auto wallKey = [](const stability::WallKind &w) { return std::tuple(w.kn, w.ks, w.fric); };
+  if (a.kinds.size() != b.kinds.size() || a.walls.size() != b.walls.size() || a.mass != b.mass ||
+      a.hertzWall != b.hertzWall || a.coordination != b.coordination)
+    return false;
+  for (size_t i = 0; i < a.kinds.size(); ++i)
+    if (kindKey(a.kinds[i]) != kindKey(b.kinds[i])) return false;
+  for (size_t i = 0; i < a.walls.size(); ++i)
+    if (wallKey(a.walls[i]) != wallKey(b.walls[i])) return false;
+  const stability::SceneLoad &la = a.load, &lb = b.load;
+  return std::tuple(la.gravity, la.pileHeight, la.packing, la.impactSpeed, la.overlapRatio) ==
+         std::tuple(lb.gravity, lb.pileHeight, lb.packing, lb.impactSpeed, lb.overlapRatio);
+}
 /// Two significant digits, rounded down: a DT the user can type that is below the bound.
 std::string roundDown(double v) {
   if (!(v > 0) || !std::isfinite(v)) return formatNumber(v);
@@ -146,13 +176,24 @@ void Checker::checkRunPhase(const Command &run) {
       if (pop.maybeHertz) add(stability::ContactModel::Hertz);
       if (pop.maybeLinear) add(stability::ContactModel::Linear);
     }
+  // Populations that differ only in their groups are one kind of material.
+  std::sort(scene.kinds.begin(), scene.kinds.end(),
+            [](const auto &a, const auto &b) { return kindKey(a) < kindKey(b); });
+  scene.kinds.erase(std::unique(scene.kinds.begin(), scene.kinds.end(),
+                                [](const auto &a, const auto &b) { return kindKey(a) == kindKey(b); }),
+                    scene.kinds.end());
   for (const auto &[id, w] : walls_)
     if (w.created) scene.walls.push_back({w.kn, w.ks, w.fric});
   scene.mass = diskMasses_ ? stability::MassConvention::Disk : stability::MassConvention::Sphere;
   scene.load.gravity = gravity_;
   scene.load.pileHeight = std::max(0.0, pileTop_ - pileBottom_);
   scene.load.impactSpeed = fastestSpeed_;
-  stability::SceneEstimate estimate = stability::estimateScene(scene);
+  // Most runs of a long script repeat the scene of the run before.
+  if (!lastScene_ || !sameScene(*lastScene_, scene)) {
+    lastEstimate_ = stability::estimateScene(scene);
+    lastScene_ = std::move(scene);
+  }
+  const stability::SceneEstimate &estimate = lastEstimate_;
   phase.estimate = estimate;
   if (phase.dt) {
     stability::Verdict verdict = stability::classifyTimeStep(*phase.dt, estimate);

@@ -145,6 +145,8 @@ public:
   std::vector<const WallCmd *> wallsAwaitingBox_;
   std::vector<const GenCmd *> gensAwaitingBox_;
   std::optional<std::pair<double, double>> lastReportedStep_;
+  std::optional<stability::SceneInput> lastScene_;
+  stability::SceneEstimate lastEstimate_;
 };
 
 } // namespace vbox

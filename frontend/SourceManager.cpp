@@ -35,6 +35,15 @@ std::optional<FileId> SourceManager::addFile(const std::string &path, std::strin
     if (errorText) *errorText = "it is a directory";
     return std::nullopt;
   }
+  // Devices and pipes (/dev/zero) could be endless; scripts and data are files.
+  if (!S_ISREG(st.st_mode)) {
+    if (errorText) *errorText = "it is not a regular file";
+    return std::nullopt;
+  }
+  if (uint64_t(st.st_size) >= std::numeric_limits<uint32_t>::max() / 2) {
+    if (errorText) *errorText = "it is larger than 2 GiB";
+    return std::nullopt;
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     if (errorText) *errorText = std::strerror(errno);

@@ -9,3 +9,4 @@ configure_file(lit/lit.site.cfg.py.in "${CMAKE_CURRENT_BINARY_DIR}/lit/lit.site.
 add_test(NAME lit
   COMMAND python3 "${VBOXC_LIT}" -sv "${CMAKE_CURRENT_BINARY_DIR}/lit")
 add_subdirectory(python)
+add_subdirectory(fuzz)
