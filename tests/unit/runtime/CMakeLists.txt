@@ -4,3 +4,21 @@ foreach(area stability select generate engine)
     add_subdirectory(${area})
   endif()
 endforeach()
+
+# The DEM engine (runtime/): PHYSICS.md §12 validation cases, lists, determinism.
+add_executable(vboxrt_engine_tests
+  CApiTest.cpp
+  ContactBondTest.cpp
+  DeterminismTest.cpp
+  ElasticBondTest.cpp
+  EnergyTest.cpp
+  FreeFallTest.cpp
+  FrictionTest.cpp
+  HertzMindlinTest.cpp
+  LinearSpringTest.cpp
+  LocalDampingTest.cpp
+  ParticleStoreTest.cpp
+  VerletListTest.cpp
+  WallTest.cpp)
+target_link_libraries(vboxrt_engine_tests PRIVATE vboxrt GTest::gtest_main)
+gtest_discover_tests(vboxrt_engine_tests DISCOVERY_TIMEOUT 60)
