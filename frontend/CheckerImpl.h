@@ -101,6 +101,7 @@ public:
 
   // Program state, in script order.
   const Command *startCommand_ = nullptr;
+  bool properlyStarted_ = false;
   const Command *stopCommand_ = nullptr;
   bool reportedAfterStop_ = false;
   bool reportedNoDt_ = false;
@@ -144,6 +145,8 @@ public:
   std::vector<const WallCmd *> wallsAwaitingBox_;
   std::vector<const GenCmd *> gensAwaitingBox_;
   std::optional<std::pair<double, double>> lastReportedStep_;
+  std::optional<stability::SceneInput> lastScene_;
+  stability::SceneEstimate lastEstimate_;
 };
 
 } // namespace vbox
