@@ -4,3 +4,4 @@ foreach(tool jobs vboxc vboxplot vboxsim)
     add_subdirectory(${tool})
   endif()
 endforeach()
+add_subdirectory(vbox) # the VBOX-compatible front of vboxc --run
