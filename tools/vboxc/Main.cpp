@@ -216,6 +216,13 @@ int main(int argc, char **argv) {
     std::cerr << "vboxc: error: no action given; use --check, -o FILE, --run or --emit=tokens|ast|scene|ir\n";
     return ExitUsage;
   }
+  if (!o.targetCpu.empty()) {
+    auto target = vbox::codegen::chooseTarget(o.targetCpu);
+    if (!target) {
+      std::cerr << "vboxc: error: " << llvm::toString(target.takeError()) << "\n";
+      return ExitUsage;
+    }
+  }
   if (action > Action::Check && o.inputs.size() != 1) {
     std::cerr << "vboxc: error: -o, --run and --emit=scene|ir take one script\n";
     return ExitUsage;
