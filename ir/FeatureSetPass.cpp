@@ -55,6 +55,7 @@ private:
   void step(const StartSceneOp &) {}
   void step(const RestoreOp &) {
     restored_ = true;
+    diskSet_ = gravitySet_ = false; // the checkpoint's own settings hold until a SET
     walls_.clear();
     parallelBonds_ = contactBonds_ = true;
     fixedAxes_ = kAxisX | kAxisY | kAxisSpin;
@@ -97,8 +98,16 @@ private:
     switch (o.key) {
     case Key::Dt: dt_ = {TimeStep::Fixed, o.value}; break;
     case Key::Frac: dt_ = {TimeStep::Frac, o.value}; break;
-    case Key::Gravity: gx_ = o.value; gy_ = o.value2; gravity_ = std::hypot(o.value, o.value2); break;
-    case Key::Disk: disk_ = o.value != 0; break;
+    case Key::Gravity:
+      gx_ = o.value;
+      gy_ = o.value2;
+      gravity_ = std::hypot(o.value, o.value2);
+      gravitySet_ = true;
+      break;
+    case Key::Disk:
+      disk_ = o.value != 0;
+      diskSet_ = true;
+      break;
     case Key::SaveInterval: savInterval_ = o.value > 0; break;
     case Key::PrintInterval: printInterval_ = o.value > 0; break;
     case Key::PsInterval: psInterval_ = o.value > 0; break;
@@ -122,9 +131,9 @@ private:
     f.movingWalls = f.movingWalls || restored_;
     f.fixedParticles = fixedAxes_ != 0;
     f.prescribedVelocity = f.fixedParticles && velocitySet_;
-    f.gravity = gravity_ != 0;
-    f.diskMass = disk_;
-    f.sphereMass = !disk_;
+    f.gravity = gravity_ != 0 || (restored_ && !gravitySet_);
+    f.diskMass = disk_ || (restored_ && !diskSet_);
+    f.sphereMass = !disk_ || (restored_ && !diskSet_);
     f.fracTimeStep = dt_.kind == TimeStep::Frac;
     f.restored = restored_;
     f.history = history_;
@@ -171,6 +180,7 @@ private:
   double maxPrescribedSpeed_ = 0;
   double gx_ = 0, gy_ = 0, gravity_ = 0; // m/s²
   bool disk_ = true, history_ = false;
+  bool diskSet_ = true, gravitySet_ = true; // false after RES until a SET says
   bool savInterval_ = false, printInterval_ = false, psInterval_ = false, vtkInterval_ = false;
   TimeStep dt_;
   FeatureSet oneOff_;
