@@ -518,7 +518,14 @@ private:
                           f(std::hypot(o.xmove, o.ymove))});
   }
   void lower(const ir::SaveOp &) { ignored("SAV"); }
-  void lower(const ir::HistoryOp &) { ignored("HIST"); }
+  void lower(const ir::HistoryOp &o) {
+    if (ir::isWallQuantity(o.quantity)) {
+      ignored("HIST of a wall's force or displacement");
+      return;
+    }
+    op("vboxc_history", {n(o.id), llvm::ConstantInt::get(builder_.getInt64Ty(), o.interval),
+                         n(static_cast<int>(o.quantity))});
+  }
   void lower(const ir::PlotOp &) { ignored("PLOT"); }
   void lower(const ir::StopOp &) {}
 

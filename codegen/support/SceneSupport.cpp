@@ -8,6 +8,7 @@
 #include "io/XyrFile.h"
 #include "select/Selector.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -16,6 +17,14 @@
 #include <string>
 #include <sys/stat.h>
 #include <vector>
+
+/// One HIST: what it records and the rows so far.
+struct History {
+  int32_t id = 0;
+  uint64_t interval = 1;
+  int32_t quantity = 0;
+  std::vector<std::pair<uint64_t, double>> rows; // step, value
+};
 
 struct vboxc_program {
   vbox_world *world = nullptr;
@@ -26,6 +35,7 @@ struct vboxc_program {
   vbox::Selector selector; // the RANGE of the op being run
   vbox::Random random{vbox::Random::kDefaultSeed};
   double box[4] = {0, 0, 0, 0}; // left, right, bottom, top
+  std::vector<History> histories;
 };
 
 namespace {
@@ -130,6 +140,59 @@ bool parseThreads(const char *text, long &threads) {
   return errno == 0 && end && *end == '\0' && threads >= 1 && threads <= 4096;
 }
 
+/// Records every HIST due at the current step.
+void recordHistories(vboxc_program *p) {
+  const uint64_t step = vbox_step(p->world);
+  for (History &h : p->histories) {
+    if (step % h.interval != 0 || (!h.rows.empty() && h.rows.back().first == step))
+      continue;
+    double value = 0;
+    vbox_energy energy{};
+    switch (h.quantity) {
+    case 0: value = static_cast<double>(step); break;
+    case 1: value = vbox_time(p->world); break;
+    case 2: vbox_energy_get(p->world, &energy); value = energy.kinetic; break;
+    case 3: value = static_cast<double>(vbox_bond_count_intact(p->world)); break;
+    default: vbox_energy_get(p->world, &energy); value = energy.relativeResidual; break;
+    }
+    h.rows.emplace_back(step, value);
+  }
+}
+
+/// Steps until the next HIST record is due (0: none is defined).
+uint64_t stepsToNextRecord(vboxc_program *p) {
+  const uint64_t step = vbox_step(p->world);
+  uint64_t next = 0;
+  for (const History &h : p->histories) {
+    const uint64_t k = h.interval - step % h.interval;
+    next = next == 0 ? k : std::min(next, k);
+  }
+  return next;
+}
+
+/// Writes DIR/hist_<id>.csv for every HIST; false (after a message) when one fails.
+bool writeHistories(vboxc_program *p) {
+  static const char *names[] = {"step", "time", "kinetic", "bonds", "residual"};
+  bool ok = true;
+  for (const History &h : p->histories) {
+    std::string text = std::string("step,") + names[h.quantity] + "\n";
+    char row[64];
+    for (const auto &[step, value] : h.rows) {
+      std::snprintf(row, sizeof row, "%llu,%.17g\n", static_cast<unsigned long long>(step), value);
+      text += row;
+    }
+    mkdir(p->outDir.c_str(), 0777);
+    const std::string path = p->outDir + "/hist_" + std::to_string(h.id) + ".csv";
+    std::FILE *out = std::fopen(path.c_str(), "w");
+    const bool written = out && std::fwrite(text.data(), 1, text.size(), out) == text.size();
+    if (!out || std::fclose(out) != 0 || !written) {
+      std::fprintf(stderr, "%s: error: cannot write '%s'\n", p->script.c_str(), path.c_str());
+      ok = false;
+    }
+  }
+  return ok;
+}
+
 /// Runs `cycle` and, unless quiet, reports the phase's speed: steps, seconds and
 /// particle-steps per second (the benchmark figure of docs/compiler.md).
 template <class Cycle> int timedRun(vboxc_program *p, uint32_t line, Cycle cycle) {
@@ -207,6 +270,8 @@ vboxc_program *vboxc_begin(int argc, char **argv, const char *script, const char
 }
 
 int vboxc_end(vboxc_program *p, int status) {
+  if (!writeHistories(p) && status == 0)
+    status = VBOX_ERR_IO;
   if (!p->quiet && status == 0)
     std::printf("%s: done: %llu particles, step %llu, t = %.6g s, %llu bonds intact, %llu removed\n",
                 p->script.c_str(), static_cast<unsigned long long>(vbox_particle_count(p->world)),
@@ -440,15 +505,47 @@ static void useKernels(vboxc_program *p, uint32_t line, const vboxc_kernel_plan 
   vbox_set_step_kernels(p->world, ~plan->offFeatures, plan->forces, plan->integrate);
 }
 
+int vboxc_history(vboxc_program *p, uint32_t, int32_t id, uint64_t interval, int32_t quantity) {
+  p->histories.push_back(History{id, interval, quantity, {}});
+  recordHistories(p);
+  return 0;
+}
+
 int vboxc_run(vboxc_program *p, uint32_t line, const vboxc_kernel_plan *plan, uint64_t steps) {
   useKernels(p, line, plan);
-  return timedRun(p, line, [&] { return vbox_cycle(p->world, steps); });
+  return timedRun(p, line, [&] {
+    // Stop at every HIST record; with no HIST this is one call.
+    for (uint64_t left = steps; left > 0;) {
+      const uint64_t next = stepsToNextRecord(p);
+      const uint64_t chunk = next == 0 ? left : std::min(left, next);
+      if (int status = vbox_cycle(p->world, chunk))
+        return status;
+      recordHistories(p);
+      left -= chunk;
+    }
+    return static_cast<int>(VBOX_OK);
+  });
 }
 
 int vboxc_run_wall(vboxc_program *p, uint32_t line, const vboxc_kernel_plan *plan, int32_t wall,
                    double distance) {
   useKernels(p, line, plan);
-  return timedRun(p, line, [&] { return vbox_run_wall_distance(p->world, wall, distance, 0); });
+  return timedRun(p, line, [&] {
+    if (p->histories.empty())
+      return vbox_run_wall_distance(p->world, wall, distance, 0);
+    const double start = vbox_wall_travelled(p->world, wall);
+    for (;;) {
+      const double left = distance - (vbox_wall_travelled(p->world, wall) - start);
+      const uint64_t before = vbox_step(p->world), allowed = stepsToNextRecord(p);
+      if (int status = vbox_run_wall_distance(p->world, wall, left, allowed))
+        return status;
+      const uint64_t taken = vbox_step(p->world) - before;
+      recordHistories(p);
+      // The engine stops early only on reaching the distance (its own tolerance).
+      if (taken < allowed || vbox_wall_travelled(p->world, wall) - start >= distance * (1.0 - 1e-12))
+        return static_cast<int>(VBOX_OK);
+    }
+  });
 }
 
 } // extern "C"

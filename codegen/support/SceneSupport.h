@@ -91,6 +91,10 @@ int vboxc_load(vboxc_program *p, uint32_t line, const char *path, double scale, 
 int vboxc_export(vboxc_program *p, uint32_t line, const vboxc_term *terms, int32_t count,
                  const char *path, int32_t withGroup);
 
+/* HIST ID id INTERVAL n quantity: 0 step, 1 time, 2 kinetic energy, 3 intact bonds,
+ * 4 relative energy residual; recorded during runs, written to DIR/hist_<id>.csv at the end. */
+int vboxc_history(vboxc_program *p, uint32_t line, int32_t id, uint64_t interval, int32_t quantity);
+
 /* Runs: the phase's kernels (plan NULL: the generic reference path), then the steps. */
 int vboxc_run(vboxc_program *p, uint32_t line, const vboxc_kernel_plan *plan, uint64_t steps);
 int vboxc_run_wall(vboxc_program *p, uint32_t line, const vboxc_kernel_plan *plan, int32_t wall,
