@@ -1,0 +1,217 @@
+// Runs the LOAD-based scenes of the stability suite (tests/stability/*.py: compressed
+// lattices) through our engine's C ABI and checks that what the run does agrees with the
+// checker's prediction: every DT predicted stable runs with a small energy residual, every
+// refused DT is stopped by the instability guard, and SET FRAC 0.4 keeps each scene stable.
+// The push deposition (push_disk_on*.py, push_disk_off.py) is built with GEN's placement.
+#include "generate/GenPlacement.h"
+#include "stability/CriticalTimeStep.h"
+#include "vboxrt.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace vbox::stability {
+namespace {
+
+const std::string kInputs = std::string(VBOX_STABILITY_SUITE_DIR) + "/inputs/";
+
+/// One suite scene: its LOAD file, walls (x1 y1 x2 y2, as in the script), material.
+struct LatticeScene {
+  std::string file;
+  bool hertz = false;
+  double kn = 0.0;     // linear ball and wall stiffness
+  bool disk = true;
+  std::array<std::array<double, 4>, 4> walls{};
+  bool lightGroup = false; // group "light" gets density 0.25 (linear_mass_ratio*.py)
+};
+
+struct RunResult {
+  int status = VBOX_OK;
+  double relativeResidual = 0.0;
+  double dtUsed = 0.0;
+  std::string message;
+};
+
+/// DT > 0 sets DT; DT < 0 means SET FRAC -DT.
+RunResult run(const LatticeScene& s, double dt, uint64_t steps = 2000) {
+  vbox_world* w = vbox_create();
+  vbox_set_box(w, -1e9, -1e9, 1e9, 1e9);
+  vbox_set_param(w, VBOX_PARAM_DISK, s.disk ? 1.0 : 0.0);
+  vbox_set_param(w, VBOX_PARAM_THREADS, 1);
+  vbox_set_param(w, dt > 0.0 ? VBOX_PARAM_DT : VBOX_PARAM_FRAC, std::fabs(dt));
+  vbox_material m{2500.0, 0.0, 0.0, s.kn, s.kn, 2.9e9, 0.2,
+                  static_cast<uint32_t>(s.hertz ? VBOX_MODEL_HERTZ : VBOX_MODEL_LINEAR)};
+  vbox_set_default_material(w, &m);
+  for (int i = 0; i < 4; ++i)
+    vbox_wall_create(w, i, s.walls[i][0], s.walls[i][1], s.walls[i][2], s.walls[i][3], s.kn,
+                     s.kn, 0.0);
+  int32_t light = vbox_group_index(w, "light");
+  std::ifstream in(kInputs + s.file);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream fields(line);
+    double x, y, r;
+    std::string group;
+    if (!(fields >> x >> y >> r))
+      continue;
+    fields >> group;
+    vbox_add_particle(w, x, y, r, group == "light" ? light : -1, nullptr);
+  }
+  if (s.lightGroup) {
+    vbox_selection sel{nullptr, 0,
+                       [](void* user, double, double, int32_t g) {
+                         return g == *static_cast<int32_t*>(user) ? 1 : 0;
+                       },
+                       &light};
+    vbox_material lightMaterial = m;
+    lightMaterial.density = 0.25;
+    vbox_set_material(w, &sel, VBOX_MAT_DENSITY, &lightMaterial);
+  }
+  RunResult r;
+  r.status = vbox_cycle(w, steps);
+  vbox_energy e;
+  vbox_energy_get(w, &e);
+  r.relativeResidual = e.relativeResidual;
+  r.dtUsed = vbox_time_step(w);
+  r.message = vbox_last_error(w);
+  vbox_destroy(w);
+  return r;
+}
+
+LatticeScene linearStiff() {
+  LatticeScene s;
+  s.file = "lattice_r1e-3_u1e-3.dat";
+  s.kn = 1e12;
+  s.walls = {{{0.0, 0.001, 0.027, 0.001},
+              {0.001, 0.023, 0.001, 0.0},
+              {0.0259885, 0.0, 0.0259885, 0.023},
+              {0.027, 0.0220430326, 0.0, 0.0220430326}}};
+  return s;
+}
+
+LatticeScene massRatio() {
+  LatticeScene s = linearStiff();
+  s.file = "lattice_r1e-3_u1e-3_mixed.dat";
+  s.lightGroup = true;
+  return s;
+}
+
+LatticeScene hertzLattice(const std::string& file, double scale, double top, double right) {
+  LatticeScene s;
+  s.file = file;
+  s.hertz = true;
+  s.disk = false;
+  double box = 27.0 * scale, height = 23.0 * scale, edge = scale;
+  s.walls = {{{0.0, edge, box, edge},
+              {edge, height, edge, 0.0},
+              {right, 0.0, right, height},
+              {box, top, 0.0, top}}};
+  return s;
+}
+
+LatticeScene hertzTiny() {
+  return hertzLattice("lattice_r1e-3_u1e-2.dat", 1e-3, 0.0219572961, 0.025885);
+}
+LatticeScene hertzHuge() { return hertzLattice("lattice_r1e3_u1e-2.dat", 1e3, 21957.2961, 25885.0); }
+LatticeScene heavyOverlap() {
+  LatticeScene s = hertzLattice("lattice_r60_u1e-1.dat", 60.0, 1265.99586, 1491.0);
+  s.walls[0] = {0.0, 60.0, 1560.0, 60.0};
+  s.walls[1] = {60.0, 1330.0, 60.0, 0.0};
+  s.walls[3][0] = 1560.0;
+  return s;
+}
+
+void expectStable(const LatticeScene& s, double dt) {
+  RunResult r = run(s, dt);
+  EXPECT_EQ(r.status, VBOX_OK) << s.file << " DT " << dt << ": " << r.message;
+  EXPECT_LT(std::fabs(r.relativeResidual), 0.05) << s.file << " DT " << dt;
+}
+
+void expectStopped(const LatticeScene& s, double dt) {
+  RunResult r = run(s, dt);
+  EXPECT_EQ(r.status, VBOX_ERR_INSTABILITY) << s.file << " DT " << dt;
+  EXPECT_NE(r.message.find("instability"), std::string::npos) << r.message;
+}
+
+TEST(EngineSuite, LinearStiff) {
+  expectStable(linearStiff(), 5e-8);  // linear_stiff_below.py: stable
+  expectStopped(linearStiff(), 2e-7); // linear_stiff_above.py: refused
+}
+
+TEST(EngineSuite, MassRatio) {
+  expectStable(massRatio(), 5e-10); // linear_mass_ratio_ok.py: stable
+  expectStopped(massRatio(), 2e-8); // linear_mass_ratio.py: refused
+}
+
+TEST(EngineSuite, HertzTinyAndHuge) {
+  expectStable(hertzTiny(), 2e-6); // hertz_tiny.py
+  expectStable(hertzHuge(), 2.0);  // hertz_huge.py
+}
+
+TEST(EngineSuite, HeavyOverlap) {
+  expectStable(heavyOverlap(), 0.08);   // below the guaranteed 0.088 s
+  expectStopped(heavyOverlap(), 0.15); // heavy_overlap.py: refused
+}
+
+TEST(EngineSuite, SetFracPointFourIsStableEverywhere) {
+  for (const LatticeScene& s : {linearStiff(), massRatio(), hertzTiny(), hertzHuge(), heavyOverlap()}) {
+    RunResult r = run(s, -0.4);
+    EXPECT_EQ(r.status, VBOX_OK) << s.file << ": " << r.message;
+    EXPECT_LT(std::fabs(r.relativeResidual), 0.05) << s.file;
+    EXPECT_GT(r.dtUsed, 0.0) << s.file;
+  }
+}
+
+/// The deposition of push_disk_on.py / push_disk_off.py: GEN 60/80 m Hertz particles in
+/// 4 km x 10 km between the manual's three walls, DAMP 0.4, gravity.
+RunResult pushDeposition(bool disk, double dt, uint64_t steps) {
+  vbox_world* w = vbox_create();
+  vbox_set_box(w, 0.0, 0.0, 4100.0, 11000.0);
+  vbox_set_param(w, VBOX_PARAM_DISK, disk ? 1.0 : 0.0);
+  vbox_set_param(w, VBOX_PARAM_THREADS, 1);
+  vbox_set_param(w, VBOX_PARAM_DT, dt);
+  vbox_set_param(w, VBOX_PARAM_GRAVITY_Y, -9.8);
+  vbox_material m{2500.0, 0.0, 0.4, 0.0, 0.0, 2.9e9, 0.2, VBOX_MODEL_HERTZ};
+  vbox_set_default_material(w, &m);
+  vbox_wall_create(w, 0, 0.0, 10.0, 4000.0, 10.0, 0.0, 0.0, 0.0);
+  vbox_wall_create(w, 1, 10.0, 10000.0, 10.0, 10.0, 0.0, 0.0, 0.0);
+  vbox_wall_create(w, 2, 4000.0, 10.0, 4000.0, 10000.0, 0.0, 0.0, 0.0);
+  GenRequest gen{10000, {60.0, 80.0}, 10.0, 4000.0, 10.0, 10000.0};
+  Random random;
+  GenResult placed = placeParticles(gen, {}, random);
+  for (std::size_t i = 0; i < placed.x.size(); ++i)
+    vbox_add_particle(w, placed.x[i], placed.y[i], placed.r[i], -1, nullptr);
+  RunResult r;
+  r.status = vbox_cycle(w, steps);
+  vbox_energy e;
+  vbox_energy_get(w, &e);
+  r.relativeResidual = e.relativeResidual;
+  r.message = vbox_last_error(w);
+  vbox_destroy(w);
+  return r;
+}
+
+TEST(EngineSuite, PushDepositionDiscAgainstSphereMasses) {
+  // push_disk_on.py: refused at DT 0.05 (critical 0.0225 s); the engine stops it.
+  RunResult refused = pushDeposition(true, 0.05, 2000);
+  EXPECT_EQ(refused.status, VBOX_ERR_INSTABILITY);
+  EXPECT_NE(refused.message.find("instability"), std::string::npos);
+  // DT 0.03 is refused too, and diverges.
+  EXPECT_EQ(pushDeposition(true, 0.03, 2000).status, VBOX_ERR_INSTABILITY);
+  // push_disk_on_dt001.py: stable at DT 0.01 (guaranteed 0.0159 s), through the collapse.
+  RunResult discs = pushDeposition(true, 0.01, 10000);
+  EXPECT_EQ(discs.status, VBOX_OK) << discs.message;
+  EXPECT_LT(std::fabs(discs.relativeResidual), 0.05);
+  // push_disk_off.py deposition: the manual's spheres at DT 0.05 (guaranteed 0.0654 s).
+  RunResult spheres = pushDeposition(false, 0.05, 5000);
+  EXPECT_EQ(spheres.status, VBOX_OK) << spheres.message;
+  EXPECT_LT(std::fabs(spheres.relativeResidual), 0.05);
+}
+
+} // namespace
+} // namespace vbox::stability
