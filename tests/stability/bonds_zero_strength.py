@@ -6,6 +6,7 @@
 #   the checker still counts the bond springs (ebmod 2e8) until they break, which is
 #   conservative: bonded push on a 1 km pile, guaranteed 0.0567 s, critical 0.080 s.
 #   Deposition (2 km pile, fric 0): guaranteed 0.085 s. DT 0.05 passes both phases.
+# Our engine: runs to the end, every bond broken (228 of 228), residual 1e-3.
 START
 SET disk off
 BOX left 0.0 right 2100.0 bottom 0.0 height 2500.0 kn=0e10 ks=0e10 fric 0.00

@@ -5,7 +5,7 @@
 #   particle centre can pass to the wall's passive side in one step and fall through the
 #   one-sided wall (classifyWallSpeed: refused at one radius per step). The impact at
 #   2000 m/s also stiffens the contacts: the time-step check alone gives guaranteed 0.038 s,
-#   critical 0.054 s (warned at DT 0.05).
+#   critical 0.054 s (warned at DT 0.05). Our engine: stopped by the guard 3 steps into the push.
 START
 SET disk off
 BOX left 0.0 right 2100.0 bottom 0.0 height 1500.0 kn=0e10 ks=0e10 fric 0.00

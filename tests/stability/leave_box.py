@@ -6,6 +6,7 @@
 # Why: removal takes stiffness away, never adds it. 1 km pile: guaranteed 0.095 s; counting
 #   the thrown group's 300 m/s as an impact speed (it leaves BOX before it can come back):
 #   guaranteed 0.0555 s. DT 0.05 passes either way. The run must report the removed count.
+# Our engine: runs to the end; 22 particles removed and reported, residual 7e-5.
 START
 SET disk off
 BOX left 0.0 right 2000.0 bottom 0.0 height 1500.0 kn=0e10 ks=0e10 fric 0.00

@@ -6,6 +6,7 @@
 #   sqrt(m/k_tran) = sqrt(m/(6 K)) = 5.12e-8 s; guaranteed step 7.24e-8 s, critical 1.02e-7 s.
 #   DT 2e-7 s is twice the critical step: refused.
 # Observed: LAMMPS, the same lattice (periodic): limit 1.023e-7..1.046e-7 s; 2e-7 diverges.
+#   Our engine: stopped by the guard at step 7.
 # The walls just touch the lattice (inputs/make_lattices.py).
 START
 SET disk on

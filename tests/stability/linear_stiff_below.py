@@ -5,7 +5,8 @@
 # Why: the checker reads the LOAD file (packStatistics: coordination 6, overlap 1e-3 R);
 #   sqrt(m/k_tran) = sqrt(m/(6 K)) = 5.12e-8 s; guaranteed step 7.24e-8 s, critical 1.02e-7 s.
 #   DT 5e-8 s is 0.69 of the guaranteed step: stable.
-# Observed: LAMMPS, the same lattice (periodic): limit 1.023e-7..1.046e-7 s.
+# Observed: LAMMPS, the same lattice (periodic): limit 1.023e-7..1.046e-7 s. Our engine, this
+#   bounded lattice: stable, residual 9e-3; its limit here is 8.67e-8 s.
 # The walls just touch the lattice (inputs/make_lattices.py).
 START
 SET disk on

@@ -7,6 +7,9 @@
 #   DT 9e-8 s lies between the guaranteed step and the critical step: warned.
 # Observed: LAMMPS, the same lattice (periodic): limit 1.023e-7..1.046e-7 s, so it runs;
 #   the frictional variant (FRIC 0.5) diverges at 5.23e-8 s, which the warning band covers.
+# Our engine, this bounded lattice (the walls only touch it, so it expands and contacts
+#   open and close): 2000 steps end with an energy residual of 1.0; with 3000 steps the guard
+#   stops it at step 2231. Its limit here is 8.67e-8 s: the warning is earned.
 # The walls just touch the lattice (inputs/make_lattices.py).
 START
 SET disk on

@@ -8,6 +8,8 @@
 #   The Rayleigh step (0.192 s) does not see the mass convention and would pass it.
 # Observed: LAMMPS, push-like pile with disc masses: DT 0.05, 0.03, 0.02 diverge within
 #   100 steps, 0.01 is stable (PHYSICS.md section 9); settled 5 km pile: limit 0.027 s.
+# Our engine (C ABI, this geometry): stopped by the guard at step 50 (DT 0.05) and step 289
+#   (DT 0.03); DT 0.02 and 0.01 run.
 START
 SET disk on
 BOX left 0.0 right 4100.0 bottom 0.0 height 11000.0 kn=0e10 ks=0e10 fric 0.00

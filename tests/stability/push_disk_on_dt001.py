@@ -2,7 +2,8 @@
 # STABILITY-EXPECT: stable
 # Why: DT 0.01 s is below the guaranteed step 0.0159 s of the 60 m Hertz disks
 #   (critical 0.0225 s); see push_disk_on.py. 25000 steps cover the same 250 s.
-# Observed: LAMMPS: 0.01 is stable for the disc-mass pile (PHYSICS.md section 9).
+# Observed: LAMMPS: 0.01 is stable for the disc-mass pile (PHYSICS.md section 9). Our engine:
+#   stable, energy residual 1e-3 (tests/unit/runtime/stability/EngineSuiteTest.cpp).
 START
 SET disk on
 BOX left 0.0 right 4100.0 bottom 0.0 height 11000.0 kn=0e10 ks=0e10 fric 0.00
