@@ -8,7 +8,7 @@ gtest_discover_tests(stability_tests)
 
 # The suite's LOAD-based scenes run through the engine's C ABI (needs libvboxrt).
 if(TARGET vboxrt)
-  add_executable(stability_engine_tests EngineSuiteTest.cpp)
+  add_executable(stability_engine_tests EngineSuiteTest.cpp ImpactConvergenceTest.cpp)
   target_link_libraries(stability_engine_tests PRIVATE vboxrt GTest::gtest_main)
   target_compile_definitions(stability_engine_tests PRIVATE
     VBOX_STABILITY_SUITE_DIR="${PROJECT_SOURCE_DIR}/tests/stability")
