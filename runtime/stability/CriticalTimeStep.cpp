@@ -347,6 +347,11 @@ PackStatistics packStatistics(const double* x, const double* y, const double* ra
   return stats;
 }
 
+void applyPackStatistics(SceneInput& scene, const PackStatistics& pack) {
+  scene.coordination = std::max(scene.coordination, pack.maxCoordination);
+  scene.load.overlapRatio = std::max(scene.load.overlapRatio, pack.maxOverlapRatio);
+}
+
 Verdict classifyWallSpeed(double speed, double dt, double minRadius) {
   double travel = std::fabs(speed) * dt;
   if (travel >= minRadius)

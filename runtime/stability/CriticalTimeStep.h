@@ -92,7 +92,8 @@ double particleCriticalStep(double mass, double inertia, const StiffnessSum& sum
 /// Cundall local damping (`DAMP α`, PHYSICS §6) amplifies the force by (1+α) whenever it
 /// opposes the velocity, which is always the case in the fastest (two-step) mode, so it
 /// lowers the limit by 1/√(1+α): 0.845 at α = 0.4 (bisection of the damped 1-DOF leapfrog
-/// oscillator agrees to 4 digits; docs/stability.md).
+/// oscillator agrees to 4 digits). A linear-stability bound: in packs whose contacts can
+/// open, our engine shows a bounded two-step rattle beyond it instead (docs/stability.md §4).
 double localDampingFactor(double alpha);
 
 /// Network factors: the leapfrog cycle of an undamped spring network is stable for
@@ -195,6 +196,10 @@ struct PackStatistics {
 /// Finds every touching pair with a uniform grid of cell 2·r_max (O(n log n)).
 PackStatistics packStatistics(const double* x, const double* y, const double* radius,
                               std::size_t n);
+
+/// Folds a starting pack into the scene: coordination ≥ its largest, overlapRatio ≥ its
+/// largest (what the checker and the Scene IR do for LOAD and RES).
+void applyPackStatistics(SceneInput& scene, const PackStatistics& pack);
 
 enum class Verdict { Stable, Warned, Refused };
 

@@ -113,8 +113,7 @@ Phase lattice(const std::string& file, std::vector<MaterialKind> kinds, MassConv
   p.scene.kinds = std::move(kinds);
   p.scene.walls.assign(4, WallKind{wallKn, wallKn, 0.0});
   p.scene.mass = mass;
-  p.scene.coordination = std::max(p.scene.coordination, stats.maxCoordination);
-  p.scene.load.overlapRatio = stats.maxOverlapRatio;
+  applyPackStatistics(p.scene, stats);
   p.dt = dt;
   return p;
 }
