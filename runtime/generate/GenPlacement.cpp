@@ -29,6 +29,8 @@ namespace {
 
 constexpr std::uint32_t kPlainMisses = 32; // consecutive plain-dart rejections before cells
 constexpr int kMaxLevel = 40;              // finest cells are 2^-40 of the first
+constexpr int kSplitLevels = 1;            // levels per refinement: 2 × 2 children
+constexpr std::int64_t kSplit = std::int64_t{1} << kSplitLevels;
 
 class DiskGrid {
 public:
@@ -278,12 +280,11 @@ private:
     return false;
   }
 
-  /// Collects into near_ the disks that can cover any part of cell c.
-  void gatherAround(const DiskGrid& grid, Cell c) {
-    double xa, xb, ya, yb;
-    bounds(c, xa, xb, ya, yb);
+  /// Collects into near_ the disks that can cover any part of the rectangle.
+  void gatherAround(const DiskGrid& grid, double xa, double xb, double ya, double yb) {
     near_.clear();
-    grid.gather(0.5 * (xa + xb), 0.5 * (ya + yb), r_, 0.5 * std::hypot(xb - xa, yb - ya), near_);
+    grid.gather(0.5 * (xa + xb), 0.5 * (ya + yb), r_,
+                0.5 * std::sqrt((xb - xa) * (xb - xa) + (yb - ya) * (yb - ya)), near_);
   }
 
   /// Level 0: nx × ny equal cells tiling the valid centre rectangle exactly, sides at most
@@ -300,7 +301,9 @@ private:
       --maxLevel_;
     for (std::int64_t j = 0; j < ny; ++j)
       for (std::int64_t i = 0; i < nx; ++i) {
-        gatherAround(grid, Cell{i, j});
+        double xa, xb, ya, yb;
+        bounds(Cell{i, j}, xa, xb, ya, yb);
+        gatherAround(grid, xa, xb, ya, yb);
         if (!coveredByAny(near_, Cell{i, j}))
           cells_.push_back(Cell{i, j});
       }
@@ -308,32 +311,42 @@ private:
     live_ = !cells_.empty();
   }
 
+  /// Splits every cell into kSplit × kSplit children and keeps those no single disk covers.
+  /// The children's coverers are among the parent's, gathered once per parent.
   void refine(const DiskGrid& grid) {
-    if (level_ == maxLevel_) {
+    if (level_ + kSplitLevels > maxLevel_) {
       // What is left are slivers narrower than 2^-40 of a radius: call the radius exhausted.
       cells_.clear();
       live_ = false;
       return;
     }
-    ++level_;
-    sx_ *= 0.5;
-    sy_ *= 0.5;
     std::vector<Cell> children;
-    children.reserve(cells_.size() * 2);
+    children.reserve(cells_.size() * 4);
     for (const Cell& c : cells_) {
-      // The children's coverers are among the parent's: gather them once.
-      sx_ *= 2.0;
-      sy_ *= 2.0;
-      gatherAround(grid, c);
-      sx_ *= 0.5;
-      sy_ *= 0.5;
-      for (int b = 0; b < 2; ++b)
-        for (int a = 0; a < 2; ++a) {
-          const Cell child{2 * c.i + a, 2 * c.j + b};
+      double xa, xb, ya, yb;
+      bounds(c, xa, xb, ya, yb);
+      gatherAround(grid, xa, xb, ya, yb);
+      if (near_.empty()) {
+        // Nothing near: all children stay (rare, a region emptied of disks by rounding).
+        for (std::int64_t b = 0; b < kSplit; ++b)
+          for (std::int64_t a = 0; a < kSplit; ++a)
+            children.push_back(Cell{kSplit * c.i + a, kSplit * c.j + b});
+        continue;
+      }
+      sx_ /= kSplit;
+      sy_ /= kSplit;
+      for (std::int64_t b = 0; b < kSplit; ++b)
+        for (std::int64_t a = 0; a < kSplit; ++a) {
+          const Cell child{kSplit * c.i + a, kSplit * c.j + b};
           if (!coveredByAny(near_, child))
             children.push_back(child);
         }
+      sx_ *= kSplit;
+      sy_ *= kSplit;
     }
+    level_ += kSplitLevels;
+    sx_ /= kSplit;
+    sy_ /= kSplit;
     cells_.swap(children);
     misses_ = 0;
     live_ = !cells_.empty();
