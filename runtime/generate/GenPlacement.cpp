@@ -326,13 +326,6 @@ private:
       double xa, xb, ya, yb;
       bounds(c, xa, xb, ya, yb);
       gatherAround(grid, xa, xb, ya, yb);
-      if (near_.empty()) {
-        // Nothing near: all children stay (rare, a region emptied of disks by rounding).
-        for (std::int64_t b = 0; b < kSplit; ++b)
-          for (std::int64_t a = 0; a < kSplit; ++a)
-            children.push_back(Cell{kSplit * c.i + a, kSplit * c.j + b});
-        continue;
-      }
       sx_ /= kSplit;
       sy_ /= kSplit;
       for (std::int64_t b = 0; b < kSplit; ++b)
