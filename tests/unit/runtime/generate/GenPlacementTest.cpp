@@ -52,13 +52,8 @@ double diskArea(const GenResult& g) {
 
 GenRequest pushGen() {
   // push.py: GEN NUM 100000 rad discrete 60.0 80.0, x (10.0, 40000.0), y (10.0, 10000.0)
-  GenRequest req;
-  req.num = 100000;
-  req.radii = {60.0, 80.0};
-  req.xMin = 10.0;
-  req.xMax = 40000.0;
-  req.yMin = 10.0;
-  req.yMax = 10000.0;
+  const GenRequest req{.num = 100000, .radii = {60.0, 80.0}, .xMin = 10.0, .xMax = 40000.0,
+      .yMin = 10.0, .yMax = 10000.0};
   return req;
 }
 
@@ -109,13 +104,8 @@ TEST(GenPlacement, PushSceneFillsTheRegionWithoutOverlaps) {
 }
 
 TEST(GenPlacement, SaturationMeansNoFurtherDiskFits) {
-  GenRequest req;
-  req.num = 1000000;
-  req.radii = {1.0, 1.5};
-  req.xMin = 0.0;
-  req.xMax = 60.0;
-  req.yMin = 0.0;
-  req.yMax = 40.0;
+  const GenRequest req{.num = 1000000, .radii = {1.0, 1.5}, .xMin = 0.0, .xMax = 60.0,
+      .yMin = 0.0, .yMax = 40.0};
   Random random(11);
   const GenResult g = placeParticles(req, {}, random);
   ASSERT_TRUE(g.full);
@@ -145,13 +135,8 @@ TEST(GenPlacement, SaturationMeansNoFurtherDiskFits) {
 TEST(GenPlacement, MonodisperseInteriorFractionIsTheRsaJammingLimit) {
   // 2D RSA of equal disks jams at a covered fraction of 0.5470735 (Zhang and Torquato 2013).
   // Measured away from the walls, which order the first layer.
-  GenRequest req;
-  req.num = 10000000;
-  req.radii = {1.0};
-  req.xMin = 0.0;
-  req.xMax = 300.0;
-  req.yMin = 0.0;
-  req.yMax = 300.0;
+  const GenRequest req{.num = 10000000, .radii = {1.0}, .xMin = 0.0, .xMax = 300.0,
+      .yMin = 0.0, .yMax = 300.0};
   Random random(3);
   const GenResult g = placeParticles(req, {}, random);
   ASSERT_TRUE(g.full);
@@ -183,25 +168,16 @@ TEST(GenPlacement, StopsAtNumAndDrawsRadiiWithEqualChance) {
 
 TEST(GenPlacement, NewParticlesAvoidAnExistingPile) {
   // syn_sedimentation: GEN above and into an existing pile; nothing may overlap it.
-  GenRequest pile;
-  pile.num = 100000;
-  pile.radii = {60.0, 80.0};
-  pile.xMin = 10.0;
-  pile.xMax = 40000.0;
-  pile.yMin = 10.0;
-  pile.yMax = 4500.0;
+  const GenRequest pile{.num = 100000, .radii = {60.0, 80.0}, .xMin = 10.0, .xMax = 40000.0,
+      .yMin = 10.0, .yMax = 4500.0};
   Random random;
   Disks d;
   d.append(placeParticles(pile, {}, random));
   const std::size_t before = d.x.size();
 
-  GenRequest sed;
-  sed.num = 100000;
-  sed.radii = {60.0, 80.0};
-  sed.xMin = 12000.0;
-  sed.xMax = 40000.0;
-  sed.yMin = 4000.0;
-  sed.yMax = 6000.0;
+  const GenRequest sed{.num = 100000, .radii = {60.0, 80.0}, .xMin = 12000.0, .xMax = 40000.0,
+
+      .yMin = 4000.0, .yMax = 6000.0};
   const GenResult g = placeParticles(sed, d.view(), random);
   EXPECT_TRUE(g.full);
   EXPECT_GT(g.x.size(), 1000u);
@@ -216,13 +192,8 @@ TEST(GenPlacement, AvoidsALargeExistingDisk) {
   boulder.x = {50.0, 500.0};
   boulder.y = {50.0, 500.0};
   boulder.r = {30.0, 1.0};
-  GenRequest req;
-  req.num = 1000000;
-  req.radii = {1.0};
-  req.xMin = 0.0;
-  req.xMax = 100.0;
-  req.yMin = 0.0;
-  req.yMax = 100.0;
+  const GenRequest req{.num = 1000000, .radii = {1.0}, .xMin = 0.0, .xMax = 100.0,
+      .yMin = 0.0, .yMax = 100.0};
   Random random(5);
   const GenResult g = placeParticles(req, boulder.view(), random);
   EXPECT_TRUE(g.full);
@@ -235,13 +206,8 @@ TEST(GenPlacement, AvoidsALargeExistingDisk) {
 }
 
 TEST(GenPlacement, TooLargeRadiusPlacesNothing) {
-  GenRequest req;
-  req.num = 10;
-  req.radii = {6.0};
-  req.xMin = 0.0;
-  req.xMax = 10.0;
-  req.yMin = 0.0;
-  req.yMax = 100.0;
+  GenRequest req{.num = 10, .radii = {6.0}, .xMin = 0.0, .xMax = 10.0,
+      .yMin = 0.0, .yMax = 100.0};
   Random random;
   const GenResult g = placeParticles(req, {}, random);
   EXPECT_EQ(g.x.size(), 0u);
@@ -255,13 +221,8 @@ TEST(GenPlacement, TooLargeRadiusPlacesNothing) {
 
 TEST(GenPlacement, ExactFitWidthIsUsable) {
   // A rectangle exactly one diameter wide: centres on the line x = 1.
-  GenRequest req;
-  req.num = 1000;
-  req.radii = {1.0};
-  req.xMin = 0.0;
-  req.xMax = 2.0;
-  req.yMin = 0.0;
-  req.yMax = 20.0;
+  const GenRequest req{.num = 1000, .radii = {1.0}, .xMin = 0.0, .xMax = 2.0,
+      .yMin = 0.0, .yMax = 20.0};
   Random random(8);
   const GenResult g = placeParticles(req, {}, random);
   EXPECT_TRUE(g.full);
