@@ -14,17 +14,26 @@ static void run(const char* name, GenRequest req) {
   const std::clock_t t0 = std::clock();
   const GenResult g = placeParticles(req, {}, random);
   const double s = double(std::clock() - t0) / CLOCKS_PER_SEC;
-  double area = 0;
+  // Covered fraction of the whole rectangle, and of an interior window 10 largest radii from
+  // the walls (the walls order the first layers).
+  const double margin = 10.0 * req.radii.back();
+  double area = 0, inner = 0;
   std::size_t small = 0;
-  for (double r : g.r) {
-    area += M_PI * r * r;
-    small += r == req.radii.front();
+  for (std::size_t i = 0; i < g.r.size(); ++i) {
+    const double a = M_PI * g.r[i] * g.r[i];
+    area += a;
+    if (g.x[i] >= req.xMin + margin && g.x[i] < req.xMax - margin && g.y[i] >= req.yMin + margin &&
+        g.y[i] < req.yMax - margin)
+      inner += a;
+    small += g.r[i] == req.radii.front();
   }
   const double fraction = area / ((req.xMax - req.xMin) * (req.yMax - req.yMin));
-  std::printf("%-34s placed %8zu (%5.1f%% r=%g) full %d  fraction %.4f  darts/placed %.2f  "
-              "%.3f s CPU  %.2f M/s\n",
+  const double innerFraction =
+      inner / ((req.xMax - req.xMin - 2 * margin) * (req.yMax - req.yMin - 2 * margin));
+  std::printf("%-34s placed %8zu (%5.1f%% r=%g) full %d  fraction %.4f (interior %.4f)  "
+              "darts/placed %.2f  %.3f s CPU  %.2f M/s\n",
               name, g.x.size(), 100.0 * small / g.x.size(), req.radii.front(), g.full, fraction,
-              double(g.darts) / g.x.size(), s, g.x.size() / s / 1e6);
+              innerFraction, double(g.darts) / g.x.size(), s, g.x.size() / s / 1e6);
 }
 
 int main() {
