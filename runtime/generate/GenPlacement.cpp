@@ -375,6 +375,15 @@ std::optional<InputError> validateGen(const GenRequest& req) {
   if (!(req.yMin < req.yMax))
     return InputError{"GEN y (" + numberText(req.yMin) + " " + numberText(req.yMax) +
                       ") is empty: the first bound must be below the second"};
+  // At most NUM, and at most what the densest packing of the smallest disks holds (π/√12).
+  const double rmin = *std::min_element(req.radii.begin(), req.radii.end());
+  const double densest =
+      0.9069 * (req.xMax - req.xMin) * (req.yMax - req.yMin) / (3.141592653589793 * rmin * rmin);
+  const double most = std::min(densest, static_cast<double>(req.num));
+  if (most > static_cast<double>(kMaxGenParticles))
+    return InputError{"GEN could make up to " + numberText(std::floor(most)) +
+                      " particles (more than " + std::to_string(kMaxGenParticles) +
+                      "); lower NUM or check RAD and the rectangle's units"};
   return std::nullopt;
 }
 

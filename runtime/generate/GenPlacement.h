@@ -51,9 +51,14 @@ struct GenResult {
   std::uint64_t darts = 0;     // candidate positions tried (placed + rejected)
 };
 
-/// Checks the request: a non-empty list of positive finite radii and a finite rectangle with
-/// xMin < xMax and yMin < yMax. A radius too large for the rectangle is not an error: GEN
-/// then places none of it and says so through the count.
+/// Most particles one GEN may make; more would not fit in memory (about 250 bytes each in
+/// the engine), so it is surely a unit mistake.
+inline constexpr std::uint64_t kMaxGenParticles = 100'000'000;
+
+/// Checks the request: a non-empty list of positive finite radii, a finite rectangle with
+/// xMin < xMax and yMin < yMax, and min(NUM, what fits at the densest packing) <=
+/// kMaxGenParticles. A radius too large for the rectangle is not an error: GEN then places
+/// none of it and says so through the count.
 std::optional<InputError> validateGen(const GenRequest& request);
 
 /// Runs GEN. `request` must have passed validateGen. Draws from `random` (the model's one

@@ -174,6 +174,9 @@ std::optional<InputError> validateLoad(const LoadRequest& req) {
 LoadResult parseXyr(std::string_view text, const std::string& fileName, const LoadRequest& req) {
   LoadResult result;
   XyrParser parser(fileName, req, result);
+  // A UTF-8 byte-order mark, which Windows editors write (the manual's chapter 2 workflow).
+  if (text.substr(0, 3) == "\xEF\xBB\xBF")
+    text.remove_prefix(3);
   std::size_t lineNo = 0;
   for (std::size_t pos = 0; pos < text.size();) {
     std::size_t end = text.find('\n', pos);

@@ -4,7 +4,7 @@
 // File rules:
 //   - One particle per line: x, y, r as decimal numbers (C syntax, optional exponent and
 //     leading +), then optionally a group name. Spaces, tabs and commas separate fields;
-//     CR LF line ends are accepted.
+//     CR LF line ends and a leading UTF-8 byte-order mark are accepted.
 //   - `#`, `!` or `;` starts a comment to the end of the line (as in scripts); blank and
 //     comment-only lines are skipped. Nothing else is skipped.
 //   - Errors, each with the file's `path:line:col`: a field that is not a number, a number

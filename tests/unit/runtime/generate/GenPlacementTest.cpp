@@ -77,6 +77,14 @@ TEST(GenPlacement, ValidationErrors) {
   req = pushGen();
   req.yMin = INFINITY;
   EXPECT_EQ(validateGen(req)->message, "GEN rectangle bounds must be finite numbers");
+  // Radii in km where m were meant: NUM alone is not the limit, the rectangle is too.
+  req = pushGen();
+  req.radii = {0.06, 0.08};
+  EXPECT_FALSE(validateGen(req)); // NUM 100000 caps it
+  req.num = 1000000000;
+  EXPECT_EQ(validateGen(req)->message, "GEN could make up to 1e+09 particles (more than "
+                                       "100000000); lower NUM or check RAD and the rectangle's "
+                                       "units");
 }
 
 TEST(GenPlacement, PushSceneFillsTheRegionWithoutOverlaps) {

@@ -45,6 +45,15 @@ TEST(LoadXyr, ReadsFieldsGroupsCommentsAndLineEnds) {
   EXPECT_EQ(p.groupNames, (std::vector<std::string>{"Sed", "other"}));
 }
 
+TEST(LoadXyr, AcceptsAByteOrderMark) {
+  const LoadResult res = parse("\xEF\xBB\xBF" "1 2 3\r\n4 5 6\r\n");
+  ASSERT_TRUE(res.errors.empty());
+  EXPECT_EQ(res.particles.x, (std::vector<double>{1.0, 4.0}));
+  // Anywhere else those bytes are not a number.
+  EXPECT_EQ(onlyError("1 2 3\n\xEF\xBB\xBF" "4 5 6\n"),
+            "in.dat:2:1: x value '\xEF\xBB\xBF" "4' is not a number");
+}
+
 TEST(LoadXyr, ScaleThenHalfOpenWindow) {
   // LOAD xyr.dat scale 0.1: x = scale*x, y = scale*y, r = scale*r.
   LoadRequest scaled;
