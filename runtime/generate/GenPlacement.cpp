@@ -10,18 +10,19 @@
 //    searches the same neighbourhood around the cell's centre: a covering disk is within
 //    r + rj of it.
 //  - RadiusClass, one per distinct radius: first plain darts over its valid centre rectangle;
-//    after kPlainMisses consecutive rejections, a list of equal cells tiling its valid centre
-//    rectangle that still hold available space (level 0 sides <= √2·r, so a cell holding a
-//    centre of this radius is covered by it). A dart picks a cell uniformly; a rejected dart drops its cell if one disk
-//    covers the cell, and after as many kept rejections as there are cells, every cell is
-//    split into four and covered children are dropped.
+//    after kPlainMisses consecutive rejections, a list of equal cells tiling that rectangle
+//    that may still hold available space (level 0 sides <= √2·r, so a cell holding a centre
+//    of this radius is covered by it). A dart picks a cell uniformly; a rejected dart drops
+//    its cell if the disk that rejected it covers the cell, and after as many kept
+//    rejections as half the cells, every cell is split into 2 × 2 and the children one disk
+//    covers are dropped.
 // Everything is sequential and draws from one Random, so a seed fixes the result.
 #include "generate/GenPlacement.h"
 
 #include <algorithm>
 #include <cassert>
 #include <cmath>
-#include <limits>
+#include <numbers>
 
 namespace vbox {
 
@@ -32,16 +33,22 @@ constexpr int kMaxLevel = 40;              // finest cells are 2^-40 of the firs
 constexpr int kSplitLevels = 1;            // levels per refinement: 2 × 2 children
 constexpr std::int64_t kSplit = std::int64_t{1} << kSplitLevels;
 
+/// An upper bound on what GEN can place: NUM, and what the densest packing of the smallest
+/// disks (a fraction π/√12) holds in the rectangle.
+double mostThatFit(const GenRequest& req) {
+  const double rmin = *std::min_element(req.radii.begin(), req.radii.end());
+  const double densest =
+      0.9069 * (req.xMax - req.xMin) * (req.yMax - req.yMin) / (std::numbers::pi * rmin * rmin);
+  return std::min(densest, static_cast<double>(req.num));
+}
+
 class DiskGrid {
 public:
   DiskGrid(const GenRequest& req, double rmax, ExistingDisks existing) : rmax_(rmax) {
     const double w = req.xMax - req.xMin, h = req.yMax - req.yMin;
     // Cells no smaller than 2·rmax (3×3 search suffices) and no more numerous than about
-    // the particles that can be placed, so a huge rectangle with a small NUM stays small.
-    const double rmin = *std::min_element(req.radii.begin(), req.radii.end());
-    const double fit = w * h / (3.14159 * rmin * rmin) + 1.0;
-    const double expected =
-        std::min(fit, static_cast<double>(req.num)) + static_cast<double>(existing.x.size());
+    // the particles that can be there, so a huge rectangle with a small NUM stays small.
+    const double expected = mostThatFit(req) + static_cast<double>(existing.x.size());
     g_ = std::max(2.0 * rmax, std::sqrt(w * h / std::max(1.0, expected)));
     x0_ = req.xMin;
     y0_ = req.yMin;
@@ -200,6 +207,7 @@ private:
 };
 
 enum class Outcome { Placed, Rejected, Exhausted };
+
 
 /// The available-space bookkeeping of one radius.
 class RadiusClass {
@@ -375,11 +383,7 @@ std::optional<InputError> validateGen(const GenRequest& req) {
   if (!(req.yMin < req.yMax))
     return InputError{"GEN y (" + numberText(req.yMin) + " " + numberText(req.yMax) +
                       ") is empty: the first bound must be below the second"};
-  // At most NUM, and at most what the densest packing of the smallest disks holds (π/√12).
-  const double rmin = *std::min_element(req.radii.begin(), req.radii.end());
-  const double densest =
-      0.9069 * (req.xMax - req.xMin) * (req.yMax - req.yMin) / (3.141592653589793 * rmin * rmin);
-  const double most = std::min(densest, static_cast<double>(req.num));
+  const double most = mostThatFit(req);
   if (most > static_cast<double>(kMaxGenParticles))
     return InputError{"GEN could make up to " + numberText(std::floor(most)) +
                       " particles (more than " + std::to_string(kMaxGenParticles) +
@@ -407,8 +411,7 @@ GenResult placeParticles(const GenRequest& req, ExistingDisks existing, Random& 
   }
   DiskGrid grid(req, sorted.back(), existing);
 
-  const std::size_t expect =
-      static_cast<std::size_t>(std::min<std::uint64_t>(req.num, std::uint64_t{1} << 24));
+  const auto expect = static_cast<std::size_t>(mostThatFit(req));
   result.x.reserve(expect);
   result.y.reserve(expect);
   result.r.reserve(expect);
