@@ -60,6 +60,8 @@ public:
     for (std::size_t j = 0; j < existing.x.size(); ++j) {
       const double xj = existing.x[j], yj = existing.y[j], rj = existing.r[j];
       const double reach = rj + rmax; // a generated disk overlaps j only within this distance
+      if (!std::isfinite(xj) || !std::isfinite(yj) || !std::isfinite(rj))
+        continue; // a broken state is the instability guard's to report, not a grid cell
       if (xj + reach <= req.xMin || xj - reach >= req.xMax || yj + reach <= req.yMin ||
           yj - reach >= req.yMax)
         continue;
