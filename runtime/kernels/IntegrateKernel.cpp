@@ -11,37 +11,49 @@ namespace {
 
 using namespace vbox;
 
+// This chunk's ledger sums, kept in registers and written once at the end.
+struct Sums {
+  double prescribed = 0.0, kinetic = 0.0, damping = 0.0, gravity = 0.0;
+};
+
 // Advance one degree of freedom: damping from the total force F and v^{n-1/2}, then
-// v^{n+1/2} = v + (F + F_d) dt / M for a free DOF; a fixed DOF keeps its velocity and the
-// prescribed motion does the work -F v dt. Returns v^{n+1/2}.
+// v^{n+1/2} = v + (F + F_d) dt/M for a free DOF (dtOverM = dt/M, one division per body);
+// a fixed DOF keeps its velocity and the prescribed motion does the work -F v dt.
+// Returns v^{n+1/2}.
 inline double advance(const KernelConfig *cfg, bool fixed, double alpha, double force,
-                      double velocity, double inertia, double *ledger) {
+                      double velocity, double inertia, double dtOverM, Sums &sums) {
   if (fixed) {
     if (cfg->features & VBOX_FEAT_LEDGER) {
-      ledger[VBOX_LEDGER_PRESCRIBED] -= force * velocity * cfg->dt;
-      ledger[VBOX_LEDGER_KINETIC] += 0.5 * inertia * velocity * velocity;
+      sums.prescribed -= force * velocity * cfg->dt;
+      sums.kinetic += 0.5 * inertia * velocity * velocity;
     }
     return velocity;
   }
   double damping = 0.0;
   if (cfg->features & VBOX_FEAT_DAMPING)
     damping = localDampingForce(alpha, force, velocity);
-  double next = velocity + (force + damping) * cfg->dt / inertia;
+  double next = velocity + (force + damping) * dtOverM;
   if (cfg->features & VBOX_FEAT_LEDGER) {
-    ledger[VBOX_LEDGER_DAMPING] -= damping * 0.5 * (velocity + next) * cfg->dt;
-    ledger[VBOX_LEDGER_KINETIC] += 0.5 * inertia * velocity * next;
+    sums.damping -= damping * 0.5 * (velocity + next) * cfg->dt;
+    sums.kinetic += 0.5 * inertia * velocity * next;
   }
   return next;
 }
 
 } // namespace
 
-extern "C" void vbox_kernel_integrate(const vbox_kernel_config *cfg, vbox_kernel_view *v,
+// Local copies of the config and the view, as in ContactForceKernel.cpp.
+extern "C" void vbox_kernel_integrate(const vbox_kernel_config *config, vbox_kernel_view *view,
                                       uint64_t begin, uint64_t end) {
+  const KernelConfig local = *config;
+  KernelView localView = *view;
+  const KernelConfig *cfg = &local;
+  KernelView *v = &localView;
   uint64_t chunk = begin / cfg->chunkSize;
   double *ledger = v->chunkLedger + chunk * VBOX_LEDGER_SLOTS;
   bool uniform = (cfg->features & VBOX_FEAT_UNIFORM_MATERIAL) != 0;
   double maxDisp2 = ledger[VBOX_LEDGER_MAX_DISP2];
+  Sums sums;
   for (uint64_t i = begin; i < end; ++i) {
     double fx = 0.0, fy = 0.0, m = 0.0;
     for (uint32_t k = v->pairOffset[i], kEnd = v->pairOffset[i + 1]; k < kEnd; ++k) {
@@ -66,7 +78,7 @@ extern "C" void vbox_kernel_integrate(const vbox_kernel_config *cfg, vbox_kernel
       fx += mass * cfg->gx;
       fy += mass * cfg->gy;
       if (cfg->features & VBOX_FEAT_LEDGER)
-        ledger[VBOX_LEDGER_GRAVITY] -= mass * (cfg->gx * v->x[i] + cfg->gy * v->y[i]);
+        sums.gravity -= mass * (cfg->gx * v->x[i] + cfg->gy * v->y[i]);
     }
     v->fx[i] = fx;
     v->fy[i] = fy;
@@ -74,9 +86,11 @@ extern "C" void vbox_kernel_integrate(const vbox_kernel_config *cfg, vbox_kernel
 
     unsigned fix = (cfg->features & VBOX_FEAT_FIXITIES) ? v->fixFlags[i] : 0u;
     double alpha = uniform ? cfg->damp : v->damp[i];
-    double vx = advance(cfg, fix & VBOX_FIX_X, alpha, fx, v->vx[i], mass, ledger);
-    double vy = advance(cfg, fix & VBOX_FIX_Y, alpha, fy, v->vy[i], mass, ledger);
-    double w = advance(cfg, fix & VBOX_FIX_SPIN, alpha, m, v->spin[i], v->inertia[i], ledger);
+    double dtOverMass = cfg->dt / mass, dtOverInertia = cfg->dt / v->inertia[i];
+    double vx = advance(cfg, fix & VBOX_FIX_X, alpha, fx, v->vx[i], mass, dtOverMass, sums);
+    double vy = advance(cfg, fix & VBOX_FIX_Y, alpha, fy, v->vy[i], mass, dtOverMass, sums);
+    double w = advance(cfg, fix & VBOX_FIX_SPIN, alpha, m, v->spin[i], v->inertia[i],
+                       dtOverInertia, sums);
     double x = v->x[i] + vx * cfg->dt;
     double y = v->y[i] + vy * cfg->dt;
     v->vx[i] = vx;
@@ -85,7 +99,8 @@ extern "C" void vbox_kernel_integrate(const vbox_kernel_config *cfg, vbox_kernel
     v->x[i] = x;
     v->y[i] = y;
     double ddx = x - v->x0[i], ddy = y - v->y0[i];
-    maxDisp2 = fmax(maxDisp2, ddx * ddx + ddy * ddy);
+    double disp2 = ddx * ddx + ddy * ddy;
+    maxDisp2 = disp2 > maxDisp2 ? disp2 : maxDisp2;
     // x - x == 0 fails exactly for NaN and Inf; one test covers position and velocity.
     if (!(x - x == 0.0 && y - y == 0.0 && w - w == 0.0)) {
       int64_t *s = v->chunkStatus + 2 * chunk;
@@ -96,4 +111,8 @@ extern "C" void vbox_kernel_integrate(const vbox_kernel_config *cfg, vbox_kernel
     }
   }
   ledger[VBOX_LEDGER_MAX_DISP2] = maxDisp2;
+  ledger[VBOX_LEDGER_PRESCRIBED] += sums.prescribed;
+  ledger[VBOX_LEDGER_KINETIC] += sums.kinetic;
+  ledger[VBOX_LEDGER_DAMPING] += sums.damping;
+  ledger[VBOX_LEDGER_GRAVITY] += sums.gravity;
 }
