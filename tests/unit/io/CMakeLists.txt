@@ -5,6 +5,7 @@ add_executable(vboxrt_io_tests
   VtkWriterTest.cpp
   FrameDrawingTest.cpp
   ProgressTest.cpp
+  PushSceneTest.cpp
   SavFormatTest.cpp
   JobScriptTest.cpp
   WorldFrameTest.cpp
