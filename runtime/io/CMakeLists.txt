@@ -8,6 +8,7 @@ add_library(vboxrt_io OBJECT
   SavReader.cpp
   SavWriter.cpp
   StopSignal.cpp
+  WorldCheckpoint.cpp
   WorldFrame.cpp
   XyrFile.cpp
 )

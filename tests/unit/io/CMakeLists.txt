@@ -8,6 +8,7 @@ add_executable(vboxrt_io_tests
   PushSceneTest.cpp
   SavFormatTest.cpp
   JobScriptTest.cpp
+  WorldCheckpointTest.cpp
   WorldFrameTest.cpp
   XyrFileTest.cpp
 )

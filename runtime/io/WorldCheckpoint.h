@@ -1,0 +1,35 @@
+// The engine's state in a SAV checkpoint (SavFormat.h container): every array and value of a
+// World that is reachable from outside it, under fixed table and column names
+// (docs/formats.md "SAV", docs/outputs.md "Checkpoint contents").
+#pragma once
+
+#include "engine/World.h"
+#include "io/SavFormat.h"
+
+#include <array>
+#include <cstdint>
+
+namespace vbox::io {
+
+/// Table names.
+inline constexpr const char *kSavParticles = "particles";      ///< one row per particle, store order
+inline constexpr const char *kSavWalls = "walls";              ///< one row per wall, creation order
+inline constexpr const char *kSavBonds = "bonds";              ///< one row per vbox_bond
+inline constexpr const char *kSavPairs = "pairs";              ///< neighbour-list rows with shear history
+inline constexpr const char *kSavWallContacts = "wall_contacts"; ///< ball-wall entries with shear history
+
+/// The checkpoint of `world` now: particles (every ParticleStore array and the positions at the
+/// last list build), walls (nodes, velocity, material, partners, travelled distance), bonds (every
+/// vbox_bond field), the neighbour list (pairs i < j with bond index, shear force and last forces;
+/// ball-wall entries with theirs), and the values step, time, dt, gravity, frac, disk, Hertz wall
+/// mode, bond section, box, removed count, next id, list builds and the energy ledger's sums.
+/// `rngState` is the model's random generator (generate/Random.h).
+Checkpoint captureWorld(const World &world, const std::array<std::uint64_t, 4> &rngState);
+
+/// Fills `store` from the checkpoint's particle table and group names: every array, in the saved
+/// order, groups re-created with the same indices. Errors name the file and the missing or
+/// mistyped column. (The store's next id is `Checkpoint::value("next_id")`; setting it, and the
+/// rest of a World's private state, is the engine's restore.)
+IoStatus restoreParticleStore(const Checkpoint &checkpoint, const std::string &path, ParticleStore &store);
+
+} // namespace vbox::io
