@@ -5,6 +5,7 @@ add_library(vboxrt_io OBJECT
   Frame.cpp
   VtkWriter.cpp
   IoStatus.cpp
+  RunOutputs.cpp
   SavReader.cpp
   SavWriter.cpp
   StopSignal.cpp

@@ -6,6 +6,7 @@ add_executable(vboxrt_io_tests
   FrameDrawingTest.cpp
   ProgressTest.cpp
   PushSceneTest.cpp
+  RunOutputsTest.cpp
   SavFormatTest.cpp
   JobScriptTest.cpp
   WorldCheckpointTest.cpp
