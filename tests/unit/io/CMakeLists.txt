@@ -5,8 +5,11 @@ add_executable(vboxrt_io_tests
   VtkWriterTest.cpp
   FrameDrawingTest.cpp
   ProgressTest.cpp
+  PushSceneTest.cpp
+  RunOutputsTest.cpp
   SavFormatTest.cpp
   JobScriptTest.cpp
+  WorldCheckpointTest.cpp
   WorldFrameTest.cpp
   XyrFileTest.cpp
 )
