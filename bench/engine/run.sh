@@ -28,9 +28,12 @@ if command -v lmp >/dev/null; then
     (cd "$TMP" && mpirun --allow-run-as-root --oversubscribe -np "$np" lmp -in "$OLDPWD/bench/engine/push.lmp" \
         -var data "$TMP/push.data" -var width 41415 -var settle "$SETTLE" -var push "$PUSH" \
         -log none -screen "$TMP/lmp$np.txt" >/dev/null)
-    awk -v np="$np" '/^Loop time/ { n++; pss = $9 * $12 / $4;
-        printf("{\"lammps_ranks\": %d, \"phase\": \"%s\", \"steps\": %d, \"pss\": %.0f}\n",
-               np, n == 1 ? "settle" : "push", $9, pss) }' "$TMP/lmp$np.txt"
+    # Loop time (wall) and "%CPU use" per run: pss by wall clock and by CPU time used.
+    awk -v np="$np" '
+      /^Loop time/ { n++; wall = $4; steps = $9; atoms = $12 }
+      /CPU use with/ { cpu = $1; sub("%", "", cpu);
+        printf("{\"lammps_ranks\": %d, \"phase\": \"%s\", \"steps\": %d, \"pss\": %.0f, \"wall_s\": %.3f, \"cpu_s\": %.3f}\n",
+               np, n == 1 ? "settle" : "push", steps, atoms * steps / wall, wall, wall * np * cpu / 100) }' "$TMP/lmp$np.txt"
   done
 fi
 

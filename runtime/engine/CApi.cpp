@@ -219,6 +219,7 @@ double vbox_time_step(const vbox_world *w) { return w->world.params().dt; }
 
 uint64_t vbox_particle_count(const vbox_world *w) { return w->world.particles().size(); }
 uint64_t vbox_removed_count(const vbox_world *w) { return w->world.removedCount(); }
+uint64_t vbox_list_builds(const vbox_world *w) { return w->world.neighbours().builds(); }
 uint64_t vbox_step(const vbox_world *w) { return w->world.step(); }
 double vbox_time(const vbox_world *w) { return w->world.time(); }
 

@@ -133,6 +133,8 @@ double vbox_time_step(const vbox_world *w);
 double vbox_top(vbox_world *w, const vbox_selection *sel);
 uint64_t vbox_particle_count(const vbox_world *w);
 uint64_t vbox_removed_count(const vbox_world *w);
+/* Neighbour-list builds so far (diagnostics for benchmarks). */
+uint64_t vbox_list_builds(const vbox_world *w);
 uint64_t vbox_step(const vbox_world *w);
 double vbox_time(const vbox_world *w);
 void vbox_energy_get(const vbox_world *w, vbox_energy *out);

@@ -156,6 +156,7 @@ int main(int argc, char **argv) {
   check(w, vbox_cycle(w, o.settleSteps));
   auto t1 = std::chrono::steady_clock::now();
   double c1 = cpuSeconds();
+  uint64_t settleBuilds = vbox_list_builds(w);
 
   vbox_material fric{};
   fric.fric = 0.3;
@@ -168,6 +169,7 @@ int main(int argc, char **argv) {
   check(w, vbox_cycle(w, o.pushSteps));
   auto t3 = std::chrono::steady_clock::now();
   double c3 = cpuSeconds();
+  uint64_t pushBuilds = vbox_list_builds(w) - settleBuilds;
 
   vbox_energy e;
   vbox_energy_get(w, &e);
@@ -180,12 +182,15 @@ int main(int argc, char **argv) {
                 "\"settle_pss\": %.0f, \"push_steps\": %llu, \"push_pss\": %.0f, "
                 "\"bonds\": %llu, \"bonds_intact_end\": %llu, \"bytes_per_particle\": %.0f, "
                 "\"top\": %.3f, \"energy_residual\": %.3e, \"settle_cpu_s\": %.3f, "
-                "\"push_cpu_s\": %.3f, \"settle_wall_s\": %.3f, \"push_wall_s\": %.3f}\n",
+                "\"push_cpu_s\": %.3f, \"settle_wall_s\": %.3f, \"push_wall_s\": %.3f, "
+                "\"settle_builds\": %llu, \"push_builds\": %llu}\n",
                 n, o.threads, static_cast<unsigned long long>(o.settleSteps), settleRate,
                 static_cast<unsigned long long>(o.pushSteps), pushRate,
                 static_cast<unsigned long long>(bonds),
                 static_cast<unsigned long long>(vbox_bond_count_intact(w)), bytesPerParticle,
-                vbox_top(w, nullptr), e.relativeResidual, c1 - c0, c3 - c2, settle, push);
+                vbox_top(w, nullptr), e.relativeResidual, c1 - c0, c3 - c2, settle, push,
+                static_cast<unsigned long long>(settleBuilds),
+                static_cast<unsigned long long>(pushBuilds));
   } else {
     std::printf("particles %.0f, threads %d\n", n, o.threads);
     std::printf("settling: %llu steps in %.3f s (cpu %.3f s) = %.3g particle-steps/s\n",
