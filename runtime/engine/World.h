@@ -27,7 +27,7 @@ using Selection = std::vector<uint32_t>;
 struct ExecutionPlan {
   int threads = 0;              ///< 0: the OpenMP default
   uint64_t chunkSize = 1024;    ///< particles per kernel chunk
-  double skinFactor = 0.2;      ///< Verlet skin as a fraction of the largest radius
+  double skinFactor = 0.3;      ///< Verlet skin as a fraction of the largest radius
   uint64_t resortEvery = 20;    ///< Morton re-sort every this many list builds (0: never)
 };
 

@@ -99,7 +99,7 @@ typedef struct vbox_bond {
 typedef struct vbox_kernel_view {
   uint64_t n;
   double *x, *y, *vx, *vy, *spin;
-  double *fx, *fy, *moment;               /* total contact + body force of the last step */
+  double *fx, *fy, *moment;               /* phase 1: own-side contact sum; phase 2: total force */
   const double *radius, *mass, *inertia;
   const double *fric, *damp, *kn, *ks, *shear, *poiss;
   const uint8_t *model, *fixFlags;
@@ -130,10 +130,11 @@ typedef struct vbox_kernel_view {
 typedef void (*vbox_chunk_kernel)(const vbox_kernel_config *cfg, vbox_kernel_view *view,
                                   uint64_t begin, uint64_t end);
 
-/* Phase 1: forces of the pair rows and wall entries of particles [begin, end). */
+/* Phase 1: forces of the pair rows and wall entries of particles [begin, end), and their
+ * own-side sums (row as body A, then walls) into fx, fy, moment. */
 void vbox_kernel_contact_forces(const vbox_kernel_config *cfg, vbox_kernel_view *view,
                                 uint64_t begin, uint64_t end);
-/* Phase 2: gather per particle in a fixed order, body force, damping, leapfrog. */
+/* Phase 2: add the incoming pairs in pair order, body force, damping, leapfrog. */
 void vbox_kernel_integrate(const vbox_kernel_config *cfg, vbox_kernel_view *view,
                            uint64_t begin, uint64_t end);
 

@@ -1,5 +1,6 @@
 // Phase 1 of a step: force-displacement of every ball-ball pair and ball-wall entry of a chunk
-// of particles (PHYSICS.md §2.1 step 2, §3-§5, §7-§8), written into per-contact storage.
+// of particles (PHYSICS.md §2.1 step 2, §3-§5, §7-§8), written into per-contact storage, and
+// each particle's own-side sum (its row as body A, its walls) into fx/fy/moment.
 //
 // Compiled twice (TEAM.md): natively into libvboxrt as the reference path and by clang-19 to
 // bitcode that the compiler specialises with a constant config. Kernel rules: no STL, no
@@ -259,11 +260,25 @@ extern "C" void vbox_kernel_contact_forces(const vbox_kernel_config *config,
   double *ledger = v->chunkLedger + chunk * VBOX_LEDGER_SLOTS;
   Sums sums;
   for (uint64_t i = begin; i < end; ++i) {
-    for (uint32_t k = v->pairOffset[i], kEnd = v->pairOffset[i + 1]; k < kEnd; ++k)
+    // Particle i's own side, summed here in a fixed order (its row, then its walls) into
+    // fx/fy/moment; the integrate kernel adds the incoming pairs (body B) after it.
+    double fx = 0.0, fy = 0.0, m = 0.0;
+    for (uint32_t k = v->pairOffset[i], kEnd = v->pairOffset[i + 1]; k < kEnd; ++k) {
       pairForce(cfg, v, chunk, i, k, sums);
+      fx -= v->pairFx[k];
+      fy -= v->pairFy[k];
+      m += v->pairMa[k];
+    }
     if (cfg->features & VBOX_FEAT_WALLS)
-      for (uint32_t e = v->wallOffset[i], eEnd = v->wallOffset[i + 1]; e < eEnd; ++e)
+      for (uint32_t e = v->wallOffset[i], eEnd = v->wallOffset[i + 1]; e < eEnd; ++e) {
         wallForce(cfg, v, chunk, i, e, sums);
+        fx += v->wallFx[e];
+        fy += v->wallFy[e];
+        m += v->wallM[e];
+      }
+    v->fx[i] = fx;
+    v->fy[i] = fy;
+    v->moment[i] = m;
   }
   ledger[VBOX_LEDGER_CONTACT_STRAIN] += sums.contactStrain;
   ledger[VBOX_LEDGER_BOND_STRAIN] += sums.bondStrain;

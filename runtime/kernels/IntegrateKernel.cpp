@@ -1,5 +1,5 @@
-// Phase 2 of a step: per particle, gather the contact forces in a fixed order (own row, then
-// incoming pairs, then walls: no atomics, identical for any thread count), add gravity, apply
+// Phase 2 of a step: per particle, add the incoming pairs (body B) to the own-side sum of phase
+// 1 in a fixed order (no atomics, identical for any thread count), add gravity, apply
 // local damping and the leapfrog update of PHYSICS.md §2.1 steps 3-5, §2.3, §6.
 // Same kernel rules as ContactForceKernel.cpp.
 #include "contact/LocalDamping.h"
@@ -55,24 +55,13 @@ extern "C" void vbox_kernel_integrate(const vbox_kernel_config *config, vbox_ker
   double maxDisp2 = ledger[VBOX_LEDGER_MAX_DISP2];
   Sums sums;
   for (uint64_t i = begin; i < end; ++i) {
-    double fx = 0.0, fy = 0.0, m = 0.0;
-    for (uint32_t k = v->pairOffset[i], kEnd = v->pairOffset[i + 1]; k < kEnd; ++k) {
-      fx -= v->pairFx[k];
-      fy -= v->pairFy[k];
-      m += v->pairMa[k];
-    }
+    double fx = v->fx[i], fy = v->fy[i], m = v->moment[i];
     for (uint32_t q = v->inOffset[i], qEnd = v->inOffset[i + 1]; q < qEnd; ++q) {
       uint32_t k = v->inPair[q];
       fx += v->pairFx[k];
       fy += v->pairFy[k];
       m += v->pairMb[k];
     }
-    if (cfg->features & VBOX_FEAT_WALLS)
-      for (uint32_t e = v->wallOffset[i], eEnd = v->wallOffset[i + 1]; e < eEnd; ++e) {
-        fx += v->wallFx[e];
-        fy += v->wallFy[e];
-        m += v->wallM[e];
-      }
     double mass = v->mass[i];
     if (cfg->features & VBOX_FEAT_GRAVITY) {
       fx += mass * cfg->gx;

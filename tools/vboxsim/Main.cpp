@@ -22,6 +22,7 @@ struct Options {
   int columns = 250, rows = 40;
   uint64_t settleSteps = 2000, pushSteps = 2000;
   int threads = 0;
+  double skin = 0.0; // Verlet skin / largest radius, 0: the engine default
   bool json = false;
   std::string lammpsData; // write the initial lattice as a LAMMPS data file and stop
 };
@@ -29,7 +30,7 @@ struct Options {
 [[noreturn]] void usage(const char *argv0) {
   std::fprintf(stderr,
                "usage: %s [--columns N] [--rows N] [--settle STEPS] [--push STEPS] "
-               "[--threads N] [--json] [--lammps-data FILE]\n",
+               "[--threads N] [--skin F] [--json] [--lammps-data FILE]\n",
                argv0);
   std::exit(2);
 }
@@ -56,6 +57,7 @@ Options parse(int argc, char **argv) {
     else if (a == "--push") o.pushSteps = static_cast<uint64_t>(number(next()));
     else if (a == "--threads") o.threads = static_cast<int>(number(next()));
     else if (a == "--json") o.json = true;
+    else if (a == "--skin") o.skin = std::strtod(next(), nullptr);
     else if (a == "--lammps-data") o.lammpsData = next();
     else usage(argv[0]);
   }
@@ -126,6 +128,8 @@ int main(int argc, char **argv) {
   const double spacing = 165.0, rowHeight = 150.0;
   const double width = spacing * (o.columns + 1), height = rowHeight * (o.rows + 2);
   check(w, vbox_set_param(w, VBOX_PARAM_THREADS, o.threads));
+  if (o.skin > 0.0)
+    check(w, vbox_set_param(w, VBOX_PARAM_SKIN, o.skin));
   check(w, vbox_set_param(w, VBOX_PARAM_DISK, 0.0));
   check(w, vbox_set_param(w, VBOX_PARAM_DT, 0.05));
   check(w, vbox_set_param(w, VBOX_PARAM_GRAVITY_Y, -9.8));
