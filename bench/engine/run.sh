@@ -6,7 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 BUILD="${1:-build}"
-SETTLE="${SETTLE:-2000}"
+SETTLE="${SETTLE:-4000}"
 PUSH="${PUSH:-2000}"
 SCALING="${SCALING:-1}"
 export OMP_WAIT_POLICY="${WAIT:-passive}"

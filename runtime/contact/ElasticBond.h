@@ -36,6 +36,16 @@ inline void elasticBondSprings(vbox_bond *b, bool slab, double rA, double rB, do
   b->cb = b->knI > 0.0 ? 1.0 / b->knI : 0.0;
 }
 
+/// Strengths sigma_c, tau_c (Pa) of bond b, also kept as forces over its section so that the
+/// breakage test needs no division: sigma_max >= sigma_c  <=>  -Fn + |M| A Rb / I >= sigma_c A.
+inline void elasticBondStrengths(vbox_bond *b, double sigc, double tauc) {
+  b->sigc = sigc;
+  b->tauc = tauc;
+  b->fnLimit = sigc * b->area;
+  b->fsLimit = tauc * b->area;
+  b->bendArm = b->area * b->rbar / b->inertia;
+}
+
 /// Strain energy 1/2 [Fn^2/(kn A) + Fs^2/(ks A) + M^2/(kn I)] (§10), with the compliances
 /// stored at creation (no division per step).
 inline double elasticBondStrain(const vbox_bond *b) {
@@ -44,16 +54,14 @@ inline double elasticBondStrain(const vbox_bond *b) {
 
 /// One step (§8.3-§8.4): Fn += kn A dU, Fs -= ks A dUs, M -= kn I dTheta; then break if
 /// sigma_max = -Fn/A + |M| Rb / I >= sigma_c or tau_max = |Fs|/A >= tau_c (>= so zero
-/// strengths break at the first load). Returns true when the bond broke this step; its
-/// forces are then zero.
+/// strengths break at the first load), both multiplied by A (elasticBondStrengths).
+/// Returns true when the bond broke this step; its forces are then zero.
 inline bool elasticBondStep(vbox_bond *b, double dU, double dUs, double dTheta) {
   b->fn += b->knA * dU;
   b->fs -= b->ksA * dUs;
   b->m -= b->knI * dTheta;
-  double sigmaMax = -b->fn / b->area + fabs(b->m) * b->rbar / b->inertia;
-  double tauMax = fabs(b->fs) / b->area;
   bool loaded = b->fn != 0.0 || b->fs != 0.0 || b->m != 0.0;
-  if (loaded && (sigmaMax >= b->sigc || tauMax >= b->tauc)) {
+  if (loaded && (-b->fn + fabs(b->m) * b->bendArm >= b->fnLimit || fabs(b->fs) >= b->fsLimit)) {
     b->fn = 0.0;
     b->fs = 0.0;
     b->m = 0.0;

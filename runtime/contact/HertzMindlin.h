@@ -17,7 +17,10 @@ inline ContactStiffness hertzMindlin(double G, double nu, double rTilde, double 
 }
 
 /// Ball-ball combination, PFC 4.0 (§5.2): R~ = 2 RA RB / (RA + RB), arithmetic G and nu.
-inline double hertzRadiusBallBall(double rA, double rB) { return 2.0 * rA * rB / (rA + rB); }
+/// The caller passes 1/(RA + RB), which the kernel gets from a division it shares.
+inline double hertzRadiusBallBall(double rA, double rB, double invRadiusSum) {
+  return 2.0 * rA * rB * invRadiusSum;
+}
 
 /// Ball-wall (§5.3): the wall's kn/ks are ignored and the ball's G, nu are used. Option A
 /// (default): R~ = R, U = delta. Option B (mirror ball, rigid flat): R~ = R, U = 2 delta.

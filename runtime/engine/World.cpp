@@ -463,8 +463,7 @@ Status World::createElasticBonds(const Selection &sel, double eb, double gb, dou
       b = freshBond(b.a, b.b, VBOX_BOND_ELASTIC);
     }
     elasticBondSprings(&b, slab, p_.radius[b.a], p_.radius[b.b], eb, gb);
-    b.sigc = sigc;
-    b.tauc = tauc;
+    elasticBondStrengths(&b, sigc, tauc);
     return Status::Ok;
   });
   if (s == Status::Ok && setFric)

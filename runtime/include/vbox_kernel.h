@@ -92,6 +92,8 @@ typedef struct vbox_bond {
   double sigc, tauc;       /* tensile and shear strength, Pa */
   double fn, fs, m;        /* elastic bond force (compression positive), shear force, moment */
   double cn, cs, cb;       /* compliances 1/knA, 1/ksA, 1/knI (0 for a zero spring), for energy */
+  double fnLimit, fsLimit; /* sigc A and tauc A, N: the strengths as forces */
+  double bendArm;          /* A rbar / I, 1/m: moment to equivalent normal force */
 } vbox_bond;
 
 /* Raw views of the engine state for one cycle. Arrays indexed by particle have n entries,

@@ -76,7 +76,9 @@ inline void pairForce(const KernelConfig *cfg, KernelView *v, uint64_t chunk, ui
     return;
   }
   double d = sqrt(d2);
-  double invD = 1.0 / d;
+  // One division gives both 1/d and 1/(RA + RB) (for the Hertz radius R~).
+  double inv = 1.0 / (d * rSum);
+  double invD = rSum * inv;
   double nx = dx * invD, ny = dy * invD;
   double sx = -ny, sy = nx;
   double U = rSum - d;
@@ -99,7 +101,7 @@ inline void pairForce(const KernelConfig *cfg, KernelView *v, uint64_t chunk, ui
     bool hertz = useHertz(cfg, mA.model, mB.model);
     if (hertz) {
       c = hertzMindlin(0.5 * (mA.shear + mB.shear), 0.5 * (mA.poiss + mB.poiss),
-                       hertzRadiusBallBall(rA, rB), U);
+                       hertzRadiusBallBall(rA, rB, d * inv), U);
     } else {
       c = linearSpring(seriesStiffness(mA.kn, mB.kn), seriesStiffness(mA.ks, mB.ks), U);
     }

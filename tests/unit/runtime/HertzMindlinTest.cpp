@@ -16,8 +16,8 @@ double hn(double rTilde) { // F_n / U^1.5
 }
 
 TEST(HertzMindlin, NormalConstantV3) {
-  EXPECT_NEAR(hn(hertzRadiusBallBall(70.0, 70.0)), 2.859439e10, 2.859439e10 * 1e-6);
-  EXPECT_NEAR(hn(hertzRadiusBallBall(60.0, 80.0)), 2.830110e10, 2.830110e10 * 1e-6);
+  EXPECT_NEAR(hn(hertzRadiusBallBall(70.0, 70.0, 1.0 / 140.0)), 2.859439e10, 2.859439e10 * 1e-6);
+  EXPECT_NEAR(hn(hertzRadiusBallBall(60.0, 80.0, 1.0 / 140.0)), 2.830110e10, 2.830110e10 * 1e-6);
   // Equal to classical Hertz 4/3 E* sqrt(R*), E* = G/(1-nu), R* = R~/2.
   EXPECT_NEAR(hn(70.0) / (4.0 / 3.0 * kG / (1.0 - kNu) * std::sqrt(35.0)), 1.0, 1e-12);
   // U^1.5 scaling from the single square root.
