@@ -127,8 +127,8 @@ void Checker::rangeReach(const std::optional<RangeExpr> &range, std::vector<bool
       bool m = true, a = false;
       if (term.kind == RangeTerm::Group) {
         std::string g = toLower(term.group.text);
-        m = pop.groups.count(g) != 0;
-        a = m && pop.groups.size() == 1;
+        m = pop.anyGroup || pop.groups.count(g) != 0;
+        a = !pop.anyGroup && m && pop.groups.size() == 1;
       }
       if (t == 0) termMay = m, termAll = a;
       else if (range->ops[t - 1] == RangeOp::And) termMay = termMay && m, termAll = termAll && a;

@@ -32,14 +32,14 @@ std::string signature(const Population &p) {
     s += g;
     s += '\0';
   }
-  s += '\1';
+  s += p.anyGroup ? '\2' : '\1';
   for (const PossibleValue *v : {&p.density, &p.shear, &p.poiss, &p.kn, &p.ks, &p.fric, &p.ebmod, &p.gbmod}) {
     put(&v->lo, sizeof v->lo);
     put(&v->hi, sizeof v->hi);
     s += char(v->maybeUnset);
   }
-  s += char(p.maybeHertz) + char(2 * p.maybeLinear) + char(4 * p.modelMaybeUnset) + char(8 * p.maybeContactBond) +
-       char(16 * p.reportedMissing);
+  s.push_back(char(p.maybeHertz | p.maybeLinear << 1 | p.modelMaybeUnset << 2 | p.maybeContactBond << 3 |
+                   p.reportedMissing << 4));
   return s;
 }
 
@@ -118,8 +118,16 @@ void Checker::applyMaterial(const PropCmd &p) {
     if (p.group) {
       std::string g;
       for (char ch : p.group->text) g += char(std::tolower(static_cast<unsigned char>(ch)));
-      if (certain) pop.groups = {g};
-      else pop.groups.insert(g);
+      if (certain) {
+        pop.groups = {g};
+        pop.anyGroup = false;
+      } else if (!pop.anyGroup) {
+        pop.groups.insert(g);
+        if (pop.groups.size() > Population::kMaxTrackedGroups) {
+          pop.groups.clear();
+          pop.anyGroup = true;
+        }
+      }
     }
   }
   mergePopulations();

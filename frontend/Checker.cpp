@@ -368,8 +368,9 @@ void Checker::checkGen(const GenCmd &c) {
     for (const Num &r : c.radii)
       if (std::find(p.radii.begin(), p.radii.end(), r.value) == p.radii.end()) p.radii.push_back(r.value);
     std::optional<double> lo = evaluate(c.y->low, false), hi = evaluate(c.y->high, false);
-    std::optional<double> xlo = c.x ? evaluate(c.x->low, false) : std::nullopt;
-    std::optional<double> xhi = c.x ? evaluate(c.x->high, false) : std::nullopt;
+    std::optional<double> xlo = evaluate(c.x ? c.x->low : c.y->low, false);
+    std::optional<double> xhi = evaluate(c.x ? c.x->high : c.y->low, false);
+    double width = c.x && xlo && xhi ? *xhi - *xlo : 0.0;
     // A {top}-relative region is placed on top of the pile.
     double base = std::isfinite(pileTop_) ? pileTop_ : 0.0;
     p.yLow = lo ? *lo : base;
@@ -380,10 +381,10 @@ void Checker::checkGen(const GenCmd &c) {
     }
     // GEN stops when the region is full, so the pile is at most what NUM
     // particles fill across the region's width (random packing, area fraction 0.85).
-    if (c.num && xlo && xhi && *xhi > *xlo) {
+    if (c.num && width > 0) {
       double meanSquare = 0;
       for (double r : p.radii) meanSquare += r * r / double(p.radii.size());
-      double filled = double(c.num->value) * M_PI * meanSquare / 0.85 / (*xhi - *xlo);
+      double filled = double(c.num->value) * M_PI * meanSquare / 0.85 / width;
       p.yHigh = std::min(p.yHigh, p.yLow + filled);
     }
     p.groups.insert(c.group ? toLower(c.group->text) : "");

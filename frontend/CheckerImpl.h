@@ -35,6 +35,8 @@ struct Population {
   std::vector<double> radii;          // the distinct radii (LOAD: smallest and largest)
   double yLow = 0, yHigh = 0;         // the region the particles start in
   std::set<std::string> groups;       // lower-case names its particles may carry ("" = none)
+  bool anyGroup = false;              // too many names to follow: may carry any group
+  static constexpr size_t kMaxTrackedGroups = 64; // keeps a script of many groups linear
   PossibleValue density, shear, poiss, kn, ks, fric, ebmod, gbmod;
   bool maybeHertz = false, maybeLinear = false, modelMaybeUnset = true, maybeContactBond = false;
   bool reportedMissing = false;

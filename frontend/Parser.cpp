@@ -208,19 +208,13 @@ std::unique_ptr<Command> Parser::parseCommand() {
     consume();
   }
 
-  std::unique_ptr<Command> placeholder;
-  // Each parse function creates its node; `base` carries the name range in.
-  struct Base : Command {
-    using Command::Command;
-  } base(row->kind);
-  base.nameRange = word.range();
   lastEnd_ = word.endLoc();
   switch (row->kind) {
 #define COMMAND(KIND, FULL, SHORT, PARSE)                                                                    \
-  case CommandKind::KIND: return PARSE(base);
+  case CommandKind::KIND: return PARSE(word.range());
 #include "Commands.def"
   }
-  return placeholder;
+  return nullptr;
 }
 
 //===----------------------------------------------------------------------===//
@@ -923,10 +917,18 @@ void Parser::finish(Command &cmd) {
   currentSpecs_ = {};
 }
 
-template <class T> static std::unique_ptr<T> makeNode(Command &base) {
+template <class T> static std::unique_ptr<T> makeNode(SourceRange nameRange) {
   auto node = std::make_unique<T>();
-  node->nameRange = base.nameRange;
+  node->nameRange = nameRange;
   return node;
+}
+
+Token Parser::nameToken(const Command &cmd) const {
+  Token t;
+  t.kind = TokenKind::Word;
+  t.loc = cmd.nameRange.begin;
+  t.text = sm_.text(cmd.nameRange);
+  return t;
 }
 
 bool Parser::parseFileName(Command &cmd, std::optional<Word> &out) {
@@ -951,26 +953,29 @@ bool Parser::parseFileName(Command &cmd, std::optional<Word> &out) {
 //===----------------------------------------------------------------------===//
 
 /// start := 'START'
-std::unique_ptr<Command> Parser::parseStart(Command &base) {
-  auto cmd = makeNode<StartCmd>(base);
+std::unique_ptr<Command> Parser::parseStart(SourceRange nameRange) {
+  auto cmd = makeNode<StartCmd>(nameRange);
   expectEndOfCommand(*cmd, "START", "no arguments");
   finish(*cmd);
   return cmd;
 }
 
-/// restore := 'RES[TORE]' file
-std::unique_ptr<Command> Parser::parseRestore(Command &base) {
-  auto cmd = makeNode<RestoreCmd>(base);
+/// A command that takes one file name and nothing else.
+template <class T> std::unique_ptr<Command> Parser::parseFileCommand(SourceRange nameRange) {
+  auto cmd = makeNode<T>(nameRange);
   if (parseFileName(*cmd, cmd->file)) expectEndOfCommand(*cmd, cmd->file->text, "one file name");
   finish(*cmd);
   return cmd;
 }
 
+/// restore := 'RES[TORE]' file
+std::unique_ptr<Command> Parser::parseRestore(SourceRange nameRange) { return parseFileCommand<RestoreCmd>(nameRange); }
+
 /// load := 'LOA[D]' file ['SCALE' <f>] ['X' <f> <f>] ['Y' <f> <f>]
-std::unique_ptr<Command> Parser::parseLoad(Command &base) {
+std::unique_ptr<Command> Parser::parseLoad(SourceRange nameRange) {
   static constexpr KeySpec specs[] = {
       {Keyword::Scale, VK::Number}, {Keyword::X, VK::Interval}, {Keyword::Y, VK::Interval}};
-  auto cmd = makeNode<LoadCmd>(base);
+  auto cmd = makeNode<LoadCmd>(nameRange);
   currentCmd_ = cmd.get();
   if (parseFileName(*cmd, cmd->file)) {
     std::vector<KeyValue> keys;
@@ -984,12 +989,12 @@ std::unique_ptr<Command> Parser::parseLoad(Command &base) {
 }
 
 /// box := 'BOX' 'LEFT' <f> 'RIGHT' <f> 'BOTTOM' <f> 'HEIGHT' <f> ['KN' <f>] ['KS' <f>] ['FRIC' <f>]
-std::unique_ptr<Command> Parser::parseBox(Command &base) {
+std::unique_ptr<Command> Parser::parseBox(SourceRange nameRange) {
   static constexpr KeySpec specs[] = {{Keyword::Left, VK::Number},   {Keyword::Right, VK::Number},
                                       {Keyword::Bottom, VK::Number}, {Keyword::Height, VK::Number},
                                       {Keyword::Kn, VK::Number},     {Keyword::Ks, VK::Number},
                                       {Keyword::Fric, VK::Number}};
-  auto cmd = makeNode<BoxCmd>(base);
+  auto cmd = makeNode<BoxCmd>(nameRange);
   std::vector<KeyValue> keys;
   parseKeys(*cmd, specs, keys, nullptr);
   KV_NUM(left, Left);
@@ -1009,12 +1014,12 @@ std::unique_ptr<Command> Parser::parseBox(Command &base) {
 
 /// wall := 'WAL[L]' 'ID' <i> 'NODES' (x1 y1) (x2 y2) ['KN' <f>] ['KS' <f>] ['FRIC' <f>] ['COLOR' <c>]
 ///       | 'WAL[L]' 'ID' <i> ['XV' <f>] ['YV' <f>] ['FRIC' <f>] ['KN' <f>] ['KS' <f>] ['COLOR' <c>]
-std::unique_ptr<Command> Parser::parseWall(Command &base) {
+std::unique_ptr<Command> Parser::parseWall(SourceRange nameRange) {
   static constexpr KeySpec specs[] = {{Keyword::Id, VK::Integer}, {Keyword::Nodes, VK::TwoPoints},
                                       {Keyword::Kn, VK::Number},  {Keyword::Ks, VK::Number},
                                       {Keyword::Fric, VK::Number}, {Keyword::Color, VK::Colour},
                                       {Keyword::Xv, VK::Number},  {Keyword::Yv, VK::Number}};
-  auto cmd = makeNode<WallCmd>(base);
+  auto cmd = makeNode<WallCmd>(nameRange);
   std::vector<KeyValue> keys;
   parseKeys(*cmd, specs, keys, nullptr);
   KV_INT(id, Id);
@@ -1036,11 +1041,11 @@ std::unique_ptr<Command> Parser::parseWall(Command &base) {
 }
 
 /// ball := 'BAL[L]' 'ID' <i> 'X' <f> 'Y' <f> 'RAD' <f> ['COLOR' <c>] ['GROUP' <s>]
-std::unique_ptr<Command> Parser::parseBall(Command &base) {
+std::unique_ptr<Command> Parser::parseBall(SourceRange nameRange) {
   static constexpr KeySpec specs[] = {{Keyword::Id, VK::Integer}, {Keyword::X, VK::Number},
                                       {Keyword::Y, VK::Number},   {Keyword::Rad, VK::Number},
                                       {Keyword::Color, VK::Colour}, {Keyword::Group, VK::Name}};
-  auto cmd = makeNode<BallCmd>(base);
+  auto cmd = makeNode<BallCmd>(nameRange);
   std::vector<KeyValue> keys;
   parseKeys(*cmd, specs, keys, nullptr);
   KV_INT(id, Id);
@@ -1058,11 +1063,11 @@ std::unique_ptr<Command> Parser::parseBall(Command &base) {
 }
 
 /// gen := 'GEN' 'NUM' <i> 'RAD' 'DISCRETE' <f>... 'X' (a b) 'Y' (c d) ['COLOR' <c>] ['GROUP' <s>]
-std::unique_ptr<Command> Parser::parseGen(Command &base) {
+std::unique_ptr<Command> Parser::parseGen(SourceRange nameRange) {
   static constexpr KeySpec specs[] = {{Keyword::Num, VK::Integer},      {Keyword::Rad, VK::RadiusList},
                                       {Keyword::X, VK::CoordInterval},  {Keyword::Y, VK::CoordInterval},
                                       {Keyword::Color, VK::Colour},     {Keyword::Group, VK::Name}};
-  auto cmd = makeNode<GenCmd>(base);
+  auto cmd = makeNode<GenCmd>(nameRange);
   std::vector<KeyValue> keys;
   parseKeys(*cmd, specs, keys, nullptr);
   KV_INT(num, Num);
@@ -1084,13 +1089,13 @@ std::unique_ptr<Command> Parser::parseGen(Command &base) {
 
 /// gline := 'GLI[NE]' 'P1' (x y) 'P2' (x y) 'RAD' <f> ['KN' <f>] ['KS' <f>] ['FRIC' <f>]
 ///          ['COLOR' <c>] ['GROUP' <s>] ['CRATIO' <f>]
-std::unique_ptr<Command> Parser::parseGline(Command &base) {
+std::unique_ptr<Command> Parser::parseGline(SourceRange nameRange) {
   static constexpr KeySpec specs[] = {{Keyword::P1, VK::Point},     {Keyword::P2, VK::Point},
                                       {Keyword::Rad, VK::Number},   {Keyword::Kn, VK::Number},
                                       {Keyword::Ks, VK::Number},    {Keyword::Fric, VK::Number},
                                       {Keyword::Color, VK::Colour}, {Keyword::Group, VK::Name},
                                       {Keyword::Cratio, VK::Number}};
-  auto cmd = makeNode<GlineCmd>(base);
+  auto cmd = makeNode<GlineCmd>(nameRange);
   std::vector<KeyValue> keys;
   parseKeys(*cmd, specs, keys, nullptr);
   KV_POINT(p1, P1);
@@ -1110,9 +1115,9 @@ std::unique_ptr<Command> Parser::parseGline(Command &base) {
 }
 
 /// del := 'DEL' 'RANGE' range
-std::unique_ptr<Command> Parser::parseDel(Command &base) {
+std::unique_ptr<Command> Parser::parseDel(SourceRange nameRange) {
   static constexpr KeySpec specs[] = {{Keyword::Range, VK::Flag}};
-  auto cmd = makeNode<DelCmd>(base);
+  auto cmd = makeNode<DelCmd>(nameRange);
   std::vector<KeyValue> keys;
   parseKeys(*cmd, specs, keys, &cmd->selection);
   requireKey(*cmd, cmd->selection.has_value(), "RANGE ... (to delete every particle, give a range that covers them)");
@@ -1121,9 +1126,9 @@ std::unique_ptr<Command> Parser::parseDel(Command &base) {
 }
 
 /// exp := 'EXP[XYR]' file ['GROUP'] ['RANGE' range]
-std::unique_ptr<Command> Parser::parseExp(Command &base) {
+std::unique_ptr<Command> Parser::parseExp(SourceRange nameRange) {
   static constexpr KeySpec specs[] = {{Keyword::Group, VK::Flag}, {Keyword::Range, VK::Flag}};
-  auto cmd = makeNode<ExpCmd>(base);
+  auto cmd = makeNode<ExpCmd>(nameRange);
   currentCmd_ = cmd.get();
   if (parseFileName(*cmd, cmd->file)) {
     std::vector<KeyValue> keys;
@@ -1135,21 +1140,16 @@ std::unique_ptr<Command> Parser::parseExp(Command &base) {
 }
 
 /// save := 'SAV[E]' file
-std::unique_ptr<Command> Parser::parseSave(Command &base) {
-  auto cmd = makeNode<SaveCmd>(base);
-  if (parseFileName(*cmd, cmd->file)) expectEndOfCommand(*cmd, cmd->file->text, "one file name");
-  finish(*cmd);
-  return cmd;
-}
+std::unique_ptr<Command> Parser::parseSave(SourceRange nameRange) { return parseFileCommand<SaveCmd>(nameRange); }
 
 /// set := 'SET' (key value)+   key := DT GRAVITY DISK STEPBAR SAVE PRINT PS VTK SEED FRAC
-std::unique_ptr<Command> Parser::parseSet(Command &base) {
+std::unique_ptr<Command> Parser::parseSet(SourceRange nameRange) {
   static constexpr KeySpec specs[] = {{Keyword::Dt, VK::Number},       {Keyword::Gravity, VK::Point},
                                       {Keyword::Disk, VK::OnOff},      {Keyword::Stepbar, VK::Integer},
                                       {Keyword::Save, VK::Integer},    {Keyword::Print, VK::Integer},
                                       {Keyword::Ps, VK::Integer},      {Keyword::Vtk, VK::Integer},
                                       {Keyword::Seed, VK::Integer},    {Keyword::Frac, VK::Number}};
-  auto cmd = makeNode<SetCmd>(base);
+  auto cmd = makeNode<SetCmd>(nameRange);
   std::vector<KeyValue> keys;
   parseKeys(*cmd, specs, keys, nullptr);
   KV_NUM(dt, Dt);
@@ -1171,7 +1171,7 @@ std::unique_ptr<Command> Parser::parseSet(Command &base) {
 }
 
 /// prop := 'PRO[P]' (key value)+ ['RANGE' range]     (LANGUAGE.md §5)
-std::unique_ptr<Command> Parser::parseProp(Command &base) {
+std::unique_ptr<Command> Parser::parseProp(SourceRange nameRange) {
   static constexpr KeySpec specs[] = {
       {Keyword::Density, VK::Number},   {Keyword::Fric, VK::Number},      {Keyword::Shear, VK::Number},
       {Keyword::Poiss, VK::Number},     {Keyword::Damp, VK::Number},      {Keyword::Hertz, VK::Flag},
@@ -1181,7 +1181,7 @@ std::unique_ptr<Command> Parser::parseProp(Command &base) {
       {Keyword::SBond, VK::Number},     {Keyword::Color, VK::Colour},     {Keyword::Group, VK::Name},
       {Keyword::Xv, VK::Number},        {Keyword::Yv, VK::Number},        {Keyword::Spin, VK::Number},
       {Keyword::Range, VK::Flag}};
-  auto cmd = makeNode<PropCmd>(base);
+  auto cmd = makeNode<PropCmd>(nameRange);
   std::vector<KeyValue> keys;
   parseKeys(*cmd, specs, keys, &cmd->selection);
   KV_NUM(density, Density);
@@ -1216,9 +1216,9 @@ std::unique_ptr<Command> Parser::parseProp(Command &base) {
 }
 
 /// bond := 'BON[D]' 'BREAK' ['RANGE' range]
-std::unique_ptr<Command> Parser::parseBond(Command &base) {
+std::unique_ptr<Command> Parser::parseBond(SourceRange nameRange) {
   static constexpr KeySpec specs[] = {{Keyword::Break, VK::Flag}, {Keyword::Range, VK::Flag}};
-  auto cmd = makeNode<BondCmd>(base);
+  auto cmd = makeNode<BondCmd>(nameRange);
   std::vector<KeyValue> keys;
   parseKeys(*cmd, specs, keys, &cmd->selection);
   KV_FLAG(breakWord, Break);
@@ -1232,9 +1232,9 @@ constexpr KeySpec kFixitySpecs[] = {
     {Keyword::X, VK::Flag}, {Keyword::Y, VK::Flag}, {Keyword::Spin, VK::Flag}, {Keyword::Range, VK::Flag}};
 }
 
-/// fix := 'FIX' ['X'] ['Y'] ['SPIN'] ['RANGE' range]
-std::unique_ptr<Command> Parser::parseFix(Command &base) {
-  auto cmd = makeNode<FixCmd>(base);
+/// The FIX and FREE grammar: [X] [Y] [SPIN] [RANGE range], at least one of the three.
+template <class T> std::unique_ptr<Command> Parser::parseFixity(SourceRange nameRange) {
+  auto cmd = makeNode<T>(nameRange);
   std::vector<KeyValue> keys;
   parseKeys(*cmd, kFixitySpecs, keys, &cmd->selection);
   KV_FLAG(x, X);
@@ -1244,25 +1244,18 @@ std::unique_ptr<Command> Parser::parseFix(Command &base) {
   finish(*cmd);
   return cmd;
 }
+
+/// fix := 'FIX' ['X'] ['Y'] ['SPIN'] ['RANGE' range]
+std::unique_ptr<Command> Parser::parseFix(SourceRange nameRange) { return parseFixity<FixCmd>(nameRange); }
 
 /// free := 'FREE' ['X'] ['Y'] ['SPIN'] ['RANGE' range]
-std::unique_ptr<Command> Parser::parseFree(Command &base) {
-  auto cmd = makeNode<FreeCmd>(base);
-  std::vector<KeyValue> keys;
-  parseKeys(*cmd, kFixitySpecs, keys, &cmd->selection);
-  KV_FLAG(x, X);
-  KV_FLAG(y, Y);
-  KV_FLAG(spin, Spin);
-  requireKey(*cmd, cmd->x || cmd->y || cmd->spin, "at least one of X, Y, SPIN");
-  finish(*cmd);
-  return cmd;
-}
+std::unique_ptr<Command> Parser::parseFree(SourceRange nameRange) { return parseFixity<FreeCmd>(nameRange); }
 
 /// ini := 'INI[T]' ['XV' <f>] ['YV' <f>] ['SPIN' <f>] ['RANGE' range]
-std::unique_ptr<Command> Parser::parseIni(Command &base) {
+std::unique_ptr<Command> Parser::parseIni(SourceRange nameRange) {
   static constexpr KeySpec specs[] = {{Keyword::Xv, VK::Number}, {Keyword::Yv, VK::Number},
                                       {Keyword::Spin, VK::Number}, {Keyword::Range, VK::Flag}};
-  auto cmd = makeNode<IniCmd>(base);
+  auto cmd = makeNode<IniCmd>(nameRange);
   std::vector<KeyValue> keys;
   parseKeys(*cmd, specs, keys, &cmd->selection);
   KV_NUM(xv, Xv);
@@ -1274,12 +1267,10 @@ std::unique_ptr<Command> Parser::parseIni(Command &base) {
 }
 
 /// cyc := 'CYC' <i>
-std::unique_ptr<Command> Parser::parseCyc(Command &base) {
-  auto cmd = makeNode<CycCmd>(base);
+std::unique_ptr<Command> Parser::parseCyc(SourceRange nameRange) {
+  auto cmd = makeNode<CycCmd>(nameRange);
   currentCmd_ = cmd.get();
-  Token name;
-  name.loc = cmd->nameRange.begin;
-  name.text = sm_.text(cmd->nameRange);
+  Token name = nameToken(*cmd);
   Int steps;
   if (parseInteger("CYC", name, steps)) {
     cmd->steps = steps;
@@ -1291,7 +1282,7 @@ std::unique_ptr<Command> Parser::parseCyc(Command &base) {
 
 /// hist := 'HIST' 'ID' <i> 'INTERVAL' <i> quantity
 /// quantity := STEP | TIME | KINETIC | BONDS | RESIDUAL | 'WALL' <i> (XFORCE | YFORCE | XDISP | YDISP)
-std::unique_ptr<Command> Parser::parseHist(Command &base) {
+std::unique_ptr<Command> Parser::parseHist(SourceRange nameRange) {
   static constexpr KeySpec specs[] = {
       {Keyword::Id, VK::Integer},   {Keyword::Interval, VK::Integer}, {Keyword::Step, VK::Flag},
       {Keyword::Time, VK::Flag},    {Keyword::Kinetic, VK::Flag},     {Keyword::Bonds, VK::Flag},
@@ -1306,7 +1297,7 @@ std::unique_ptr<Command> Parser::parseHist(Command &base) {
                                                                 {Keyword::Yforce, HistQuantity::WallYForce},
                                                                 {Keyword::Xdisp, HistQuantity::WallXDisp},
                                                                 {Keyword::Ydisp, HistQuantity::WallYDisp}};
-  auto cmd = makeNode<HistCmd>(base);
+  auto cmd = makeNode<HistCmd>(nameRange);
   std::vector<KeyValue> keys;
   parseKeys(*cmd, specs, keys, nullptr);
   KV_INT(id, Id);
@@ -1338,12 +1329,10 @@ std::unique_ptr<Command> Parser::parseHist(Command &base) {
 }
 
 /// plot := 'PLOT' <id-y> <id-x>
-std::unique_ptr<Command> Parser::parsePlot(Command &base) {
-  auto cmd = makeNode<PlotCmd>(base);
+std::unique_ptr<Command> Parser::parsePlot(SourceRange nameRange) {
+  auto cmd = makeNode<PlotCmd>(nameRange);
   currentCmd_ = cmd.get();
-  Token name;
-  name.loc = cmd->nameRange.begin;
-  name.text = sm_.text(cmd->nameRange);
+  Token name = nameToken(*cmd);
   Int y, x;
   if (parseInteger("PLOT", name, y) && parseInteger("PLOT", name, x)) {
     cmd->yId = y;
@@ -1355,12 +1344,12 @@ std::unique_ptr<Command> Parser::parsePlot(Command &base) {
 }
 
 /// imple := 'IMP[LE]' 'WALL' 'ID' <i> ['XMOVE' <f>] ['YMOVE' <f>] ['SAVE' <f>] ['PRINT' <f>] ['PS' <f>] ['VTK' <f>]
-std::unique_ptr<Command> Parser::parseImple(Command &base) {
+std::unique_ptr<Command> Parser::parseImple(SourceRange nameRange) {
   static constexpr KeySpec specs[] = {{Keyword::Wall, VK::Flag},   {Keyword::Id, VK::Integer},
                                       {Keyword::Xmove, VK::Number}, {Keyword::Ymove, VK::Number},
                                       {Keyword::Save, VK::Number},  {Keyword::Print, VK::Number},
                                       {Keyword::Ps, VK::Number},    {Keyword::Vtk, VK::Number}};
-  auto cmd = makeNode<ImpleCmd>(base);
+  auto cmd = makeNode<ImpleCmd>(nameRange);
   std::vector<KeyValue> keys;
   parseKeys(*cmd, specs, keys, nullptr);
   KV_INT(wallId, Id);
@@ -1378,8 +1367,8 @@ std::unique_ptr<Command> Parser::parseImple(Command &base) {
 }
 
 /// stop := 'STOP'
-std::unique_ptr<Command> Parser::parseStop(Command &base) {
-  auto cmd = makeNode<StopCmd>(base);
+std::unique_ptr<Command> Parser::parseStop(SourceRange nameRange) {
+  auto cmd = makeNode<StopCmd>(nameRange);
   expectEndOfCommand(*cmd, "STOP", "no arguments");
   finish(*cmd);
   return cmd;

@@ -60,7 +60,7 @@ private:
   bool atEndOfCommand() const { return peek().isEndOfCommand(); }
 
   std::unique_ptr<Command> parseCommand();
-#define COMMAND(KIND, FULL, SHORT, PARSE) std::unique_ptr<Command> PARSE(Command &base);
+#define COMMAND(KIND, FULL, SHORT, PARSE) std::unique_ptr<Command> PARSE(SourceRange nameRange);
 #include "Commands.def"
 
   /// Parses `key value` pairs to the end of the line. With `range` non-null, a
@@ -74,6 +74,10 @@ private:
   bool parseCoord(std::string_view what, const Token &keyTok, Coord &out);
   bool parsePoint(std::string_view what, const Token &keyTok, Point &out);
   bool parseFileName(Command &cmd, std::optional<Word> &out);
+  template <class T> std::unique_ptr<Command> parseFixity(SourceRange nameRange);
+  template <class T> std::unique_ptr<Command> parseFileCommand(SourceRange nameRange);
+  /// The command word as a token, for messages about positional values (CYC, PLOT).
+  Token nameToken(const Command &cmd) const;
   bool parseExpression(const Token &tok, Coord &out);
   bool parseRange(Command &cmd, const Token &rangeTok, std::optional<RangeExpr> &out);
   bool parseRangeTerm(Command &cmd, RangeTerm &term);
