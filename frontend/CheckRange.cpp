@@ -114,28 +114,20 @@ void Checker::checkRange(const RangeExpr &range) {
   }
 }
 
-void Checker::rangeReach(const std::optional<RangeExpr> &range, std::vector<bool> &may, std::vector<bool> &all) const {
-  size_t n = populations_.size();
-  may.assign(n, true);
-  all.assign(n, true);
+void rangeReach(const Population &pop, const std::optional<RangeExpr> &range, bool &may, bool &all) {
+  may = all = true;
   if (!range) return;
-  for (size_t i = 0; i < n; ++i) {
-    const Population &pop = populations_[i];
-    bool termMay = false, termAll = false;
-    for (size_t t = 0; t < range->terms.size(); ++t) {
-      const RangeTerm &term = range->terms[t];
-      bool m = true, a = false;
-      if (term.kind == RangeTerm::Group) {
-        std::string g = toLower(term.group.text);
-        m = pop.anyGroup || pop.groups.count(g) != 0;
-        a = !pop.anyGroup && m && pop.groups.size() == 1;
-      }
-      if (t == 0) termMay = m, termAll = a;
-      else if (range->ops[t - 1] == RangeOp::And) termMay = termMay && m, termAll = termAll && a;
-      else termMay = termMay || m, termAll = termAll || a;
+  for (size_t t = 0; t < range->terms.size(); ++t) {
+    const RangeTerm &term = range->terms[t];
+    bool m = true, a = false;
+    if (term.kind == RangeTerm::Group) {
+      std::string g = toLower(term.group.text);
+      m = pop.anyGroup || pop.groups.count(g) != 0;
+      a = !pop.anyGroup && m && pop.groups.size() == 1;
     }
-    may[i] = termMay;
-    all[i] = termAll;
+    if (t == 0) may = m, all = a;
+    else if (range->ops[t - 1] == RangeOp::And) may = may && m, all = all && a;
+    else may = may || m, all = all || a;
   }
 }
 

@@ -8,6 +8,8 @@
 // stiffest modulus), so the estimate errs on the safe side.
 #include "CheckerImpl.h"
 
+#include "Spelling.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -15,24 +17,39 @@
 
 namespace vbox {
 
+const char *missingMaterial(const Population &pop) {
+  if (pop.density.maybeUnset) return "DENSITY";
+  if (pop.modelMaybeUnset) return "contact model (HERTZ with SHEAR and POISS, or KN and KS)";
+  if (pop.maybeHertz && pop.shear.maybeUnset) return "SHEAR (the HERTZ model needs it)";
+  if (pop.maybeHertz && pop.poiss.maybeUnset) return "POISS (the HERTZ model needs it)";
+  if (pop.maybeLinear && pop.kn.maybeUnset) return "KN (the linear model needs it)";
+  return nullptr;
+}
+
 namespace {
 void apply(PossibleValue &v, const std::optional<Num> &n, bool certain) {
   if (n) v.assign(n->value, certain);
 }
 
 /// A byte key of everything that distinguishes two populations (doubles as raw bytes:
-/// exact, and cheap enough to build on every PROP of a long script).
+/// exact, and cheap enough to build on every PROP of a long script). Once a population's
+/// material is complete its groups no longer matter for what a run needs (a later PROP can
+/// only widen its values), so complete populations with the same material share a key and
+/// are merged, their groups joined: this keeps the checker linear in the script's size.
 std::string signature(const Population &p) {
-  std::string s;
+  bool complete = missingMaterial(p) == nullptr;
+  std::string s(1, complete ? 'c' : 'i');
   auto put = [&s](const void *data, size_t n) { s.append(static_cast<const char *>(data), n); };
   size_t n = p.radii.size();
   put(&n, sizeof n);
   put(p.radii.data(), n * sizeof(double));
-  for (const std::string &g : p.groups) {
-    s += g;
-    s += '\0';
+  if (!complete) {
+    for (const std::string &g : p.groups) {
+      s += g;
+      s += '\0';
+    }
+    s += p.anyGroup ? '\2' : '\1';
   }
-  s += p.anyGroup ? '\2' : '\1';
   for (const PossibleValue *v : {&p.density, &p.shear, &p.poiss, &p.kn, &p.ks, &p.fric, &p.ebmod, &p.gbmod}) {
     put(&v->lo, sizeof v->lo);
     put(&v->hi, sizeof v->hi);
@@ -71,30 +88,73 @@ std::string roundDown(double v) {
 }
 } // namespace
 
-void Checker::mergePopulations() {
-  populationIndex_.clear();
-  std::vector<Population> kept;
-  kept.reserve(populations_.size());
-  for (Population &p : populations_) {
-    auto [it, inserted] = populationIndex_.try_emplace(signature(p), kept.size());
-    if (inserted) {
-      kept.push_back(std::move(p));
-    } else {
-      Population &into = kept[it->second];
-      into.yLow = std::min(into.yLow, p.yLow);
-      into.yHigh = std::max(into.yHigh, p.yHigh);
-    }
+void Checker::joinPopulation(size_t into, size_t from) {
+  Population &a = populations_[into], &b = populations_[from];
+  a.yLow = std::min(a.yLow, b.yLow);
+  a.yHigh = std::max(a.yHigh, b.yHigh);
+  a.anyGroup = a.anyGroup || b.anyGroup;
+  if (!a.anyGroup) {
+    for (const std::string &g : b.groups)
+      if (a.groups.insert(g).second) populationsByGroup_[g].push_back(into);
+    if (a.groups.size() > Population::kMaxTrackedGroups) a.anyGroup = true;
   }
-  populations_ = std::move(kept);
+  if (a.anyGroup && !a.groups.empty()) {
+    a.groups.clear();
+    anyGroupPopulations_.push_back(into);
+  }
+  b.merged = true;
+  b.groups.clear();
+}
+
+/// Drops merged and repeated entries from a list of population indices, in place.
+const std::vector<size_t> &Checker::compactLive(std::vector<size_t> &list) const {
+  std::sort(list.begin(), list.end());
+  list.erase(std::unique(list.begin(), list.end()), list.end());
+  list.erase(std::remove_if(list.begin(), list.end(), [this](size_t i) { return populations_[i].merged; }),
+             list.end());
+  return list;
+}
+
+/// Files population i under its signature, joining it into a live one with the same.
+void Checker::indexPopulation(size_t i) {
+  auto [it, inserted] = populationIndex_.try_emplace(signature(populations_[i]), i);
+  if (!inserted && it->second != i) joinPopulation(it->second, i);
+}
+
+void Checker::addPopulation(Population p) {
+  pileTop_ = std::max(pileTop_, p.yHigh);
+  pileBottom_ = std::min(pileBottom_, p.yLow);
+  size_t i = populations_.size();
+  for (const std::string &g : p.groups) populationsByGroup_[g].push_back(i);
+  populations_.push_back(std::move(p));
+  livePopulations_.push_back(i);
+  indexPopulation(i);
+  populationsChanged_ = true;
 }
 
 void Checker::applyMaterial(const PropCmd &p) {
-  std::vector<bool> may, all;
-  rangeReach(p.selection, may, all);
-  for (size_t i = 0; i < populations_.size(); ++i) {
-    if (!may[i]) continue;
+  // A RANGE of one GROUP term reaches only the populations filed under that group.
+  std::vector<size_t> candidates;
+  const auto &sel = p.selection;
+  if (sel && sel->terms.size() == 1 && sel->terms[0].kind == RangeTerm::Group) {
+    auto it = populationsByGroup_.find(toLower(sel->terms[0].group.text));
+    if (it != populationsByGroup_.end()) candidates = compactLive(it->second);
+    const std::vector<size_t> &any = compactLive(anyGroupPopulations_);
+    candidates.insert(candidates.end(), any.begin(), any.end());
+  } else {
+    candidates = compactLive(livePopulations_);
+  }
+  std::string group = p.group ? toLower(p.group->text) : std::string();
+  std::vector<size_t> touched;
+  for (size_t i : candidates) {
     Population &pop = populations_[i];
-    bool certain = all[i];
+    if (pop.merged) continue;
+    bool may = false, certain = false;
+    rangeReach(pop, sel, may, certain);
+    if (!may) continue;
+    auto old = populationIndex_.find(signature(pop));
+    if (old != populationIndex_.end() && old->second == i) populationIndex_.erase(old);
+    touched.push_back(i);
     apply(pop.density, p.density, certain);
     apply(pop.shear, p.shear, certain);
     apply(pop.poiss, p.poiss, certain);
@@ -116,21 +176,23 @@ void Checker::applyMaterial(const PropCmd &p) {
     }
     if (p.setsContactBond()) pop.maybeContactBond = true;
     if (p.group) {
-      std::string g;
-      for (char ch : p.group->text) g += char(std::tolower(static_cast<unsigned char>(ch)));
       if (certain) {
-        pop.groups = {g};
+        pop.groups = {group};
         pop.anyGroup = false;
-      } else if (!pop.anyGroup) {
-        pop.groups.insert(g);
+        populationsByGroup_[group].push_back(i);
+      } else if (!pop.anyGroup && pop.groups.insert(group).second) {
+        populationsByGroup_[group].push_back(i);
         if (pop.groups.size() > Population::kMaxTrackedGroups) {
           pop.groups.clear();
           pop.anyGroup = true;
+          anyGroupPopulations_.push_back(i);
         }
       }
     }
   }
-  mergePopulations();
+  for (size_t i : touched)
+    if (!populations_[i].merged) indexPopulation(i);
+  if (!touched.empty()) populationsChanged_ = true;
 }
 
 void Checker::checkRunPhase(const Command &run) {
@@ -143,29 +205,41 @@ void Checker::checkRunPhase(const Command &run) {
     facts_.phases.push_back(phase);
     return;
   }
+  // Nothing about the particles changed since the last run: same verdict, not repeated.
+  if (!populationsChanged_ && lastPhase_ && lastPhase_->dt == phase.dt && lastPhase_->frac == phase.frac &&
+      lastPhase_->diskMasses == phase.diskMasses && wallsVersion_ == lastWallsVersion_ &&
+      gravity_ == lastGravity_ && fastestSpeed_ == lastSpeed_) {
+    phase.estimate = lastPhase_->estimate;
+    phase.verdict = lastPhase_->verdict;
+    facts_.phases.push_back(phase);
+    return;
+  }
+  populationsChanged_ = false;
   bool complete = true;
-  for (Population &pop : populations_) {
-    const char *missing = nullptr;
-    if (pop.density.maybeUnset) missing = "DENSITY";
-    else if (pop.modelMaybeUnset) missing = "contact model (HERTZ with SHEAR and POISS, or KN and KS)";
-    else if (pop.maybeHertz && pop.shear.maybeUnset) missing = "SHEAR (the HERTZ model needs it)";
-    else if (pop.maybeHertz && pop.poiss.maybeUnset) missing = "POISS (the HERTZ model needs it)";
-    else if (pop.maybeLinear && pop.kn.maybeUnset) missing = "KN (the linear model needs it)";
+  for (size_t i : compactLive(livePopulations_)) {
+    Population &pop = populations_[i];
+    if (pop.merged) continue;
+    const char *missing = missingMaterial(pop);
     if (!missing) continue;
     complete = false;
     if (pop.reportedMissing) continue;
+    auto stale = populationIndex_.find(signature(pop));
+    if (stale != populationIndex_.end() && stale->second == i) populationIndex_.erase(stale);
     pop.reportedMissing = true;
+    indexPopulation(i);
     diags_.report(pop.origin->nameRange.begin, diag::err_material_missing) << missing << pop.origin->nameRange;
     diags_.report(run.nameRange.begin, diag::note_run_starts_here) << run.nameRange;
   }
   if (!complete) {
+    populationsChanged_ = true; // report the next population at the next run
     facts_.phases.push_back(phase);
     return;
   }
 
   stability::SceneInput scene;
-  for (const Population &pop : populations_)
-    for (double r : pop.radii) {
+  for (size_t i : compactLive(livePopulations_))
+    for (double r : populations_[i].radii) {
+      const Population &pop = populations_[i];
       auto add = [&](stability::ContactModel model) {
         stability::MaterialKind k;
         k.model = model;
@@ -217,6 +291,10 @@ void Checker::checkRunPhase(const Command &run) {
       diags_.report(run.nameRange.begin, diag::note_run_starts_here) << run.nameRange;
     }
   }
+  lastPhase_ = phase;
+  lastWallsVersion_ = wallsVersion_;
+  lastGravity_ = gravity_;
+  lastSpeed_ = fastestSpeed_;
   facts_.phases.push_back(phase);
 }
 

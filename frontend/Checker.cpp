@@ -53,13 +53,6 @@ void Checker::assignGroup(const Word &group, const Command &by) {
   }
 }
 
-void Checker::addPopulation(Population p) {
-  pileTop_ = std::max(pileTop_, p.yHigh);
-  pileBottom_ = std::min(pileBottom_, p.yLow);
-  populations_.push_back(std::move(p));
-  mergePopulations();
-}
-
 std::optional<std::string> Checker::resolveFile(const Word &name, const Command &c, bool isCheckpoint) {
   namespace fs = std::filesystem;
   fs::path p(name.text);
@@ -260,6 +253,7 @@ void Checker::checkWallInBox(const WallCmd &w) {
 }
 
 void Checker::checkWall(const WallCmd &c) {
+  ++wallsVersion_;
   if (!c.id) return;
   int64_t id = c.id->value;
   nonNegative(c.kn, "WALL KN");

@@ -40,7 +40,13 @@ struct Population {
   PossibleValue density, shear, poiss, kn, ks, fric, ebmod, gbmod;
   bool maybeHertz = false, maybeLinear = false, modelMaybeUnset = true, maybeContactBond = false;
   bool reportedMissing = false;
+  bool merged = false; // joined into another population; skipped everywhere
 };
+
+/// What a population still lacks for a run ("DENSITY", ...), or null when complete.
+const char *missingMaterial(const Population &pop);
+/// Whether a RANGE may reach some particles of `pop`, and whether it certainly reaches all.
+void rangeReach(const Population &pop, const std::optional<RangeExpr> &range, bool &may, bool &all);
 
 struct BoxBounds {
   double left, right, bottom, top;
@@ -59,8 +65,6 @@ public:
   /// The value of a coordinate now, if known ({top} is known only at run time).
   std::optional<double> evaluate(const Coord &c, bool report);
   void checkInterval(const Interval &iv);
-  /// Which populations a RANGE may reach, and which it certainly covers whole.
-  void rangeReach(const std::optional<RangeExpr> &range, std::vector<bool> &may, std::vector<bool> &all) const;
 
   // CheckTimeStep.cpp
   void applyMaterial(const PropCmd &p);
@@ -127,10 +131,18 @@ public:
   std::vector<std::string> groupOrder_;
   bool allGroupsUsed_ = false; // EXP ... GROUP writes every group
   std::unordered_map<int64_t, const HistCmd *> hists_;
+  /// Every population ever made, indices stable; merged ones are marked, not erased.
   std::vector<Population> populations_;
-  /// Populations in the same state are one (keeps the checker linear in script size).
+  /// Populations in the same state are one (keeps the checker linear in script size):
+  /// the live population of each signature, and the live ones that may carry each group.
   std::unordered_map<std::string, size_t> populationIndex_;
-  void mergePopulations();
+  std::unordered_map<std::string, std::vector<size_t>> populationsByGroup_;
+  std::vector<size_t> anyGroupPopulations_;
+  std::vector<size_t> livePopulations_; // may hold merged ones until compacted
+  const std::vector<size_t> &compactLive(std::vector<size_t> &list) const;
+  bool populationsChanged_ = true; // since the last run phase
+  void indexPopulation(size_t i);
+  void joinPopulation(size_t into, size_t from);
   double pileTop_ = -std::numeric_limits<double>::infinity();
   double pileBottom_ = std::numeric_limits<double>::infinity();
   double fastestSpeed_ = 0; // m/s: walls, INI and PROP velocities
@@ -148,6 +160,9 @@ public:
   std::vector<const GenCmd *> gensAwaitingBox_;
   std::optional<std::pair<double, double>> lastReportedStep_;
   std::optional<stability::SceneInput> lastScene_;
+  std::optional<RunPhaseFacts> lastPhase_;
+  unsigned wallsVersion_ = 0, lastWallsVersion_ = 0; // bumped by every WALL command
+  double lastGravity_ = 0, lastSpeed_ = 0;
   stability::SceneEstimate lastEstimate_;
 };
 

@@ -3,7 +3,11 @@
 checker are linear in the script's size). A benchmark, not a test: it prints the numbers
 that docs/diagnostics.md reports.
 
-  check_100k.py VBOXC [--lines N] [--repeat R]
+  check_100k.py VBOXC [--lines N] [--repeat R] [--shape manual|many-groups|late-materials]
+
+Shapes: `manual` repeats the manual's erosion/deposition cycle (ten recurring group names);
+`many-groups` gives every cycle new group names (P4 faults, GEN layers); `late-materials`
+makes every GEN first and gives the materials, one group at a time, only afterwards.
 """
 import argparse
 import os
@@ -63,13 +67,40 @@ def make_script(lines):
     return "".join(text)
 
 
+def make_many_groups(lines):
+    out = HEADER.splitlines()
+    i = 0
+    while len(out) < lines - 6:
+        x = i % 400 * 100
+        out.append("PROP GROUP fault%d RANGE P4 (%d.0 0.0) (%d.0 0.0) (%d.0 4000.0) (%d.0 4000.0)" % (i, x, x + 50, x + 50, x))
+        out.append("PROP FRIC 0.%d RANGE GROUP fault%d" % (i % 10, i))
+        out.append("GEN NUM 10 RAD DISCRETE %d.0 X (10 40000) Y ({top} {top}+100) GROUP sed%d" % (60 + i % 7, i))
+        out.append("PROP DENSITY 2500 SHEAR 2.9e9 POISS 0.2 HERTZ RANGE GROUP sed%d" % i)
+        out.append("CYC 10")
+        i += 1
+    out.append("STOP")
+    return "\n".join(out) + "\n"
+
+
+def make_late_materials(lines):
+    out = ["START", "BOX left 0.0 right 41000.0 bottom 0.0 height 11000.0", "SET DT 1e-2"]
+    n = (lines - 4) // 4
+    out += ["GEN NUM 10 RAD DISCRETE %d.0 X (10 40000) Y (10 4000) GROUP g%d" % (60 + i % 7, i) for i in range(n)]
+    out += ["PROP DENSITY 2500 SHEAR 2.9e9 POISS 0.2 HERTZ RANGE GROUP g%d" % i for i in range(n)]
+    out += ["CYC 10"] * (lines - 4 - 2 * n)
+    out.append("STOP")
+    return "\n".join(out) + "\n"
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("vboxc")
     ap.add_argument("--lines", type=int, default=100000)
     ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--shape", choices=["manual", "many-groups", "late-materials"], default="manual")
     args = ap.parse_args()
-    script = make_script(args.lines)
+    script = {"manual": make_script, "many-groups": make_many_groups,
+              "late-materials": make_late_materials}[args.shape](args.lines)
     with tempfile.TemporaryDirectory() as d:
         path = os.path.join(d, "bench.py")
         with open(path, "w") as f:
@@ -85,7 +116,8 @@ def main():
         errors = [l for l in r.stderr.splitlines() if ": error: " in l]
         n = script.count("\n")
         best = min(times)
-        print("lines %d  bytes %d  exit %d  errors %d" % (n, len(script), r.returncode, len(errors)))
+        print("shape %s  lines %d  bytes %d  exit %d  errors %d"
+              % (args.shape, n, len(script), r.returncode, len(errors)))
         if errors:
             print("first error: " + errors[0])
         print("vboxc --check: wall best %.3f s of %d (%.0f lines/s); all: %s"

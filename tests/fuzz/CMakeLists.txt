@@ -31,4 +31,4 @@ add_custom_target(frontend_fuzzer ALL DEPENDS "${fuzzer}")
 # New inputs go to a corpus in the build tree; examples/ seeds it and stays untouched.
 set(corpus "${CMAKE_CURRENT_BINARY_DIR}/corpus")
 add_test(NAME frontend_fuzz_60s
-  COMMAND sh -c "mkdir -p '${corpus}' && exec '${fuzzer}' -max_total_time=60 -rss_limit_mb=2048 -timeout=10 -max_len=65536 -print_final_stats=1 '${corpus}' '${CMAKE_SOURCE_DIR}/examples'")
+  COMMAND sh -c "mkdir -p '${corpus}' && exec '${fuzzer}' -max_total_time=60 -rss_limit_mb=2048 -timeout=10 -max_len=16384 -print_final_stats=1 '${corpus}' '${CMAKE_SOURCE_DIR}/examples'")

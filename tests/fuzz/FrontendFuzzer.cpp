@@ -14,7 +14,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   vbox::SourceManager sm;
   vbox::DiagnosticsEngine diags;
-  diags.setErrorLimit(200);
+  diags.setErrorLimit(30); // enough to exercise recovery; more only slows the fuzzer
   vbox::FileId file = sm.addBuffer("fuzz/input.py", std::string(reinterpret_cast<const char *>(data), size));
   vbox::Program program = vbox::parseBuffer(sm, file, diags);
   std::ostringstream ast;
