@@ -10,18 +10,19 @@
 //    searches the same neighbourhood around the cell's centre: a covering disk is within
 //    r + rj of it.
 //  - RadiusClass, one per distinct radius: first plain darts over its valid centre rectangle;
-//    after kPlainMisses consecutive rejections, a list of equal cells tiling its valid centre
-//    rectangle that still hold available space (level 0 sides <= √2·r, so a cell holding a
-//    centre of this radius is covered by it). A dart picks a cell uniformly; a rejected dart drops its cell if one disk
-//    covers the cell, and after as many kept rejections as there are cells, every cell is
-//    split into four and covered children are dropped.
+//    after kPlainMisses consecutive rejections, a list of equal cells tiling that rectangle
+//    that may still hold available space (level 0 sides <= √2·r, so a cell holding a centre
+//    of this radius is covered by it). A dart picks a cell uniformly; a rejected dart drops
+//    its cell if the disk that rejected it covers the cell, and after as many kept
+//    rejections as half the cells, every cell is split into 2 × 2 and the children one disk
+//    covers are dropped.
 // Everything is sequential and draws from one Random, so a seed fixes the result.
 #include "generate/GenPlacement.h"
 
 #include <algorithm>
 #include <cassert>
 #include <cmath>
-#include <limits>
+#include <numbers>
 
 namespace vbox {
 
@@ -29,17 +30,25 @@ namespace {
 
 constexpr std::uint32_t kPlainMisses = 32; // consecutive plain-dart rejections before cells
 constexpr int kMaxLevel = 40;              // finest cells are 2^-40 of the first
+constexpr int kSplitLevels = 1;            // levels per refinement: 2 × 2 children
+constexpr std::int64_t kSplit = std::int64_t{1} << kSplitLevels;
+
+/// An upper bound on what GEN can place: NUM, and what the densest packing of the smallest
+/// disks (a fraction π/√12) holds in the rectangle.
+double mostThatFit(const GenRequest& req) {
+  const double rmin = *std::min_element(req.radii.begin(), req.radii.end());
+  const double densest =
+      0.9069 * (req.xMax - req.xMin) * (req.yMax - req.yMin) / (std::numbers::pi * rmin * rmin);
+  return std::min(densest, static_cast<double>(req.num));
+}
 
 class DiskGrid {
 public:
   DiskGrid(const GenRequest& req, double rmax, ExistingDisks existing) : rmax_(rmax) {
     const double w = req.xMax - req.xMin, h = req.yMax - req.yMin;
     // Cells no smaller than 2·rmax (3×3 search suffices) and no more numerous than about
-    // the particles that can be placed, so a huge rectangle with a small NUM stays small.
-    const double rmin = *std::min_element(req.radii.begin(), req.radii.end());
-    const double fit = w * h / (3.14159 * rmin * rmin) + 1.0;
-    const double expected =
-        std::min(fit, static_cast<double>(req.num)) + static_cast<double>(existing.x.size());
+    // the particles that can be there, so a huge rectangle with a small NUM stays small.
+    const double expected = mostThatFit(req) + static_cast<double>(existing.x.size());
     g_ = std::max(2.0 * rmax, std::sqrt(w * h / std::max(1.0, expected)));
     x0_ = req.xMin;
     y0_ = req.yMin;
@@ -51,6 +60,8 @@ public:
     for (std::size_t j = 0; j < existing.x.size(); ++j) {
       const double xj = existing.x[j], yj = existing.y[j], rj = existing.r[j];
       const double reach = rj + rmax; // a generated disk overlaps j only within this distance
+      if (!std::isfinite(xj) || !std::isfinite(yj) || !std::isfinite(rj))
+        continue; // a broken state is the instability guard's to report, not a grid cell
       if (xj + reach <= req.xMin || xj - reach >= req.xMax || yj + reach <= req.yMin ||
           yj - reach >= req.yMax)
         continue;
@@ -199,6 +210,7 @@ private:
 
 enum class Outcome { Placed, Rejected, Exhausted };
 
+
 /// The available-space bookkeeping of one radius.
 class RadiusClass {
 public:
@@ -278,12 +290,11 @@ private:
     return false;
   }
 
-  /// Collects into near_ the disks that can cover any part of cell c.
-  void gatherAround(const DiskGrid& grid, Cell c) {
-    double xa, xb, ya, yb;
-    bounds(c, xa, xb, ya, yb);
+  /// Collects into near_ the disks that can cover any part of the rectangle.
+  void gatherAround(const DiskGrid& grid, double xa, double xb, double ya, double yb) {
     near_.clear();
-    grid.gather(0.5 * (xa + xb), 0.5 * (ya + yb), r_, 0.5 * std::hypot(xb - xa, yb - ya), near_);
+    grid.gather(0.5 * (xa + xb), 0.5 * (ya + yb), r_,
+                0.5 * std::sqrt((xb - xa) * (xb - xa) + (yb - ya) * (yb - ya)), near_);
   }
 
   /// Level 0: nx × ny equal cells tiling the valid centre rectangle exactly, sides at most
@@ -300,7 +311,9 @@ private:
       --maxLevel_;
     for (std::int64_t j = 0; j < ny; ++j)
       for (std::int64_t i = 0; i < nx; ++i) {
-        gatherAround(grid, Cell{i, j});
+        double xa, xb, ya, yb;
+        bounds(Cell{i, j}, xa, xb, ya, yb);
+        gatherAround(grid, xa, xb, ya, yb);
         if (!coveredByAny(near_, Cell{i, j}))
           cells_.push_back(Cell{i, j});
       }
@@ -308,32 +321,35 @@ private:
     live_ = !cells_.empty();
   }
 
+  /// Splits every cell into kSplit × kSplit children and keeps those no single disk covers.
+  /// The children's coverers are among the parent's, gathered once per parent.
   void refine(const DiskGrid& grid) {
-    if (level_ == maxLevel_) {
+    if (level_ + kSplitLevels > maxLevel_) {
       // What is left are slivers narrower than 2^-40 of a radius: call the radius exhausted.
       cells_.clear();
       live_ = false;
       return;
     }
-    ++level_;
-    sx_ *= 0.5;
-    sy_ *= 0.5;
     std::vector<Cell> children;
-    children.reserve(cells_.size() * 2);
+    children.reserve(cells_.size() * 4);
     for (const Cell& c : cells_) {
-      // The children's coverers are among the parent's: gather them once.
-      sx_ *= 2.0;
-      sy_ *= 2.0;
-      gatherAround(grid, c);
-      sx_ *= 0.5;
-      sy_ *= 0.5;
-      for (int b = 0; b < 2; ++b)
-        for (int a = 0; a < 2; ++a) {
-          const Cell child{2 * c.i + a, 2 * c.j + b};
+      double xa, xb, ya, yb;
+      bounds(c, xa, xb, ya, yb);
+      gatherAround(grid, xa, xb, ya, yb);
+      sx_ /= kSplit;
+      sy_ /= kSplit;
+      for (std::int64_t b = 0; b < kSplit; ++b)
+        for (std::int64_t a = 0; a < kSplit; ++a) {
+          const Cell child{kSplit * c.i + a, kSplit * c.j + b};
           if (!coveredByAny(near_, child))
             children.push_back(child);
         }
+      sx_ *= kSplit;
+      sy_ *= kSplit;
     }
+    level_ += kSplitLevels;
+    sx_ /= kSplit;
+    sy_ /= kSplit;
     cells_.swap(children);
     misses_ = 0;
     live_ = !cells_.empty();
@@ -369,6 +385,11 @@ std::optional<InputError> validateGen(const GenRequest& req) {
   if (!(req.yMin < req.yMax))
     return InputError{"GEN y (" + numberText(req.yMin) + " " + numberText(req.yMax) +
                       ") is empty: the first bound must be below the second"};
+  const double most = mostThatFit(req);
+  if (most > static_cast<double>(kMaxGenParticles))
+    return InputError{"GEN could make up to " + numberText(std::floor(most)) +
+                      " particles (more than " + std::to_string(kMaxGenParticles) +
+                      "); lower NUM or check RAD and the rectangle's units"};
   return std::nullopt;
 }
 
@@ -392,8 +413,7 @@ GenResult placeParticles(const GenRequest& req, ExistingDisks existing, Random& 
   }
   DiskGrid grid(req, sorted.back(), existing);
 
-  const std::size_t expect =
-      static_cast<std::size_t>(std::min<std::uint64_t>(req.num, std::uint64_t{1} << 24));
+  const auto expect = static_cast<std::size_t>(mostThatFit(req));
   result.x.reserve(expect);
   result.y.reserve(expect);
   result.r.reserve(expect);

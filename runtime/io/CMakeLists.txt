@@ -5,9 +5,11 @@ add_library(vboxrt_io OBJECT
   Frame.cpp
   VtkWriter.cpp
   IoStatus.cpp
+  RunOutputs.cpp
   SavReader.cpp
   SavWriter.cpp
   StopSignal.cpp
+  WorldCheckpoint.cpp
   WorldFrame.cpp
   XyrFile.cpp
 )

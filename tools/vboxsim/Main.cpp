@@ -22,6 +22,7 @@ struct Options {
   int columns = 250, rows = 40;
   uint64_t settleSteps = 2000, pushSteps = 2000;
   int threads = 0;
+  double skin = 0.0; // Verlet skin / largest radius, 0: the engine default
   bool json = false;
   std::string lammpsData; // write the initial lattice as a LAMMPS data file and stop
 };
@@ -29,7 +30,7 @@ struct Options {
 [[noreturn]] void usage(const char *argv0) {
   std::fprintf(stderr,
                "usage: %s [--columns N] [--rows N] [--settle STEPS] [--push STEPS] "
-               "[--threads N] [--json] [--lammps-data FILE]\n",
+               "[--threads N] [--skin F] [--json] [--lammps-data FILE]\n",
                argv0);
   std::exit(2);
 }
@@ -56,6 +57,7 @@ Options parse(int argc, char **argv) {
     else if (a == "--push") o.pushSteps = static_cast<uint64_t>(number(next()));
     else if (a == "--threads") o.threads = static_cast<int>(number(next()));
     else if (a == "--json") o.json = true;
+    else if (a == "--skin") o.skin = std::strtod(next(), nullptr);
     else if (a == "--lammps-data") o.lammpsData = next();
     else usage(argv[0]);
   }
@@ -126,6 +128,8 @@ int main(int argc, char **argv) {
   const double spacing = 165.0, rowHeight = 150.0;
   const double width = spacing * (o.columns + 1), height = rowHeight * (o.rows + 2);
   check(w, vbox_set_param(w, VBOX_PARAM_THREADS, o.threads));
+  if (o.skin > 0.0)
+    check(w, vbox_set_param(w, VBOX_PARAM_SKIN, o.skin));
   check(w, vbox_set_param(w, VBOX_PARAM_DISK, 0.0));
   check(w, vbox_set_param(w, VBOX_PARAM_DT, 0.05));
   check(w, vbox_set_param(w, VBOX_PARAM_GRAVITY_Y, -9.8));
@@ -156,6 +160,7 @@ int main(int argc, char **argv) {
   check(w, vbox_cycle(w, o.settleSteps));
   auto t1 = std::chrono::steady_clock::now();
   double c1 = cpuSeconds();
+  uint64_t settleBuilds = vbox_list_builds(w);
 
   vbox_material fric{};
   fric.fric = 0.3;
@@ -168,6 +173,7 @@ int main(int argc, char **argv) {
   check(w, vbox_cycle(w, o.pushSteps));
   auto t3 = std::chrono::steady_clock::now();
   double c3 = cpuSeconds();
+  uint64_t pushBuilds = vbox_list_builds(w) - settleBuilds;
 
   vbox_energy e;
   vbox_energy_get(w, &e);
@@ -180,12 +186,15 @@ int main(int argc, char **argv) {
                 "\"settle_pss\": %.0f, \"push_steps\": %llu, \"push_pss\": %.0f, "
                 "\"bonds\": %llu, \"bonds_intact_end\": %llu, \"bytes_per_particle\": %.0f, "
                 "\"top\": %.3f, \"energy_residual\": %.3e, \"settle_cpu_s\": %.3f, "
-                "\"push_cpu_s\": %.3f, \"settle_wall_s\": %.3f, \"push_wall_s\": %.3f}\n",
+                "\"push_cpu_s\": %.3f, \"settle_wall_s\": %.3f, \"push_wall_s\": %.3f, "
+                "\"settle_builds\": %llu, \"push_builds\": %llu}\n",
                 n, o.threads, static_cast<unsigned long long>(o.settleSteps), settleRate,
                 static_cast<unsigned long long>(o.pushSteps), pushRate,
                 static_cast<unsigned long long>(bonds),
                 static_cast<unsigned long long>(vbox_bond_count_intact(w)), bytesPerParticle,
-                vbox_top(w, nullptr), e.relativeResidual, c1 - c0, c3 - c2, settle, push);
+                vbox_top(w, nullptr), e.relativeResidual, c1 - c0, c3 - c2, settle, push,
+                static_cast<unsigned long long>(settleBuilds),
+                static_cast<unsigned long long>(pushBuilds));
   } else {
     std::printf("particles %.0f, threads %d\n", n, o.threads);
     std::printf("settling: %llu steps in %.3f s (cpu %.3f s) = %.3g particle-steps/s\n",
