@@ -1,9 +1,13 @@
 #!/usr/bin/env bash
-# The main job (README.md): build vboxc and check every example scene.
+# The main job (README.md): build vboxc, check every example scene, then compile the scaled
+# push scene (examples/push_ci.py) to a native program and run it end to end.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 BUILD_DIR="${BUILD_DIR:-build}"
 cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release
-cmake --build "$BUILD_DIR" -j "$(nproc)" --target vboxc
+cmake --build "$BUILD_DIR" -j "$(nproc)" --target vboxc vboxplot
 "$BUILD_DIR/bin/vboxc" --check examples/*.py
+"$BUILD_DIR/bin/vboxc" examples/push_ci.py -o "$BUILD_DIR/push_ci"
+"$BUILD_DIR/push_ci" --out "$BUILD_DIR/push_ci_data"
+echo "outputs of the run: $BUILD_DIR/push_ci_data/"
