@@ -3,6 +3,7 @@
 
 #include "io/AtomicFile.h"
 #include "io/NumberText.h"
+#include "io/TextFields.h"
 
 #include <cstdlib>
 #include <sys/stat.h>
@@ -32,17 +33,7 @@ io::IoStatus parseColourTable(const std::string &text, const std::string &path, 
     std::string line = text.substr(pos, end - pos);
     pos = end + 1;
     ++lineNo;
-    std::vector<std::string> words;
-    size_t i = 0;
-    while (i < line.size()) {
-      while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r' || line[i] == ','))
-        ++i;
-      size_t start = i;
-      while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r' && line[i] != ',')
-        ++i;
-      if (i > start)
-        words.push_back(line.substr(start, i - start));
-    }
+    std::vector<std::string_view> words = io::splitFields(line, " \t\r,");
     if (words.empty() || words[0][0] == '#')
       continue;
     auto bad = [&](const std::string &what) {
@@ -55,7 +46,7 @@ io::IoStatus parseColourTable(const std::string &text, const std::string &path, 
     double v[3];
     for (int c = 0; c < 3; ++c)
       if (!io::parseNumber(words[c], v[c]) || v[c] < 0 || v[c] > 1)
-        return bad("'" + words[c] + "' is not a number between 0 and 1");
+        return bad("'" + std::string(words[c]) + "' is not a number between 0 and 1");
     out[row++] = Rgb{v[0], v[1], v[2]};
   }
   if (row != 10)

@@ -3,6 +3,7 @@
 
 #include "io/AtomicFile.h"
 #include "io/NumberText.h"
+#include "io/TextFields.h"
 
 #include <algorithm>
 #include <array>
@@ -14,21 +15,6 @@ namespace vbox::io {
 namespace {
 
 constexpr std::string_view kMagicLine = "# vboxc particle data, format ";
-
-std::vector<std::string_view> splitWords(std::string_view line) {
-  std::vector<std::string_view> words;
-  size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r'))
-      ++i;
-    size_t start = i;
-    while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r')
-      ++i;
-    if (i > start)
-      words.push_back(line.substr(start, i - start));
-  }
-  return words;
-}
 
 enum class Column { Id, X, Y, R, Vx, Vy, Spin, Colour, Group, Fx, Fy, Fix, Sxx, Syy, Sxy };
 
@@ -163,7 +149,7 @@ IoStatus parseDat(const std::string &text, const std::string &path, FrameData &o
     pos = end + 1;
     ++lineNo;
     if (lineNo == 1 && line.substr(0, kMagicLine.size()) == kMagicLine) {
-      auto words = splitWords(line.substr(kMagicLine.size()));
+      auto words = splitFields(line.substr(kMagicLine.size()));
       int version = 0;
       if (words.empty() || !parseNumber(words[0], version))
         return bad("unreadable format version");
@@ -172,7 +158,7 @@ IoStatus parseDat(const std::string &text, const std::string &path, FrameData &o
                    std::to_string(kDatFormatVersion) + ")");
       continue;
     }
-    auto words = splitWords(line);
+    auto words = splitFields(line);
     if (words.empty())
       continue;
     if (words[0].front() == '#') {

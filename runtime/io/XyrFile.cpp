@@ -3,6 +3,7 @@
 
 #include "io/AtomicFile.h"
 #include "io/NumberText.h"
+#include "io/TextFields.h"
 
 namespace vbox::io {
 
@@ -46,18 +47,7 @@ IoStatus parseXyr(const std::string &text, const std::string &path, std::vector<
     ++lineNo;
     if (size_t hash = line.find('#'); hash != std::string_view::npos)
       line = line.substr(0, hash);
-    std::vector<std::string_view> words;
-    size_t i = 0;
-    auto sep = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == ','; };
-    while (i < line.size()) {
-      while (i < line.size() && sep(line[i]))
-        ++i;
-      size_t b = i;
-      while (i < line.size() && !sep(line[i]))
-        ++i;
-      if (i > b)
-        words.push_back(line.substr(b, i - b));
-    }
+    std::vector<std::string_view> words = splitFields(line, " \t\r,");
     if (words.empty())
       continue;
     auto bad = [&](const std::string &what) {

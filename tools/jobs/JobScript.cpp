@@ -3,6 +3,7 @@
 
 #include "io/AtomicFile.h"
 #include "io/NumberText.h"
+#include "io/TextFields.h"
 
 #include <algorithm>
 #include <cctype>
@@ -186,17 +187,8 @@ const char *schedulerName(Scheduler s) {
 
 bool parseSweep(const std::string &text, Sweep &out, std::string &error) {
   out = Sweep();
-  std::vector<std::string> words;
-  size_t i = 0;
-  while (i < text.size()) {
-    while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i])))
-      ++i;
-    size_t b = i;
-    while (i < text.size() && !std::isspace(static_cast<unsigned char>(text[i])))
-      ++i;
-    if (i > b)
-      words.push_back(text.substr(b, i - b));
-  }
+  std::vector<std::string_view> fields = io::splitFields(text, " \t\r\n");
+  std::vector<std::string> words(fields.begin(), fields.end());
   if (words.size() != 3) {
     error = "--sweep wants 'COMMAND KEY v1,v2,...', e.g. --sweep 'PROP fric 0.0,0.3,0.6'";
     return false;
