@@ -683,6 +683,57 @@ void World::rebuildLists() {
   listDirty_ = false;
 }
 
+Status World::restore(WorldState s) {
+  const ParticleStore &p = s.particles;
+  const std::size_t n = p.size();
+  for (std::size_t size :
+       {p.y.size(), p.vx.size(), p.vy.size(), p.spin.size(), p.fx.size(), p.fy.size(),
+        p.moment.size(), p.radius.size(), p.mass.size(), p.inertia.size(), p.density.size(),
+        p.fric.size(), p.damp.size(), p.kn.size(), p.ks.size(), p.shear.size(), p.poiss.size(),
+        p.model.size(), p.colour.size(), p.fixFlags.size(), p.group.size(), p.id.size()})
+    if (size != n)
+      return fail(Status::InvalidInput, "checkpoint: the particle arrays differ in length");
+  for (uint64_t id : p.id)
+    if (id >= p.nextId())
+      return fail(Status::InvalidInput, "checkpoint: a particle id is not below the next id");
+  const std::vector<WallSegment> &segs = s.walls.segments();
+  for (const WallSegment &w : segs)
+    if (w.partner1 >= static_cast<int32_t>(segs.size()) ||
+        w.partner2 >= static_cast<int32_t>(segs.size()) || !(w.len > 0.0))
+      return fail(Status::InvalidInput, "checkpoint: a wall is corrupted");
+  for (std::size_t b = 0; b < s.bonds.size(); ++b) {
+    const BondState &bond = s.bonds[b];
+    if (bond.a >= bond.b || bond.b >= n ||
+        (b > 0 && (s.bonds[b - 1].a > bond.a ||
+                   (s.bonds[b - 1].a == bond.a && s.bonds[b - 1].b >= bond.b))))
+      return fail(Status::InvalidInput, "checkpoint: the bond table is not sorted pairs a < b");
+  }
+  bool haveLists = !s.lists.pairOffset.empty();
+  if (haveLists && !s.lists.completeRestore(n, s.bonds.size(), segs.size(), s.listBuilds))
+    return fail(Status::InvalidInput, "checkpoint: the neighbour lists do not match the particles");
+  p_ = std::move(s.particles);
+  walls_ = std::move(s.walls);
+  bonds_ = std::move(s.bonds);
+  list_ = std::move(s.lists);
+  params_ = s.params;
+  hasBox_ = s.hasBox;
+  std::copy(s.box, s.box + 4, box_);
+  step_ = s.step;
+  time_ = s.time;
+  removed_ = s.removed;
+  ledger_ = s.ledger;
+  double rMax = 0.0;
+  for (double r : p_.radius)
+    rMax = std::max(rMax, r);
+  skin_ = plan_.skinFactor * rMax;
+  listDirty_ = !haveLists;
+  edited_ = false;
+  previousKinetic_ = ledger_.kinetic;
+  kineticGrowthSteps_ = 0;
+  good_.reset();
+  return Status::Ok;
+}
+
 // --- the step loop -----------------------------------------------------------------------
 
 void World::saveGood() {

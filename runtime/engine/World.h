@@ -47,6 +47,25 @@ enum MaterialField : uint32_t {
   kShear = 1u << 5, kPoiss = 1u << 6, kModel = 1u << 7
 };
 
+/// Everything a SAV checkpoint gives back to a world (io/WorldCheckpoint fills it). `lists`
+/// holds the saved rows and history in its public arrays (pairOffset, pairJ, pairFs,
+/// pairBond, wallOffset, wallIndex, wallFs, x0, y0); empty rows mean "rebuild at the next
+/// step" (the physics then differs from an uninterrupted run only by the list timing).
+struct WorldState {
+  ParticleStore particles; ///< groups and next id included
+  Walls walls;
+  std::vector<BondState> bonds;
+  VerletList lists;
+  uint64_t listBuilds = 0;
+  WorldParams params;
+  bool hasBox = false;
+  double box[4] = {0, 0, 0, 0};
+  uint64_t step = 0;
+  double time = 0.0;
+  uint64_t removed = 0;
+  EnergyLedger ledger;
+};
+
 class World {
 public:
   World();
@@ -80,6 +99,10 @@ public:
   Status setHertzWallMode(unsigned mode);
   Status setBondSection(int slab);
   void setPlan(const ExecutionPlan &plan) { plan_ = plan; listDirty_ = true; }
+
+  /// RES: replace the whole state by a checkpoint's, checking its consistency (array
+  /// sizes, bond and list indices); a resumed run continues bit for bit.
+  Status restore(WorldState state);
 
   // --- bonds (PHYSICS §7, §8) ------------------------------------------------------------
   Status createContactBonds(const Selection &sel, double fnc, double fsc, double tolerate,

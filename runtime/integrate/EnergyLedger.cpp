@@ -9,7 +9,7 @@ namespace vbox {
 
 double EnergyLedger::scale() const {
   return kinetic + contactStrain + bondStrain + dissipated() + std::fabs(wallWork) +
-         std::fabs(prescribedWork) + std::fabs(commandWork) + std::fabs(gravity - gravityStart_);
+         std::fabs(prescribedWork) + std::fabs(commandWork) + std::fabs(gravity - gravityStart);
 }
 
 double EnergyLedger::relativeResidual() const {
@@ -34,7 +34,7 @@ void EnergyLedger::addStep(const double *chunkSlots, uint64_t nChunks, bool reba
   prescribedWork += slot[VBOX_LEDGER_PRESCRIBED];
   if (!started) {
     initial = mechanical();
-    gravityStart_ = gravity;
+    gravityStart = gravity;
     started = true;
   } else if (rebase) {
     commandWork += residual() - before;

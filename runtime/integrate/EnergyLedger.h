@@ -17,6 +17,8 @@ struct EnergyLedger {
   double commandWork = 0.0;
   /// Total mechanical energy when the ledger started.
   double initial = 0.0;
+  /// Gravitational energy when the ledger started (its change enters the scale).
+  double gravityStart = 0.0;
   bool started = false;
 
   double mechanical() const { return kinetic + gravity + contactStrain + bondStrain; }
@@ -32,9 +34,6 @@ struct EnergyLedger {
   /// Fold in one step's per-chunk slots (VBOX_LEDGER_*). With `rebase` the residual jump
   /// of this step is booked as command work (state edited between cycles).
   void addStep(const double *chunkSlots, uint64_t nChunks, bool rebase);
-
-private:
-  double gravityStart_ = 0.0;
 };
 
 } // namespace vbox

@@ -148,13 +148,6 @@ void VerletList::build(const ParticleStore &p, const Walls &walls,
   pairBond.resize(nPairs);
   wallIndex.resize(nWall);
   wallFs.resize(nWall);
-  pairFx.assign(nPairs, 0.0);
-  pairFy.assign(nPairs, 0.0);
-  pairMa.assign(nPairs, 0.0);
-  pairMb.assign(nPairs, 0.0);
-  wallFx.assign(nWall, 0.0);
-  wallFy.assign(nWall, 0.0);
-  wallM.assign(nWall, 0.0);
   parallelFor(nChunks, threads, [&](uint64_t c) {
     const ChunkRows &r = rows[c];
     std::size_t i = c * chunkSize;
@@ -172,6 +165,22 @@ void VerletList::build(const ParticleStore &p, const Walls &walls,
     std::copy(r.wallFs.begin(), r.wallFs.end(), wallFs.begin() + wallBase[c]);
   });
 
+  finishLists(n);
+  x0 = p.x;
+  y0 = p.y;
+  ++builds_;
+}
+
+// The per-pair force arrays and the incoming transpose (pairs with pairJ == j, ascending).
+void VerletList::finishLists(std::size_t n) {
+  const std::size_t nPairs = pairJ.size(), nWall = wallIndex.size();
+  pairFx.assign(nPairs, 0.0);
+  pairFy.assign(nPairs, 0.0);
+  pairMa.assign(nPairs, 0.0);
+  pairMb.assign(nPairs, 0.0);
+  wallFx.assign(nWall, 0.0);
+  wallFy.assign(nWall, 0.0);
+  wallM.assign(nWall, 0.0);
   inOffset.assign(n + 1, 0);
   for (uint32_t j : pairJ)
     ++inOffset[j + 1];
@@ -181,10 +190,34 @@ void VerletList::build(const ParticleStore &p, const Walls &walls,
   std::vector<uint32_t> fill(inOffset.begin(), inOffset.end() - 1);
   for (std::size_t k = 0; k < nPairs; ++k)
     inPair[fill[pairJ[k]]++] = static_cast<uint32_t>(k);
+}
 
-  x0 = p.x;
-  y0 = p.y;
-  ++builds_;
+bool VerletList::completeRestore(std::size_t n, std::size_t nBonds, std::size_t nWalls,
+                                 uint64_t builds) {
+  auto rowsOk = [n](const std::vector<uint32_t> &offset, std::size_t entries) {
+    if (offset.size() != n + 1 || offset[0] != 0 || offset[n] != entries)
+      return false;
+    for (std::size_t i = 0; i < n; ++i)
+      if (offset[i] > offset[i + 1])
+        return false;
+    return true;
+  };
+  bool ok = rowsOk(pairOffset, pairJ.size()) && pairFs.size() == pairJ.size() &&
+            pairBond.size() == pairJ.size() && rowsOk(wallOffset, wallIndex.size()) &&
+            wallFs.size() == wallIndex.size() && x0.size() == n && y0.size() == n;
+  for (std::size_t i = 0; ok && i < n; ++i)
+    for (uint32_t k = pairOffset[i]; ok && k < pairOffset[i + 1]; ++k)
+      ok = pairJ[k] > i && pairJ[k] < n && (k == pairOffset[i] || pairJ[k] > pairJ[k - 1]) &&
+           pairBond[k] >= -1 && pairBond[k] < static_cast<int64_t>(nBonds);
+  for (std::size_t e = 0; ok && e < wallIndex.size(); ++e)
+    ok = wallIndex[e] < nWalls;
+  if (!ok) {
+    clear();
+    return false;
+  }
+  finishLists(n);
+  builds_ = builds;
+  return true;
 }
 
 void VerletList::remap(const std::vector<int64_t> &oldToNew, std::size_t newCount) {

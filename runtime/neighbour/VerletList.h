@@ -41,10 +41,17 @@ public:
   /// Drop all history (e.g. after a restore that brings its own).
   void clear();
 
+  /// After a SAV restore filled pairOffset, pairJ, pairFs, pairBond, wallOffset, wallIndex,
+  /// wallFs, x0 and y0 as saved: check them against n particles, nBonds bonds and nWalls walls,
+  /// rebuild the transpose and the force arrays, and set the build count. False (lists
+  /// cleared) if anything is inconsistent.
+  bool completeRestore(std::size_t n, std::size_t nBonds, std::size_t nWalls, uint64_t builds);
+
   std::size_t pairCount() const { return pairJ.size(); }
   uint64_t builds() const { return builds_; }
 
 private:
+  void finishLists(std::size_t n);
   CellGrid grid_;
   uint64_t builds_ = 0;
 };

@@ -60,6 +60,8 @@ public:
   int64_t indexOfId(uint64_t stableId) const;
 
   uint64_t nextId() const { return nextId_; }
+  /// For a restored store: the id the next added particle gets (above every id present).
+  void setNextId(uint64_t next) { nextId_ = next; }
 
 private:
   void updateMass(std::size_t i, bool disk);

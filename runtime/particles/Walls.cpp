@@ -91,4 +91,18 @@ void Walls::markBuilt() {
   }
 }
 
+bool Walls::restore(std::vector<WallSegment> segments, std::vector<int32_t> ids,
+                    std::vector<double> travelled, std::vector<double> builtX1,
+                    std::vector<double> builtY1) {
+  std::size_t n = segments.size();
+  if (ids.size() != n || travelled.size() != n || builtX1.size() != n || builtY1.size() != n)
+    return false;
+  segs_ = std::move(segments);
+  ids_ = std::move(ids);
+  travelled_ = std::move(travelled);
+  builtX1_ = std::move(builtX1);
+  builtY1_ = std::move(builtY1);
+  return true;
+}
+
 } // namespace vbox

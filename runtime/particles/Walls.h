@@ -32,6 +32,14 @@ public:
   /// Largest node displacement since `markBuilt()`.
   double maxDisplacementSinceBuild() const;
   void markBuilt();
+  /// Node P1 of every wall at the last list build (saved for a bit-identical resume).
+  const std::vector<double> &builtX1() const { return builtX1_; }
+  const std::vector<double> &builtY1() const { return builtY1_; }
+  /// Install saved walls (SAV restore); all vectors have one entry per wall. False if the
+  /// sizes differ.
+  bool restore(std::vector<WallSegment> segments, std::vector<int32_t> ids,
+               std::vector<double> travelled, std::vector<double> builtX1,
+               std::vector<double> builtY1);
 
 private:
   static void derive(WallSegment &w);

@@ -18,6 +18,7 @@ add_executable(vboxrt_engine_tests
   LinearSpringTest.cpp
   LocalDampingTest.cpp
   ParticleStoreTest.cpp
+  RestoreTest.cpp
   VerletListTest.cpp
   WallTest.cpp)
 target_link_libraries(vboxrt_engine_tests PRIVATE vboxrt GTest::gtest_main)

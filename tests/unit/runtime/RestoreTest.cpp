@@ -1,0 +1,86 @@
+// World::restore (RES): a state copied out of a running world and restored into a fresh one
+// continues bit for bit; an inconsistent state is refused.
+#include "TestScenes.h"
+
+#include <cstring>
+
+namespace vbox::test {
+namespace {
+
+// A bonded, walled pile of 400 linear disks, pushed by a moving wall.
+void pushedPile(World &w) {
+  ASSERT_EQ(w.createWall(0, 0.0, 0.0, 30.0, 0.0, 1e9, 1e9, 0.3), Status::Ok);
+  ASSERT_EQ(w.createWall(1, 0.0, 40.0, 0.0, 0.0, 1e9, 1e9, 0.3), Status::Ok);
+  ASSERT_EQ(w.createWall(2, 30.0, 0.0, 30.0, 40.0, 1e9, 1e9, 0.3), Status::Ok);
+  Material m = linear(2500.0, 1e9, 1e9, 0.3, 0.4);
+  for (int j = 0; j < 16; ++j)
+    for (int i = 0; i < 25; ++i)
+      addBall(w, 1.0 + 1.1 * i + 0.3 * (j % 2), 0.5 + 1.02 * j, 0.45 + 0.05 * ((i + j) % 2), m);
+  ASSERT_EQ(w.setGravity(0.0, -9.8), Status::Ok);
+  ASSERT_EQ(w.setTimeStep(2e-4), Status::Ok);
+  ASSERT_EQ(w.createElasticBonds(all(w), 1e8, 1e8, 1e6, 1e6, 0.05, 1.0, false, 0.0), Status::Ok);
+  ASSERT_EQ(w.setWallVelocity(1, 2.0, 0.0), Status::Ok);
+}
+
+WorldState stateOf(const World &w) {
+  WorldState s;
+  s.particles = w.particles();
+  s.walls = w.walls();
+  s.bonds = w.bonds();
+  const VerletList &l = w.neighbours();
+  s.lists.pairOffset = l.pairOffset;
+  s.lists.pairJ = l.pairJ;
+  s.lists.pairFs = l.pairFs;
+  s.lists.pairBond = l.pairBond;
+  s.lists.wallOffset = l.wallOffset;
+  s.lists.wallIndex = l.wallIndex;
+  s.lists.wallFs = l.wallFs;
+  s.lists.x0 = l.x0;
+  s.lists.y0 = l.y0;
+  s.listBuilds = l.builds();
+  s.params = w.params();
+  s.hasBox = w.hasBox();
+  std::copy(w.box(), w.box() + 4, s.box);
+  s.step = w.step();
+  s.time = w.time();
+  s.removed = w.removedCount();
+  s.ledger = w.ledger();
+  return s;
+}
+
+TEST(Restore, ResumedRunIsBitIdentical) {
+  World a;
+  pushedPile(a);
+  ASSERT_EQ(a.cycle(1500), Status::Ok) << a.lastError();
+  World b;
+  ASSERT_EQ(b.restore(stateOf(a)), Status::Ok) << b.lastError();
+  ASSERT_EQ(a.cycle(1500), Status::Ok) << a.lastError();
+  ASSERT_EQ(b.cycle(1500), Status::Ok) << b.lastError();
+  EXPECT_GT(a.neighbours().builds(), 20u); // re-sorts happened on both sides
+  EXPECT_EQ(a.step(), b.step());
+  EXPECT_EQ(a.intactBondCount(), b.intactBondCount());
+  const ParticleStore &pa = a.particles(), &pb = b.particles();
+  ASSERT_EQ(pa.size(), pb.size());
+  EXPECT_EQ(std::memcmp(pa.x.data(), pb.x.data(), pa.size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(pa.vy.data(), pb.vy.data(), pa.size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(pa.spin.data(), pb.spin.data(), pa.size() * sizeof(double)), 0);
+  EXPECT_EQ(pa.id, pb.id);
+  EXPECT_EQ(a.ledger().residual(), b.ledger().residual());
+}
+
+TEST(Restore, InconsistentStateIsRefused) {
+  World a;
+  pushedPile(a);
+  ASSERT_EQ(a.cycle(10), Status::Ok);
+  WorldState s = stateOf(a);
+  s.lists.pairJ[0] = 100000; // a partner that does not exist
+  World b;
+  EXPECT_EQ(b.restore(std::move(s)), Status::InvalidInput);
+  EXPECT_NE(b.lastError().find("neighbour lists"), std::string::npos);
+  WorldState t = stateOf(a);
+  t.particles.vx.pop_back();
+  EXPECT_EQ(b.restore(std::move(t)), Status::InvalidInput);
+}
+
+} // namespace
+} // namespace vbox::test
