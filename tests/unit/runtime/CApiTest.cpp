@@ -87,3 +87,35 @@ TEST(CApi, RunUntilWallMoved) {
 }
 
 } // namespace
+
+namespace {
+
+int calls = 0;
+void countingForces(const vbox_kernel_config *c, vbox_kernel_view *v, uint64_t b, uint64_t e) {
+  ++calls;
+  vbox_kernel_contact_forces(c, v, b, e);
+}
+
+TEST(CApi, SpecialisedKernelsOnlyWhenTheyCoverTheFeatures) {
+  vbox_world *w = vbox_create();
+  vbox_material m = disk2500();
+  vbox_set_default_material(w, &m);
+  vbox_set_param(w, VBOX_PARAM_DT, 1e-4);
+  vbox_set_param(w, VBOX_PARAM_GRAVITY_Y, -9.8);
+  ASSERT_EQ(vbox_add_particle(w, 0.0, 5.0, 0.5, -1, nullptr), VBOX_OK);
+  vbox_kernel_config cfg;
+  vbox_kernel_config_get(w, &cfg);
+  EXPECT_TRUE(cfg.features & VBOX_FEAT_GRAVITY);
+  EXPECT_TRUE(cfg.features & VBOX_FEAT_UNIFORM_MATERIAL);
+  EXPECT_EQ(cfg.damp, 0.7);
+  // Kernels compiled without gravity must not run this scene.
+  vbox_set_step_kernels(w, cfg.features & ~VBOX_FEAT_GRAVITY, countingForces, vbox_kernel_integrate);
+  ASSERT_EQ(vbox_cycle(w, 10), VBOX_OK);
+  EXPECT_EQ(calls, 0);
+  vbox_set_step_kernels(w, cfg.features, countingForces, vbox_kernel_integrate);
+  ASSERT_EQ(vbox_cycle(w, 10), VBOX_OK);
+  EXPECT_EQ(calls, 10);
+  vbox_destroy(w);
+}
+
+} // namespace
