@@ -286,7 +286,7 @@ SceneEstimate estimateScene(const SceneInput& scene) {
     std::snprintf(text, sizeof text,
                   "rotation: %d contacts of shear and bending stiffness %.3g N*m/rad each",
                   scene.coordination, best.kRot / z);
-  best.reason = text;
+  best.reason = best.label + ": " + text;
   if (k.damp > 0.0)
     best.reason += "; DAMP " + formatSeconds(k.damp) + " lowers the limit by " +
                    formatSeconds(best.dampingFactor);
@@ -345,6 +345,11 @@ PackStatistics packStatistics(const double* x, const double* y, const double* ra
   stats.maxCoordination = *std::max_element(coordination.begin(), coordination.end());
   stats.meanCoordination = 2.0 * static_cast<double>(stats.contacts) / static_cast<double>(n);
   return stats;
+}
+
+void applyPackStatistics(SceneInput& scene, const PackStatistics& pack) {
+  scene.coordination = std::max(scene.coordination, pack.maxCoordination);
+  scene.load.overlapRatio = std::max(scene.load.overlapRatio, pack.maxOverlapRatio);
 }
 
 Verdict classifyWallSpeed(double speed, double dt, double minRadius) {
