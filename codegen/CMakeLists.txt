@@ -39,3 +39,12 @@ if(TARGET vboxrt AND DEFINED VBOXRT_KERNEL_BITCODE)
   target_compile_definitions(vboxc_codegen PRIVATE VBOXC_RUNTIME_LIBRARY="$<TARGET_FILE:vboxrt>")
   add_dependencies(vboxc_codegen vboxrt)
 endif()
+
+# Generated programs link libvboxrt.a with --gc-sections (ExecutableLinker), so a scene without
+# PS or VTK output carries no cairo or VTK code: every runtime part must put each function in
+# its own section (the engine's objects already do). Until the parts set this themselves:
+foreach(part vboxrt_io vboxrt_draw vboxrt_progress vboxrt_generate vboxrt_select)
+  if(TARGET ${part})
+    target_compile_options(${part} PRIVATE -ffunction-sections -fdata-sections)
+  endif()
+endforeach()

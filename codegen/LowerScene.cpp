@@ -28,24 +28,24 @@ struct KernelPlan {
   std::uint32_t offFeatures = 0;
   bool uniform = false;
   vbox_material material{};
+  bool gravityBound = false; // false after RES: the checkpoint's gravity is a run-time value
   double gx = 0, gy = 0;
   bool operator<(const KernelPlan &o) const {
     auto key = [](const KernelPlan &p) {
       return std::tuple(p.offFeatures, p.uniform, p.material.fric, p.material.damp, p.material.kn,
                         p.material.ks, p.material.shear, p.material.poiss, p.material.model,
-                        p.gx, p.gy);
+                        p.gravityBound, p.gx, p.gy);
     };
     return key(*this) < key(o);
   }
 };
 
-/// What a phase's feature set and material table let the kernels assume.
-KernelPlan planFor(const ir::Phase &phase) {
-  const ir::FeatureSet &f = phase.features;
-  KernelPlan plan;
+/// The kernel feature bits a feature set certainly does not use.
+std::uint32_t absentFeatures(const ir::FeatureSet &f) {
+  std::uint32_t bits = 0;
   auto off = [&](bool absent, std::uint32_t bit) {
     if (absent)
-      plan.offFeatures |= bit;
+      bits |= bit;
   };
   off(!f.linear, VBOX_FEAT_LINEAR);
   off(!f.hertz, VBOX_FEAT_HERTZ);
@@ -55,6 +55,14 @@ KernelPlan planFor(const ir::Phase &phase) {
   off(!f.damping, VBOX_FEAT_DAMPING);
   off(!f.gravity, VBOX_FEAT_GRAVITY);
   off(!f.fixedParticles, VBOX_FEAT_FIXITIES);
+  return bits;
+}
+
+/// What a phase's feature set and material table let the kernels assume.
+KernelPlan planFor(const ir::Phase &phase) {
+  const ir::FeatureSet &f = phase.features;
+  KernelPlan plan;
+  plan.offFeatures = absentFeatures(f);
 
   // Uniform when every parameter the kernels read per particle has one value; a parameter
   // never set holds the engine's default 0 (linear model) on every particle.
@@ -77,8 +85,11 @@ KernelPlan planFor(const ir::Phase &phase) {
   plan.material.model = model != 0 ? VBOX_MODEL_HERTZ : VBOX_MODEL_LINEAR;
   if (!plan.uniform)
     plan.material = {};
-  plan.gx = phase.gx;
-  plan.gy = phase.gy;
+  plan.gravityBound = !f.restored;
+  if (plan.gravityBound) {
+    plan.gx = phase.gx;
+    plan.gy = phase.gy;
+  }
   return plan;
 }
 
@@ -141,7 +152,7 @@ private:
   /// vboxc_kernel_plan of SceneSupport.h.
   llvm::StructType *planType() {
     return llvm::StructType::get(context_, {i32(), i32(), f64(), f64(), f64(), f64(), f64(), f64(),
-                                            i32(), i32(), ptr(), ptr()});
+                                            i32(), i32(), f64(), f64(), ptr(), ptr()});
   }
   llvm::Constant *f(double v) { return llvm::ConstantFP::get(f64(), v); }
   llvm::Constant *n(std::int64_t v) { return llvm::ConstantInt::get(i32(), v); }
@@ -273,10 +284,12 @@ private:
     const std::string index = std::to_string(plans_.size());
     std::vector<ConstantField> fields;
     vbox_kernel_config config{};
-    config.gx = plan.gx;
-    config.gy = plan.gy;
-    fields.push_back(fieldOf(config, config.gx));
-    fields.push_back(fieldOf(config, config.gy));
+    if (plan.gravityBound) {
+      config.gx = plan.gx;
+      config.gy = plan.gy;
+      fields.push_back(fieldOf(config, config.gx));
+      fields.push_back(fieldOf(config, config.gy));
+    }
     std::uint64_t setBits = 0;
     if (plan.uniform) {
       setBits = VBOX_FEAT_UNIFORM_MATERIAL;
@@ -311,7 +324,8 @@ private:
     const vbox_material &m = plan.material;
     llvm::Constant *init = llvm::ConstantStruct::get(
         planType(), {n(plan.offFeatures), n(plan.uniform ? 1 : 0), f(m.fric), f(m.damp), f(m.kn),
-                     f(m.ks), f(m.shear), f(m.poiss), n(m.model), n(0), entries[0], entries[1]});
+                     f(m.ks), f(m.shear), f(m.poiss), n(m.model), n(plan.gravityBound ? 1 : 0),
+                     f(plan.gx), f(plan.gy), entries[0], entries[1]});
     llvm::GlobalVariable *g = global(init, ("plan." + index).c_str());
     plans_.emplace(plan, g);
     return g;
@@ -360,16 +374,15 @@ private:
     builder_.CreateBr(exit_);
   }
 
-  void unsupported(const char *what) {
-    error(loc_, std::string(what) + " cannot be compiled yet: the runtime's C ABI has no call for it");
-  }
   void ignored(const char *what) {
     warning(loc_, std::string(what) + " is not produced by compiled programs yet; ignored");
   }
 
   void lower(const std::monostate &) {}
   void lower(const ir::StartSceneOp &) {}
-  void lower(const ir::RestoreOp &) { unsupported("RES (restore from a checkpoint)"); }
+  void lower(const ir::RestoreOp &o) {
+    op("vboxc_restore", {builder_.CreateGlobalStringPtr(o.path, "path"), n(absentFeatures(scene_.features))});
+  }
   void lower(const ir::LoadOp &o) {
     auto bound = [&](const std::optional<ir::Range> &r, bool high) {
       return r ? value(high ? r->hi : r->lo) : f(0);
@@ -383,7 +396,8 @@ private:
   }
   void lower(const ir::CreateWallOp &o) {
     velocity_[o.id] = {0, 0};
-    op("vboxc_wall_create", {n(o.id), f(o.x1), f(o.y1), f(o.x2), f(o.y2), f(o.kn), f(o.ks), f(o.fric)});
+    op("vboxc_wall_create", {n(o.id), f(o.x1), f(o.y1), f(o.x2), f(o.y2), f(o.kn), f(o.ks), f(o.fric),
+                             n(o.colour)});
   }
   void lower(const ir::ModifyWallOp &o) {
     auto &v = velocity_[o.id];
@@ -392,13 +406,13 @@ private:
     const unsigned mask = (o.xv ? 1u : 0u) | (o.yv ? 2u : 0u) | (o.fric ? 4u : 0u) |
                           (o.kn ? 8u : 0u) | (o.ks ? 16u : 0u);
     if (o.colour)
-      ignored("a wall's COLOR");
+      op("vboxc_wall_colour", {n(o.id), n(*o.colour)});
     if (mask)
       op("vboxc_wall_modify", {n(o.id), n(mask), f(v.first), f(v.second), f(o.fric.value_or(0)),
                                f(o.kn.value_or(0)), f(o.ks.value_or(0))});
   }
   void lower(const ir::CreateBallOp &o) {
-    op("vboxc_ball", {f(o.x), f(o.y), f(o.radius), n(o.colour), n(o.group)});
+    op("vboxc_ball", {n(o.id), f(o.x), f(o.y), f(o.radius), n(o.colour), n(o.group)});
   }
   void lower(const ir::GenerateOp &o) {
     std::vector<llvm::Constant *> radii;
@@ -494,30 +508,45 @@ private:
     case Key::Gravity: op("vboxc_set_gravity", {f(o.value), f(o.value2)}); break;
     case Key::Seed: op("vboxc_seed", {f(o.value)}); break;
     case Key::Frac: op("vboxc_set_param", {n(VBOX_PARAM_FRAC), f(o.value)}); break;
-    case Key::StepBar: ignored("SET STEPBAR (progress)"); break;
-    case Key::SaveInterval:
-    case Key::PrintInterval:
-    case Key::PsInterval:
-    case Key::VtkInterval:
-      if (o.value > 0)
-        ignored((std::string("SET ") + ir::setParamName(o.key)).c_str());
+    case Key::StepBar:
+      op("vboxc_stepbar", {llvm::ConstantInt::get(builder_.getInt64Ty(), steps(o.value))});
       break;
+    case Key::SaveInterval: everySteps(VBOXC_OUTPUT_SAV, o.value); break;
+    case Key::PrintInterval: everySteps(VBOXC_OUTPUT_PRINT, o.value); break;
+    case Key::PsInterval: everySteps(VBOXC_OUTPUT_PS, o.value); break;
+    case Key::VtkInterval: everySteps(VBOXC_OUTPUT_VTK, o.value); break;
     }
+  }
+  static std::int64_t steps(double value) { return value > 0 ? static_cast<std::int64_t>(value) : 0; }
+  /// The writer of an output kind; main refers only to the writers the scene uses, so the
+  /// others and what they pull in (VTK, cairo) are dropped by section garbage collection.
+  llvm::Value *writer(int kind) {
+    static const char *names[VBOXC_OUTPUT_KINDS] = {"vboxc_write_print", "vboxc_write_vtk",
+                                                    "vboxc_write_ps", "vboxc_write_sav"};
+    llvm::Function *w = module_->getFunction(names[kind]);
+    assert(w && "output writer missing from the support bitcode");
+    return w;
+  }
+  void everySteps(int kind, double value) {
+    const std::int64_t every = steps(value);
+    op("vboxc_every_steps", {n(kind), llvm::ConstantInt::get(builder_.getInt64Ty(), every),
+                             every > 0 ? writer(kind) : llvm::ConstantPointerNull::get(ptr())});
   }
   void lower(const ir::RunOp &o) {
     op("vboxc_run", {kernels(scene_.phases.at(phase_)),
                      llvm::ConstantInt::get(builder_.getInt64Ty(), o.steps)});
   }
   void lower(const ir::RunUntilWallMovedOp &o) {
-    for (const auto &interval : {o.save, o.print, o.ps, o.vtk})
-      if (interval && *interval > 0) {
-        ignored("IMPLE's SAVE/PRINT/PS/VTK outputs");
-        break;
-      }
+    const std::pair<int, const std::optional<double> *> intervals[] = {
+        {VBOXC_OUTPUT_SAV, &o.save}, {VBOXC_OUTPUT_PRINT, &o.print}, {VBOXC_OUTPUT_PS, &o.ps},
+        {VBOXC_OUTPUT_VTK, &o.vtk}};
+    for (const auto &[kind, interval] : intervals)
+      if (*interval && **interval > 0)
+        op("vboxc_every_distance", {n(kind), f(**interval), writer(kind)});
     op("vboxc_run_wall", {kernels(scene_.phases.at(phase_)), n(o.wall),
                           f(std::hypot(o.xmove, o.ymove))});
   }
-  void lower(const ir::SaveOp &) { ignored("SAV"); }
+  void lower(const ir::SaveOp &o) { op("vboxc_save", {builder_.CreateGlobalStringPtr(o.path, "path")}); }
   void lower(const ir::HistoryOp &o) {
     if (ir::isWallQuantity(o.quantity)) {
       ignored("HIST of a wall's force or displacement");

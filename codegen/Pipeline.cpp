@@ -8,11 +8,14 @@
 #include "codegen/JitSession.h"
 #include "codegen/LowerScene.h"
 #include "codegen/ObjectEmitter.h"
-#include "generate/GenPlacement.h"
-#include "io/XyrFile.h"
+#include "generate/SceneCommands.h"
+#include "io/RunOutputs.h"
 #include "ir/Passes.h"
+#include "progress/RunSummary.h"
+#include "progress/StepBar.h"
 #include "select/Selector.h"
 #include "vboxrt.h"
+#include "vboxrt_outputs.h"
 
 #include <llvm/IR/Verifier.h>
 #include <llvm/Support/FileSystem.h>
@@ -25,9 +28,12 @@ namespace {
 /// (vboxc, built with ENABLE_EXPORTS) links those objects and exports their symbols.
 [[gnu::used]] const void *const kRuntimeAnchors[] = {
     reinterpret_cast<const void *>(&vbox_create),
-    reinterpret_cast<const void *>(&vbox::placeParticles),
+    reinterpret_cast<const void *>(&vbox_save_checkpoint),
+    reinterpret_cast<const void *>(&vbox::io::RunOutputs::print),
+    reinterpret_cast<const void *>(&vbox::runGen),
     reinterpret_cast<const void *>(&vbox::validateInterval),
-    reinterpret_cast<const void *>(&vbox::io::readXyr),
+    reinterpret_cast<const void *>(&vbox::progress::formatSummary),
+    reinterpret_cast<const void *>(&vbox::progress::stepBarModeFor),
 };
 
 } // namespace
@@ -91,7 +97,7 @@ llvm::Error writeExecutable(CompiledScene &compiled, const std::string &output) 
   link.output = output;
   link.inputs = {std::string(object), VBOXC_RUNTIME_LIBRARY};
   // --as-needed: a program whose scene draws nothing does not depend on cairo at all.
-  link.extraFlags = {"-Wl,--as-needed", "-lcairo", "-lz", "-lxxhash", "-lm"};
+  link.extraFlags = {"-Wl,--as-needed", "-lcairo", "-ljpeg", "-lz", "-lxxhash", "-lm"};
   return linkExecutable(link);
 }
 

@@ -1,12 +1,17 @@
 // SceneSupport: the support code of generated scene programs, compiled to bitcode and linked
 // into each scene module, so its small functions inline into `main` with the scene's literal
 // arguments (STYLE.md §4). It owns the program's options, the error reports at script lines,
-// RANGE terms as the scene area's Selector, GEN/GLINE/BALL placement, EXP and LOAD files.
+// the run loop's events (HIST, outputs, STEPBAR, stop signals) and the summary; the scene
+// commands themselves are the scene area's (generate/SceneCommands.h), the files the outputs
+// area's (io/RunOutputs, checkpoints through vboxrt_outputs.h).
 #include "SceneSupport.h"
 
-#include "generate/GenPlacement.h"
-#include "io/XyrFile.h"
+#include "generate/SceneCommands.h"
+#include "io/RunOutputs.h"
+#include "progress/RunSummary.h"
+#include "progress/StepBar.h"
 #include "select/Selector.h"
+#include "vboxrt_outputs.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -14,8 +19,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <string>
 #include <sys/stat.h>
+#include <unistd.h>
 #include <vector>
 
 /// One HIST: what it records and the rows so far.
@@ -26,19 +33,84 @@ struct History {
   std::vector<std::pair<uint64_t, double>> rows; // step, value
 };
 
+/// An output every `steps` time steps (SET PRINT/VTK/PS/SAV) or every `distance` metres of
+/// wall travel (IMPLE's PRINT/VTK/PS/SAVE); writer NULL: off.
+struct StepOutput {
+  uint64_t steps = 0;
+  vboxc_writer writer = nullptr;
+  uint64_t lastStep = UINT64_MAX; // the step written last, so a step is never written twice
+};
+struct DistanceOutput {
+  double distance = 0;
+  vboxc_writer writer = nullptr;
+  double next = 0; // travel since the IMPLE started at which it is due next, m
+};
+
 struct vboxc_program {
   vbox_world *world = nullptr;
+  /// PRINT, VTK and PS files, made by the first of them (see files()), so a program without
+  /// them does not link cairo or the VTK writer.
+  std::unique_ptr<vbox::io::RunOutputs, void (*)(vbox::io::RunOutputs *)> files{nullptr, nullptr};
+  std::vector<std::pair<int32_t, int32_t>> wallColours; // WALL ... COLOR, for the files
+  uint64_t resumedAt = UINT64_MAX;                      // the step RES restored, if any
   std::string script;
   std::string outDir = "data"; // --out DIR
   bool quiet = false;
-  std::vector<std::string> groups;
-  vbox::Selector selector; // the RANGE of the op being run
-  vbox::Random random{vbox::Random::kDefaultSeed};
-  double box[4] = {0, 0, 0, 0}; // left, right, bottom, top
+  unsigned threads = 0;
+  std::vector<std::string> groups;   // the Scene IR's group table
+  std::vector<int32_t> worldGroup;   // the world's index of each (they differ after RES)
+  vbox::Random random{vbox::Random::kDefaultSeed}; // GEN's generator, saved in every SAV
+  double box[4] = {0, 0, 0, 0};                    // left, right, bottom, top
   std::vector<History> histories;
+  StepOutput stepOutputs[VBOXC_OUTPUT_KINDS];
+  DistanceOutput distanceOutputs[VBOXC_OUTPUT_KINDS]; // for the next IMPLE only
+  uint64_t stepBarEvery = 1000;
+  std::unique_ptr<vbox::progress::StepBar> bar;
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  uint64_t firstStep = 0;     // the step the program started from (after RES, the checkpoint's)
+  uint64_t particleSteps = 0; // sum over steps run of the particles present
+  std::string stopReason;
 };
 
 namespace {
+
+/// A run stopped by a signal after its checkpoint: not an error, the program ends with 0.
+constexpr int kStoppedBySignal = 256;
+/// Steps between polls of the stop signal (and at most between two engine calls).
+constexpr uint64_t kPollSteps = 100;
+
+vbox::World &engine(vboxc_program *p) { return vbox_world_engine(p->world); }
+
+/// The run's PRINT/VTK/PS files, created on first use with the wall colours so far and, after
+/// RES, the VTK collection continuing from the restored step.
+vbox::io::RunOutputs &files(vboxc_program *p) {
+  if (!p->files) {
+    p->files = {new vbox::io::RunOutputs(p->outDir), [](vbox::io::RunOutputs *o) { delete o; }};
+    for (const auto &[id, colour] : p->wallColours)
+      p->files->setWallColour(id, colour);
+    if (p->resumedAt != UINT64_MAX)
+      (void)p->files->resumed(p->resumedAt); // a failure shows at the first VTK write
+  }
+  return *p->files;
+}
+
+/// A writer's result: 0, or VBOX_ERR_IO with the message as the world's last error.
+int written(vboxc_program *p, const vbox::io::IoStatus &status) {
+  if (status.ok())
+    return 0;
+  engine(p).reportFailure(status.message());
+  return VBOX_ERR_IO;
+}
+
+/// SAV of the world now: at `path`, or DIR/<step>.sav when empty; `saved` gets the path.
+int saveCheckpoint(vboxc_program *p, const std::string &path, std::string *saved) {
+  char written[4096];
+  const int status = vbox_save_checkpoint(p->world, p->random.state().data(), path.c_str(),
+                                          p->outDir.c_str(), written, sizeof written);
+  if (saved)
+    *saved = written;
+  return status;
+}
 
 int fail(vboxc_program *p, uint32_t line, int status, const char *message) {
   std::fprintf(stderr, "%s:%u: error: %s\n", p->script.c_str(), line, message);
@@ -51,14 +123,25 @@ int checked(vboxc_program *p, uint32_t line, int status) {
     return 0;
   return fail(p, line, status, vbox_last_error(p->world));
 }
-
-int inputError(vboxc_program *p, uint32_t line, const vbox::InputError &error) {
-  return fail(p, line, VBOX_ERR_INPUT, error.message.c_str());
+int checked(vboxc_program *p, uint32_t line, vbox::Status status) {
+  return checked(p, line, static_cast<int>(status));
 }
 
-/// Builds the program's Selector from the op's terms; an error comes back as its code.
-int buildSelector(vboxc_program *p, uint32_t line, const vboxc_term *terms, int32_t count) {
-  p->selector = vbox::Selector();
+int inputError(vboxc_program *p, uint32_t line, const vbox::InputError &error) {
+  const std::string text = error.location.empty() ? error.message : error.location + ": " + error.message;
+  return fail(p, line, VBOX_ERR_INPUT, text.c_str());
+}
+
+/// A file name the script writes (EXP, SAV) in the output directory; an absolute one as given.
+std::string inOutDir(vboxc_program *p, const char *path) {
+  return path[0] == '/' ? std::string(path) : p->outDir + "/" + path;
+}
+
+/// The Selector of an op's terms, groups resolved against the world's; an error comes back
+/// as its code.
+int buildSelector(vboxc_program *p, uint32_t line, const vboxc_term *terms, int32_t count,
+                  vbox::Selector &out) {
+  out = vbox::Selector();
   for (int32_t i = 0; i < count; ++i) {
     const vboxc_term &t = terms[i];
     const vbox::Join join = t.join ? vbox::Join::Or : vbox::Join::And;
@@ -70,22 +153,22 @@ int buildSelector(vboxc_program *p, uint32_t line, const vboxc_term *terms, int3
         x = vbox::Interval{t.xlo, t.xhi};
       if (t.hasY)
         y = vbox::Interval{t.ylo, t.yhi};
-      error = p->selector.addBox(x, y, join);
+      error = out.addBox(x, y, join);
       break;
     }
     case 1: {
       const double qx[4] = {t.qx[0], t.qx[1], t.qx[2], t.qx[3]};
       const double qy[4] = {t.qy[0], t.qy[1], t.qy[2], t.qy[3]};
-      error = p->selector.addQuad(qx, qy, join);
+      error = out.addQuad(qx, qy, join);
       break;
     }
-    case 2: error = p->selector.addEllipse(t.ex, t.ey, t.ea, t.eb, join); break;
-    default: error = p->selector.addGroup(p->groups.at(t.group), join); break;
+    case 2: error = out.addEllipse(t.ex, t.ey, t.ea, t.eb, join); break;
+    default: error = out.addGroup(p->groups.at(t.group), join); break;
     }
     if (error)
       return inputError(p, line, *error);
   }
-  if (auto error = p->selector.resolveGroups(p->groups))
+  if (auto error = out.resolveGroups(engine(p).particles().groupNames()))
     return inputError(p, line, *error);
   return 0;
 }
@@ -94,33 +177,32 @@ int containsCallback(void *user, double x, double y, int32_t group) {
   return static_cast<const vbox::Selector *>(user)->contains(x, y, group) ? 1 : 0;
 }
 
-vbox_selection selection(vboxc_program *p) {
+vbox_selection selection(vbox::Selector &selector) {
   vbox_selection s{};
-  if (!p->selector.empty()) {
+  if (!selector.empty()) {
     s.contains = containsCallback;
-    s.user = &p->selector;
+    s.user = &selector;
   }
   return s;
 }
 
-/// A selection of exactly the particles with these stable ids.
-vbox_selection byIds(const std::vector<uint64_t> &ids) {
+/// A selection of the particles a creating command made (their current indices).
+vbox_selection created(vboxc_program *p, const vbox::Created &made, std::vector<uint64_t> &ids) {
+  const std::vector<uint64_t> &all = engine(p).particles().id;
+  ids.clear();
+  for (uint32_t i : made.indices)
+    ids.push_back(all[i]);
   vbox_selection s{};
   s.ids = ids.data();
   s.count = ids.size();
   return s;
 }
 
-/// Adds particles with colour and group; `ids` receives their stable ids.
-int addParticles(vboxc_program *p, uint32_t line, const double *x, const double *y,
-                 const double *r, std::size_t n, int32_t colour, int32_t group,
-                 std::vector<uint64_t> &ids) {
-  ids.resize(n);
-  for (std::size_t i = 0; i < n; ++i)
-    if (int status = checked(p, line, vbox_add_particle(p->world, x[i], y[i], r[i], group, &ids[i])))
-      return status;
-  const vbox_selection added = byIds(ids);
-  return checked(p, line, vbox_set_colour(p->world, &added, colour));
+/// The COLOR of a creating command, applied to the particles it made.
+int colourCreated(vboxc_program *p, uint32_t line, const vbox::Created &made, int32_t colour) {
+  std::vector<uint64_t> ids;
+  const vbox_selection sel = created(p, made, ids);
+  return checked(p, line, vbox_set_colour(p->world, &sel, colour));
 }
 
 void usage(const char *program, const char *script) {
@@ -159,15 +241,58 @@ void recordHistories(vboxc_program *p) {
   }
 }
 
-/// Steps until the next HIST record is due (0: none is defined).
-uint64_t stepsToNextRecord(vboxc_program *p) {
+/// Steps from `step` to the next multiple of `every` (every > 0).
+uint64_t toMultiple(uint64_t step, uint64_t every) { return every - step % every; }
+
+/// Steps until the next event of the run loop: a HIST record, a step output, a STEPBAR line,
+/// a stop-signal poll. Events sit at multiples of their intervals, so a resumed run meets them
+/// at the same steps as the uninterrupted one.
+uint64_t stepsToNextEvent(vboxc_program *p) {
   const uint64_t step = vbox_step(p->world);
-  uint64_t next = 0;
-  for (const History &h : p->histories) {
-    const uint64_t k = h.interval - step % h.interval;
-    next = next == 0 ? k : std::min(next, k);
-  }
+  uint64_t next = toMultiple(step, kPollSteps);
+  for (const History &h : p->histories)
+    next = std::min(next, toMultiple(step, h.interval));
+  for (const StepOutput &o : p->stepOutputs)
+    if (o.writer)
+      next = std::min(next, toMultiple(step, o.steps));
+  if (p->bar)
+    next = std::min(next, toMultiple(step, p->stepBarEvery));
   return next;
+}
+
+/// Writes the step outputs due now.
+int writeStepOutputs(vboxc_program *p) {
+  const uint64_t step = vbox_step(p->world);
+  for (StepOutput &o : p->stepOutputs)
+    if (o.writer && step % o.steps == 0 && o.lastStep != step) {
+      o.lastStep = step;
+      if (int status = o.writer(p))
+        return status;
+    }
+  return 0;
+}
+
+/// After `taken` steps of a run: HIST, outputs, STEPBAR; on a stop signal the checkpoint and
+/// the resume hint (kStoppedBySignal).
+int afterSteps(vboxc_program *p, uint32_t line, uint64_t taken, double fractionDone) {
+  p->particleSteps += taken * vbox_particle_count(p->world);
+  recordHistories(p);
+  if (int status = writeStepOutputs(p))
+    return fail(p, line, status, vbox_last_error(p->world));
+  const uint64_t step = vbox_step(p->world);
+  if (p->bar && step % p->stepBarEvery == 0)
+    p->bar->report(step, fractionDone);
+  if (const int signal = vbox_stop_signal()) {
+    if (p->bar)
+      p->bar->endPhase(step);
+    std::string saved;
+    if (int status = saveCheckpoint(p, "", &saved))
+      return fail(p, line, status, vbox_last_error(p->world));
+    std::fprintf(stderr, "%s:%u: %s\n", p->script.c_str(), line, vbox_stop_resume_hint(signal, step, saved.c_str()));
+    p->stopReason = std::string("signal at step ") + std::to_string(step) + ", checkpoint " + saved;
+    return kStoppedBySignal;
+  }
+  return 0;
 }
 
 /// Writes DIR/hist_<id>.csv for every HIST; false (after a message) when one fails.
@@ -193,21 +318,62 @@ bool writeHistories(vboxc_program *p) {
   return ok;
 }
 
-/// Runs `cycle` and, unless quiet, reports the phase's speed: steps, seconds and
-/// particle-steps per second (the benchmark figure of docs/compiler.md).
-template <class Cycle> int timedRun(vboxc_program *p, uint32_t line, Cycle cycle) {
+/// Runs `cycle` between the STEPBAR phase lines and, unless quiet, reports the phase's speed:
+/// steps, seconds and particle-steps per second (the benchmark figure of docs/compiler.md).
+template <class Cycle> int timedRun(vboxc_program *p, uint32_t line, const std::string &phase, Cycle cycle) {
   const uint64_t step0 = vbox_step(p->world);
   const uint64_t particles = vbox_particle_count(p->world);
+  if (p->bar)
+    p->bar->beginPhase(phase, step0);
   const auto start = std::chrono::steady_clock::now();
-  const int status = checked(p, line, cycle());
+  const int status = cycle();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const uint64_t steps = vbox_step(p->world) - step0;
+  if (p->bar && status != kStoppedBySignal)
+    p->bar->endPhase(vbox_step(p->world));
   if (!p->quiet && status == 0)
     std::printf("%s:%u: %llu steps of %llu particles in %.3f s, %.3g particle-steps/s\n",
                 p->script.c_str(), line, static_cast<unsigned long long>(steps),
                 static_cast<unsigned long long>(particles), seconds,
                 seconds > 0 ? static_cast<double>(steps) * static_cast<double>(particles) / seconds : 0.0);
   return status;
+}
+
+/// Installs the phase's kernels when the world's state is what they were compiled for, else
+/// the reference path (and says why, unless quiet).
+void useKernels(vboxc_program *p, uint32_t line, const vboxc_kernel_plan *plan) {
+  if (!plan) {
+    vbox_set_step_kernels(p->world, 0, nullptr, nullptr);
+    return;
+  }
+  vbox_kernel_config config{};
+  vbox_kernel_config_get(p->world, &config);
+  bool fits = (config.features & plan->offFeatures) == 0;
+  if (fits && plan->uniform && vbox_particle_count(p->world) > 0)
+    fits = (config.features & VBOX_FEAT_UNIFORM_MATERIAL) && config.fric == plan->fric &&
+           config.damp == plan->damp && config.kn == plan->kn && config.ks == plan->ks &&
+           config.shear == plan->shear && config.poiss == plan->poiss && config.model == plan->model;
+  if (fits && plan->gravityBound)
+    fits = config.gx == plan->gx && config.gy == plan->gy;
+  if (!fits) {
+    if (!p->quiet)
+      std::fprintf(stderr, "%s:%u: note: the state differs from what vboxc compiled for; "
+                           "this run uses the generic kernels\n", p->script.c_str(), line);
+    vbox_set_step_kernels(p->world, 0, nullptr, nullptr);
+    return;
+  }
+  vbox_set_step_kernels(p->world, ~plan->offFeatures, plan->forces, plan->integrate);
+}
+
+std::string numberText(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
+/// The world's group index of a Scene IR group index (kNoGroup stays).
+int32_t worldGroup(vboxc_program *p, int32_t group) {
+  return group < 0 ? group : p->worldGroup.at(static_cast<std::size_t>(group));
 }
 
 } // namespace
@@ -255,8 +421,10 @@ vboxc_program *vboxc_begin(int argc, char **argv, const char *script, const char
   }
   if (threads > 0)
     vbox_set_param(p->world, VBOX_PARAM_THREADS, static_cast<double>(threads));
+  p->threads = threads > 0 ? static_cast<unsigned>(threads) : 0;
   for (int32_t g = 0; g < groupCount; ++g) {
     p->groups.emplace_back(groups[g]);
+    p->worldGroup.push_back(g);
     // A fresh world numbers groups as registered, so IR group indices are the world's.
     if (vbox_group_index(p->world, groups[g]) != g) {
       std::fprintf(stderr, "%s: error: group table out of step at '%s'\n", script, groups[g]);
@@ -266,18 +434,48 @@ vboxc_program *vboxc_begin(int argc, char **argv, const char *script, const char
       return nullptr;
     }
   }
+  p->bar = std::make_unique<vbox::progress::StepBar>(vbox::progress::stepBarModeFor(STDERR_FILENO, p->quiet));
+  vbox_stop_handlers_install();
   return p;
 }
 
 int vboxc_end(vboxc_program *p, int status) {
+  vbox_stop_handlers_remove();
+  if (status == kStoppedBySignal)
+    status = 0; // the checkpoint is written; the hint said how to continue
   if (!writeHistories(p) && status == 0)
     status = VBOX_ERR_IO;
-  if (!p->quiet && status == 0)
-    std::printf("%s: done: %llu particles, step %llu, t = %.6g s, %llu bonds intact, %llu removed\n",
-                p->script.c_str(), static_cast<unsigned long long>(vbox_particle_count(p->world)),
-                static_cast<unsigned long long>(vbox_step(p->world)), vbox_time(p->world),
-                static_cast<unsigned long long>(vbox_bond_count_intact(p->world)),
-                static_cast<unsigned long long>(vbox_removed_count(p->world)));
+  vbox::progress::RunSummary s;
+  s.script = p->script;
+  s.particles = vbox_particle_count(p->world);
+  s.steps = vbox_step(p->world) - p->firstStep;
+  s.particleSteps = p->particleSteps;
+  s.simulatedTime = vbox_time(p->world);
+  s.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - p->start).count();
+  s.threads = p->threads > 0 ? p->threads : engine(p).plan().threads > 0
+                                                ? static_cast<unsigned>(engine(p).plan().threads)
+                                                : static_cast<unsigned>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
+  s.intactBonds = vbox_bond_count_intact(p->world);
+  s.brokenBonds = vbox_bond_count_broken(p->world);
+  s.removedParticles = vbox_removed_count(p->world);
+  vbox_energy energy{};
+  vbox_energy_get(p->world, &energy);
+  s.energyResidual = std::fabs(energy.relativeResidual);
+  s.exitCode = status;
+  s.stopReason = !p->stopReason.empty() ? p->stopReason
+                 : status == VBOX_ERR_INSTABILITY ? "instability"
+                 : status != 0 ? "error (exit code " + std::to_string(status) + ")"
+                               : "";
+  if (!p->quiet)
+    std::printf("%s", vbox::progress::formatSummary(s).c_str());
+  mkdir(p->outDir.c_str(), 0777);
+  if (const vbox::io::IoStatus written = vbox::progress::writeSummaryJson(s, p->outDir + "/summary.json");
+      !written.ok()) {
+    std::fprintf(stderr, "%s: error: %s\n", p->script.c_str(), written.message().c_str());
+    if (status == 0)
+      status = VBOX_ERR_IO;
+  }
+  p->files.reset();
   vbox_destroy(p->world);
   delete p;
   return status;
@@ -312,8 +510,16 @@ int vboxc_set_gravity(vboxc_program *p, uint32_t line, double gx, double gy) {
 }
 
 int vboxc_wall_create(vboxc_program *p, uint32_t line, int32_t id, double x1, double y1, double x2,
-                      double y2, double kn, double ks, double fric) {
+                      double y2, double kn, double ks, double fric, int32_t colour) {
+  vboxc_wall_colour(p, line, id, colour);
   return checked(p, line, vbox_wall_create(p->world, id, x1, y1, x2, y2, kn, ks, fric));
+}
+
+int vboxc_wall_colour(vboxc_program *p, uint32_t, int32_t id, int32_t colour) {
+  p->wallColours.emplace_back(id, colour);
+  if (p->files)
+    p->files->setWallColour(id, colour);
+  return 0;
 }
 
 int vboxc_wall_modify(vboxc_program *p, uint32_t line, int32_t id, uint32_t mask, double xv,
@@ -335,10 +541,12 @@ int vboxc_wall_modify(vboxc_program *p, uint32_t line, int32_t id, uint32_t mask
   return checked(p, line, vbox_wall_set_properties(p->world, id, props, kn, ks, fric));
 }
 
-int vboxc_ball(vboxc_program *p, uint32_t line, double x, double y, double r, int32_t colour,
-               int32_t group) {
-  std::vector<uint64_t> ids;
-  return addParticles(p, line, &x, &y, &r, 1, colour, group, ids);
+int vboxc_ball(vboxc_program *p, uint32_t line, int64_t id, double x, double y, double r,
+               int32_t colour, int32_t group) {
+  vbox::Created made;
+  if (int status = checked(p, line, vbox::runBall(engine(p), vbox::BallRequest{id, x, y, r}, worldGroup(p, group), made)))
+    return status;
+  return colourCreated(p, line, made, colour);
 }
 
 int vboxc_generate(vboxc_program *p, uint32_t line, uint64_t num, const double *radii,
@@ -351,37 +559,23 @@ int vboxc_generate(vboxc_program *p, uint32_t line, uint64_t num, const double *
   request.xMax = xhi;
   request.yMin = ylo;
   request.yMax = yhi;
-  if (auto error = vbox::validateGen(request))
-    return inputError(p, line, *error);
-  vbox_particle_view view{};
-  vbox_particles_view(p->world, &view);
-  const vbox::ExistingDisks existing{{view.x, view.n}, {view.y, view.n}, {view.radius, view.n}};
-  const vbox::GenResult placed = vbox::placeParticles(request, existing, p->random);
-  std::vector<uint64_t> ids;
-  if (int status = addParticles(p, line, placed.x.data(), placed.y.data(), placed.r.data(),
-                                placed.x.size(), colour, group, ids))
+  vbox::Created made;
+  if (int status = checked(p, line, vbox::runGen(engine(p), p->random, request, worldGroup(p, group), made)))
     return status;
   if (!p->quiet)
     std::printf("%s:%u: gen placed %zu of %llu particles%s\n", p->script.c_str(), line,
-                placed.x.size(), static_cast<unsigned long long>(num),
-                placed.full ? " (region full)" : "");
-  return 0;
+                made.indices.size(), static_cast<unsigned long long>(num), made.full ? " (region full)" : "");
+  return colourCreated(p, line, made, colour);
 }
 
 int vboxc_gline(vboxc_program *p, uint32_t line, double x1, double y1, double x2, double y2,
                 double r, double cratio, uint32_t mask, double kn, double ks, double fric,
                 int32_t colour, int32_t group) {
-  const double length = std::hypot(x2 - x1, y2 - y1);
-  const double spacing = 2.0 * r * cratio;
-  const std::size_t n = static_cast<std::size_t>(std::floor(length / spacing + 1e-9)) + 1;
-  std::vector<double> xs(n), ys(n), rs(n, r);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double t = n > 1 ? static_cast<double>(i) * spacing / length : 0.0;
-    xs[i] = x1 + t * (x2 - x1);
-    ys[i] = y1 + t * (y2 - y1);
-  }
-  std::vector<uint64_t> ids;
-  if (int status = addParticles(p, line, xs.data(), ys.data(), rs.data(), n, colour, group, ids))
+  vbox::Created made;
+  if (int status = checked(p, line, vbox::runGLine(engine(p), vbox::GLineRequest{x1, y1, x2, y2, r, cratio},
+                                                   worldGroup(p, group), made)))
+    return status;
+  if (int status = colourCreated(p, line, made, colour))
     return status;
   if (mask == 0)
     return 0;
@@ -389,14 +583,16 @@ int vboxc_gline(vboxc_program *p, uint32_t line, double x1, double y1, double x2
   m.kn = kn;
   m.ks = ks;
   m.fric = fric;
-  const vbox_selection added = byIds(ids);
-  return checked(p, line, vbox_set_material(p->world, &added, mask, &m));
+  std::vector<uint64_t> ids;
+  const vbox_selection sel = created(p, made, ids);
+  return checked(p, line, vbox_set_material(p->world, &sel, mask, &m));
 }
 
 #define VBOXC_OVER_RANGE(call)                                                                    \
-  if (int status = buildSelector(p, line, terms, count))                                          \
+  vbox::Selector range;                                                                           \
+  if (int status = buildSelector(p, line, terms, count, range))                                   \
     return status;                                                                                \
-  const vbox_selection sel = selection(p);                                                        \
+  const vbox_selection sel = selection(range);                                                    \
   return checked(p, line, call)
 
 int vboxc_set_material(vboxc_program *p, uint32_t line, const vboxc_term *terms, int32_t count,
@@ -409,7 +605,7 @@ int vboxc_set_colour(vboxc_program *p, uint32_t line, const vboxc_term *terms, i
 }
 int vboxc_set_group(vboxc_program *p, uint32_t line, const vboxc_term *terms, int32_t count,
                     int32_t group) {
-  VBOXC_OVER_RANGE(vbox_set_group(p->world, &sel, group));
+  VBOXC_OVER_RANGE(vbox_set_group(p->world, &sel, worldGroup(p, group)));
 }
 int vboxc_bond_elastic(vboxc_program *p, uint32_t line, const vboxc_term *terms, int32_t count,
                        double ebmod, double gbmod, double tstrength, double sstrength,
@@ -434,75 +630,36 @@ int vboxc_velocity(vboxc_program *p, uint32_t line, const vboxc_term *terms, int
                    uint32_t mask, double xv, double yv, double spin) {
   VBOXC_OVER_RANGE(vbox_set_velocity(p->world, &sel, mask, xv, yv, spin));
 }
-int vboxc_delete(vboxc_program *p, uint32_t line, const vboxc_term *terms, int32_t count) {
-  VBOXC_OVER_RANGE(vbox_delete(p->world, &sel));
-}
 #undef VBOXC_OVER_RANGE
+
+int vboxc_delete(vboxc_program *p, uint32_t line, const vboxc_term *terms, int32_t count) {
+  vbox::Selector range;
+  if (int status = buildSelector(p, line, terms, count, range))
+    return status;
+  std::size_t deleted = 0;
+  return checked(p, line, vbox::runDelete(engine(p), range, deleted));
+}
 
 int vboxc_export(vboxc_program *p, uint32_t line, const vboxc_term *terms, int32_t count,
                  const char *path, int32_t withGroup) {
-  if (int status = buildSelector(p, line, terms, count))
+  vbox::Selector range;
+  if (int status = buildSelector(p, line, terms, count, range))
     return status;
-  vbox_particle_view view{};
-  vbox_particles_view(p->world, &view);
-  vbox::io::ParticleColumns columns;
-  columns.x = {view.x, view.n};
-  columns.y = {view.y, view.n};
-  columns.radius = {view.radius, view.n};
-  columns.group = {view.group, view.n};
-  std::vector<std::size_t> chosen;
-  p->selector.select(columns.x, columns.y, columns.group, chosen);
-  std::vector<std::uint32_t> indices(chosen.begin(), chosen.end());
   mkdir(p->outDir.c_str(), 0777); // an existing directory is fine; the writer reports the rest
-  const vbox::io::IoStatus written = vbox::io::writeXyr(columns, p->groups, indices, withGroup != 0,
-                                                        p->outDir + "/" + path);
-  return written.ok() ? 0 : fail(p, line, VBOX_ERR_IO, written.message().c_str());
+  std::size_t written = 0;
+  return checked(p, line, vbox::runExport(engine(p), inOutDir(p, path), range, withGroup != 0, written));
 }
 
 int vboxc_load(vboxc_program *p, uint32_t line, const char *path, double scale, int32_t hasX,
                double xlo, double xhi, int32_t hasY, double ylo, double yhi) {
-  std::vector<vbox::io::XyrRow> rows;
-  const vbox::io::IoStatus read = vbox::io::readXyr(path, rows);
-  if (!read.ok())
-    return fail(p, line, VBOX_ERR_IO, read.message().c_str());
-  for (const vbox::io::XyrRow &row : rows) {
-    const double x = row.x * scale, y = row.y * scale, r = row.r * scale;
-    if ((hasX && !(x >= xlo && x < xhi)) || (hasY && !(y >= ylo && y < yhi)))
-      continue;
-    int32_t group = -1;
-    if (!row.group.empty()) {
-      group = vbox_group_index(p->world, row.group.c_str());
-      if (group == static_cast<int32_t>(p->groups.size()))
-        p->groups.push_back(row.group);
-    }
-    if (int status = checked(p, line, vbox_add_particle(p->world, x, y, r, group, nullptr)))
-      return status;
-  }
-  return 0;
-}
-
-/// Installs the phase's kernels when the world's state is what they were compiled for, else
-/// the reference path (and says why, unless quiet).
-static void useKernels(vboxc_program *p, uint32_t line, const vboxc_kernel_plan *plan) {
-  if (!plan) {
-    vbox_set_step_kernels(p->world, 0, nullptr, nullptr);
-    return;
-  }
-  vbox_kernel_config config{};
-  vbox_kernel_config_get(p->world, &config);
-  bool fits = (config.features & plan->offFeatures) == 0;
-  if (fits && plan->uniform && vbox_particle_count(p->world) > 0)
-    fits = (config.features & VBOX_FEAT_UNIFORM_MATERIAL) && config.fric == plan->fric &&
-           config.damp == plan->damp && config.kn == plan->kn && config.ks == plan->ks &&
-           config.shear == plan->shear && config.poiss == plan->poiss && config.model == plan->model;
-  if (!fits) {
-    if (!p->quiet)
-      std::fprintf(stderr, "%s:%u: note: the state differs from what vboxc compiled for; "
-                           "this run uses the generic kernels\n", p->script.c_str(), line);
-    vbox_set_step_kernels(p->world, 0, nullptr, nullptr);
-    return;
-  }
-  vbox_set_step_kernels(p->world, ~plan->offFeatures, plan->forces, plan->integrate);
+  vbox::LoadRequest request;
+  request.scale = scale;
+  if (hasX)
+    request.x = vbox::Interval{xlo, xhi};
+  if (hasY)
+    request.y = vbox::Interval{ylo, yhi};
+  vbox::Created made;
+  return checked(p, line, vbox::runLoad(engine(p), path, request, made));
 }
 
 int vboxc_history(vboxc_program *p, uint32_t, int32_t id, uint64_t interval, int32_t quantity) {
@@ -511,41 +668,112 @@ int vboxc_history(vboxc_program *p, uint32_t, int32_t id, uint64_t interval, int
   return 0;
 }
 
+int vboxc_stepbar(vboxc_program *p, uint32_t, uint64_t steps) {
+  p->stepBarEvery = steps > 0 ? steps : 1000;
+  return 0;
+}
+
+int vboxc_every_steps(vboxc_program *p, uint32_t, int32_t kind, uint64_t steps, vboxc_writer writer) {
+  StepOutput &o = p->stepOutputs[kind];
+  o.steps = steps;
+  o.writer = steps > 0 ? writer : nullptr;
+  return 0;
+}
+
+int vboxc_every_distance(vboxc_program *p, uint32_t, int32_t kind, double distance, vboxc_writer writer) {
+  DistanceOutput &o = p->distanceOutputs[kind];
+  o.distance = distance;
+  o.writer = distance > 0 ? writer : nullptr;
+  o.next = distance;
+  return 0;
+}
+
+int vboxc_write_print(vboxc_program *p) { return written(p, files(p).print(engine(p))); }
+int vboxc_write_vtk(vboxc_program *p) { return written(p, files(p).vtk(engine(p))); }
+int vboxc_write_ps(vboxc_program *p) { return written(p, files(p).ps(engine(p))); }
+int vboxc_write_sav(vboxc_program *p) { return saveCheckpoint(p, "", nullptr); }
+
+int vboxc_save(vboxc_program *p, uint32_t line, const char *path) {
+  const std::string target = path[0] ? inOutDir(p, path) : std::string();
+  if (!target.empty())
+    mkdir(p->outDir.c_str(), 0777);
+  return checked(p, line, saveCheckpoint(p, target, nullptr));
+}
+
+int vboxc_restore(vboxc_program *p, uint32_t line, const char *path, uint32_t compiledOff) {
+  uint64_t rng[4] = {0, 0, 0, 0};
+  uint64_t features = 0;
+  if (int status = checked(p, line, vbox_restore(p->world, path, rng, &features)))
+    return status;
+  p->random.setState({rng[0], rng[1], rng[2], rng[3]});
+  vbox::World &world = engine(p);
+  for (std::size_t g = 0; g < p->groups.size(); ++g)
+    p->worldGroup[g] = vbox::groupFor(world, p->groups[g]);
+  const double *box = world.box(); // xmin, ymin, xmax, ymax
+  p->box[0] = box[0];
+  p->box[1] = box[2];
+  p->box[2] = box[1];
+  p->box[3] = box[3];
+  p->firstStep = world.step();
+  if (!p->quiet && (features & compiledOff) != 0)
+    std::fprintf(stderr, "%s:%u: note: the checkpoint uses features this program was compiled without "
+                         "(bits 0x%llx); its runs use the generic kernels\n",
+                 p->script.c_str(), line, static_cast<unsigned long long>(features & compiledOff));
+  p->resumedAt = world.step();
+  if (p->files)
+    return checked(p, line, written(p, p->files->resumed(p->resumedAt)));
+  return 0;
+}
+
 int vboxc_run(vboxc_program *p, uint32_t line, const vboxc_kernel_plan *plan, uint64_t steps) {
   useKernels(p, line, plan);
-  return timedRun(p, line, [&] {
-    // Stop at every HIST record; with no HIST this is one call.
-    for (uint64_t left = steps; left > 0;) {
-      const uint64_t next = stepsToNextRecord(p);
-      const uint64_t chunk = next == 0 ? left : std::min(left, next);
-      if (int status = vbox_cycle(p->world, chunk))
+  return timedRun(p, line, "CYC " + std::to_string(steps), [&] {
+    for (uint64_t done = 0; done < steps;) {
+      const uint64_t chunk = std::min(steps - done, stepsToNextEvent(p));
+      if (int status = checked(p, line, vbox_cycle(p->world, chunk)))
         return status;
-      recordHistories(p);
-      left -= chunk;
+      done += chunk;
+      if (int status = afterSteps(p, line, chunk, static_cast<double>(done) / static_cast<double>(steps)))
+        return status;
     }
-    return static_cast<int>(VBOX_OK);
+    return 0;
   });
 }
 
 int vboxc_run_wall(vboxc_program *p, uint32_t line, const vboxc_kernel_plan *plan, int32_t wall,
                    double distance) {
   useKernels(p, line, plan);
-  return timedRun(p, line, [&] {
-    if (p->histories.empty())
-      return vbox_run_wall_distance(p->world, wall, distance, 0);
+  const int status = timedRun(p, line, "IMPLE " + numberText(distance) + " m", [&] {
     const double start = vbox_wall_travelled(p->world, wall);
+    auto moved = [&] { return vbox_wall_travelled(p->world, wall) - start; };
+    // The engine's own end test: travelled >= distance (1 - 1e-12).
+    auto reached = [](double travel, double mark) { return travel >= mark * (1.0 - 1e-12); };
     for (;;) {
-      const double left = distance - (vbox_wall_travelled(p->world, wall) - start);
-      const uint64_t before = vbox_step(p->world), allowed = stepsToNextRecord(p);
-      if (int status = vbox_run_wall_distance(p->world, wall, left, allowed))
+      double target = distance;
+      for (const DistanceOutput &o : p->distanceOutputs)
+        if (o.writer)
+          target = std::min(target, o.next);
+      const uint64_t before = vbox_step(p->world), allowed = stepsToNextEvent(p);
+      if (int status = checked(p, line, vbox_run_wall_distance(p->world, wall, target - moved(), allowed)))
         return status;
       const uint64_t taken = vbox_step(p->world) - before;
-      recordHistories(p);
-      // The engine stops early only on reaching the distance (its own tolerance).
-      if (taken < allowed || vbox_wall_travelled(p->world, wall) - start >= distance * (1.0 - 1e-12))
-        return static_cast<int>(VBOX_OK);
+      const double travel = moved();
+      for (DistanceOutput &o : p->distanceOutputs)
+        if (o.writer && reached(travel, o.next)) {
+          while (reached(travel, o.next))
+            o.next += o.distance;
+          if (int status = o.writer(p))
+            return fail(p, line, status, vbox_last_error(p->world));
+        }
+      if (int status = afterSteps(p, line, taken, distance > 0 ? std::min(1.0, travel / distance) : 1.0))
+        return status;
+      if (reached(travel, distance) || taken == 0)
+        return 0;
     }
   });
+  for (DistanceOutput &o : p->distanceOutputs)
+    o = DistanceOutput{};
+  return status;
 }
 
 } // extern "C"
