@@ -12,6 +12,7 @@
 
 #include <llvm/IR/IRBuilder.h>
 #include <llvm/Linker/Linker.h>
+#include <llvm/Support/FileSystem.h>
 
 #include <cmath>
 #include <cstddef>
@@ -194,6 +195,13 @@ private:
       return llvm::ConstantInt::get(type, static_cast<std::int64_t>(c->getValueAPF().convertToDouble()));
     assert(false && "support call argument of the wrong type");
     return value;
+  }
+  /// A file the checker found (LOAD, RES; relative to vboxc's directory) as an absolute path,
+  /// so the program reads the same file from whatever directory it runs in.
+  llvm::Value *inputPath(const std::string &path) {
+    llvm::SmallString<256> absolute(path);
+    llvm::sys::fs::make_absolute(absolute);
+    return builder_.CreateGlobalStringPtr(absolute.str(), "path");
   }
   llvm::Value *supportValue(const char *name) {
     return builder_.CreateCall(module_->getFunction(name), {program_});
@@ -381,13 +389,13 @@ private:
   void lower(const std::monostate &) {}
   void lower(const ir::StartSceneOp &) {}
   void lower(const ir::RestoreOp &o) {
-    op("vboxc_restore", {builder_.CreateGlobalStringPtr(o.path, "path"), n(absentFeatures(scene_.features))});
+    op("vboxc_restore", {inputPath(o.path), n(absentFeatures(scene_.features))});
   }
   void lower(const ir::LoadOp &o) {
     auto bound = [&](const std::optional<ir::Range> &r, bool high) {
       return r ? value(high ? r->hi : r->lo) : f(0);
     };
-    op("vboxc_load", {builder_.CreateGlobalStringPtr(o.path, "path"), f(o.scale), n(o.x ? 1 : 0),
+    op("vboxc_load", {inputPath(o.path), f(o.scale), n(o.x ? 1 : 0),
                       bound(o.x, false), bound(o.x, true), n(o.y ? 1 : 0), bound(o.y, false),
                       bound(o.y, true)});
   }
