@@ -365,6 +365,19 @@ void useKernels(vboxc_program *p, uint32_t line, const vboxc_kernel_plan *plan) 
   vbox_set_step_kernels(p->world, ~plan->offFeatures, plan->forces, plan->integrate);
 }
 
+/// The engine's instability hook: the last good state (restored by the guard) as a checkpoint.
+void saveBeforeInstability(void *user, vbox_world *) {
+  auto *p = static_cast<vboxc_program *>(user);
+  std::string saved;
+  const uint64_t step = vbox_step(p->world);
+  // The guard's message is the world's last error; a failed save must not replace it.
+  const std::string guard = vbox_last_error(p->world);
+  if (saveCheckpoint(p, "", &saved) == 0)
+    std::fprintf(stderr, "%s: note: the last good state, step %llu, is saved in %s\n", p->script.c_str(),
+                 static_cast<unsigned long long>(step), saved.c_str());
+  engine(p).reportFailure(guard);
+}
+
 std::string numberText(double v) {
   char text[32];
   std::snprintf(text, sizeof text, "%g", v);
@@ -434,6 +447,7 @@ vboxc_program *vboxc_begin(int argc, char **argv, const char *script, const char
       return nullptr;
     }
   }
+  vbox_set_instability_hook(p->world, saveBeforeInstability, p);
   p->bar = std::make_unique<vbox::progress::StepBar>(vbox::progress::stepBarModeFor(STDERR_FILENO, p->quiet));
   vbox_stop_handlers_install();
   return p;
