@@ -1,5 +1,5 @@
 # tools: the drivers (vboxc, vbox, vboxplot, vboxsim) and tool libraries, one folder each.
-foreach(tool jobs vboxc vboxplot vboxsim)
+foreach(tool jobs vboxc vboxplot vboxsim study)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${tool}/CMakeLists.txt")
     add_subdirectory(${tool})
   endif()

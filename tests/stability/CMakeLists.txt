@@ -15,3 +15,18 @@ if(VBOXC_LMP)
       --scene linear_stiff --scene linear_stiff_fric --scene linear_mass_ratio
       --scene hertz_tiny --scene hertz_tiny_fric --scene hertz_overlap --scene hertz_impact_200)
 endif()
+
+# The suite through the compiler (docs/stability.md §4): vboxc --check gives each script's
+# STABILITY-EXPECT verdict and every scene that is not refused runs (vboxc --run) to its end,
+# or, when warned, is stopped by the instability guard; no output holds NaN.
+if(TARGET vboxc)
+  add_test(NAME stability_suite_compiled
+    COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/runners/run_compiled_suite.py
+      --vboxc $<TARGET_FILE:vboxc> --work ${CMAKE_CURRENT_BINARY_DIR}/suite_runs)
+  set_tests_properties(stability_suite_compiled PROPERTIES TIMEOUT 600)
+  # vboxc --study dt --levels 2 on a tiny scene (docs/accuracy.md): the table holds real numbers.
+  add_test(NAME study_dt_tiny
+    COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/runners/check_study.py
+      --vboxc $<TARGET_FILE:vboxc> --work ${CMAKE_CURRENT_BINARY_DIR}/study_tiny)
+  set_tests_properties(study_dt_tiny PROPERTIES TIMEOUT 300)
+endif()

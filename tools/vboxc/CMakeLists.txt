@@ -8,3 +8,4 @@ target_compile_definitions(vboxc PRIVATE VBOXC_VERSION="${PROJECT_VERSION}")
 # symbols are exported (TOOLCHAIN.md: ENABLE_EXPORTS).
 target_link_libraries(vboxc PRIVATE vboxc_codegen vboxrt)
 set_target_properties(vboxc PROPERTIES ENABLE_EXPORTS ON)
+target_link_libraries(vboxc PRIVATE vboxc_study) # --study (tools/study)

@@ -13,6 +13,7 @@
 #include "codegen/Pipeline.h"
 #include "ir/BuildScene.h"
 #include "ir/Printer.h"
+#include "study/TimeStepStudy.h"
 
 #include <CLI/CLI.hpp>
 
@@ -42,6 +43,7 @@ struct DriverOptions {
   std::string optLevel = "3";
   std::string targetCpu; // --target-cpu
   std::vector<std::string> programArgs; // after `--`, for --run
+  vbox::study::StudyOptions study;      // --study dt (tools/study)
 };
 
 void addActionOptions(CLI::App &app, DriverOptions &o) {
@@ -57,6 +59,7 @@ void addActionOptions(CLI::App &app, DriverOptions &o) {
   app.add_flag("--no-specialize", o.noSpecialize, "Run every phase on the runtime's generic reference kernels");
   app.add_option("--target-cpu", o.targetCpu, "CPU to generate code for (default: this machine's)")
       ->type_name("CPU");
+  vbox::study::addStudyOptions(app, o.study);
 }
 
 /// IR-pass and lowering problems as diagnostics at their commands.
@@ -78,6 +81,12 @@ int compileScript(Action action, const DriverOptions &o, vbox::CheckedProgram &c
   reportIssues(issues, diags);
   if (!analysed)
     return -1;
+  if (o.study.active()) {
+    issues.clear();
+    const int status = vbox::study::runStudy(scene, o.study, issues);
+    reportIssues(issues, diags);
+    return status;
+  }
   if (action == Action::Scene) {
     std::cout << vbox::ir::printScene(scene);
     return -1;
@@ -199,7 +208,7 @@ int main(int argc, char **argv) {
   }
   if (o.emitScene) o.emit = o.emit.empty() ? "scene" : o.emit + ",";
   if (o.emitIr) o.emit = o.emit.empty() ? "ir" : o.emit + ",";
-  const int chosen = (o.check ? 1 : 0) + (o.emit.empty() ? 0 : 1) + (o.output.empty() ? 0 : 1) + (o.run ? 1 : 0);
+  const int chosen = (o.check ? 1 : 0) + (o.emit.empty() ? 0 : 1) + (o.output.empty() ? 0 : 1) + (o.run ? 1 : 0) + (o.study.active() ? 1 : 0);
   if (chosen > 1 || o.emit.find(',') != std::string::npos) {
     std::cerr << "vboxc: error: --check, --emit, -o and --run choose different actions; give one\n";
     return ExitUsage;
@@ -212,6 +221,7 @@ int main(int argc, char **argv) {
   else if (!o.output.empty()) action = Action::Executable;
   else if (o.run) action = Action::Run;
   else if (o.check) action = Action::Check;
+  else if (o.study.active()) action = Action::Scene; // the study starts from the analysed scene
   else {
     std::cerr << "vboxc: error: no action given; use --check, -o FILE, --run or --emit=tokens|ast|scene|ir\n";
     return ExitUsage;

@@ -1,0 +1,200 @@
+#!/usr/bin/env python3
+"""The stability suite through the real compiler (issue 6): for every tests/stability/*.py,
+`vboxc --check` must give the verdict of its `# STABILITY-EXPECT:` header (stable: no
+time-step diagnostic; warned: a time-step warning; refused: a time-step error), and every
+scene that is not refused is compiled and run (`vboxc --run`): it must end normally (exit 0)
+or, for a warned scene only, be stopped by the instability guard (exit 3 and its message).
+No file a run writes may hold NaN or Inf. Prints one table row per script.
+
+Known disagreements (a checker or compiler gap another area owns) are listed, with the
+reason, in known_disagreements.txt, like lit's XFAIL: such a script is still run and its row
+says FAIL; the test fails if any other script disagrees, or if a listed one now agrees (then
+delete its line). Nothing is skipped silently.
+
+usage: run_compiled_suite.py --vboxc build/bin/vboxc --work DIR [--only NAME ...]
+"""
+import argparse
+import json
+import math
+import os
+import re
+import subprocess
+import sys
+import time
+
+SUITE_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SEVERITY = {"stable": 0, "warned": 1, "refused": 2}
+# Benchmark-size scenes: checked, not run in the tests (docs/stability.md §4 says why).
+KNOWN_FILE = os.path.join(SUITE_DIR, "known_disagreements.txt")
+CHECK_ONLY = {"million.py": "10^6 particles is benchmark size (bench/engine); checked only"}
+TIME_STEP_ERROR = "err_time_step_unstable"
+TIME_STEP_WARNING = "warn_time_step_large"
+GUARD_EXIT = 3
+GUARD_TEXT = "instability at step"
+NON_FINITE = re.compile(rb"(?<![A-Za-z])[-+]?(nan|inf|infinity)(?![A-Za-z])", re.IGNORECASE)
+
+
+def expected_verdict(path):
+    """The most severe verdict named in the header (phases in parentheses are comments)."""
+    with open(path) as f:
+        for line in f:
+            if line.startswith("# STABILITY-EXPECT:"):
+                text = re.sub(r"\([^)]*\)", "", line.split(":", 1)[1])
+                words = [w for w in re.findall(r"[a-z]+", text) if w in SEVERITY]
+                if words:
+                    return max(words, key=SEVERITY.get)
+    return None
+
+
+def check_verdict(vboxc, script):
+    """(verdict, the time-step diagnostic lines) from `vboxc --check --diagnostic-ids`."""
+    done = subprocess.run([vboxc, "--check", "--diagnostic-ids", script], cwd=SUITE_DIR,
+                          capture_output=True, text=True, timeout=120)
+    lines = done.stderr.splitlines()
+    errors = [l for l in lines if TIME_STEP_ERROR in l]
+    warnings = [l for l in lines if TIME_STEP_WARNING in l]
+    other_errors = [l for l in lines if " error: " in l and TIME_STEP_ERROR not in l]
+    verdict = "refused" if errors else "warned" if warnings else "stable"
+    return verdict, (errors or warnings), other_errors, done.returncode
+
+
+def non_finite_files(out_dir):
+    """Files under out_dir holding a NaN or Inf token (text files; binary ones by their bytes)."""
+    bad = []
+    for root, _, files in os.walk(out_dir):
+        for name in files:
+            path = os.path.join(root, name)
+            with open(path, "rb") as f:
+                data = f.read()
+            if name.endswith(".json"):
+                try:
+                    json.loads(data, parse_constant=lambda c: (_ for _ in ()).throw(ValueError(c)))
+                except ValueError:
+                    bad.append(path)
+                continue
+            if b"\0" in data[:4096]:
+                continue  # binary (SAV): its doubles are checked by the runtime's reader tests
+            if NON_FINITE.search(data):
+                bad.append(path)
+    return bad
+
+
+def summary_residual(out_dir, stdout):
+    """The energy residual of the run: data/summary.json when the program writes it, else
+    an `energy residual` line of its printed summary; None when it reports neither."""
+    path = os.path.join(out_dir, "summary.json")
+    if os.path.exists(path):
+        with open(path) as f:
+            return float(json.load(f)["energy_residual"])
+    m = re.search(r"energy residual\s+([-+0-9.eE]+|nan|inf)", stdout)
+    return float(m.group(1)) if m else None
+
+
+def known_disagreements():
+    """{script: reason} from known_disagreements.txt ("script.py  reason" lines, # comments)."""
+    known = {}
+    if os.path.exists(KNOWN_FILE):
+        with open(KNOWN_FILE) as f:
+            for line in f:
+                line = line.split("#", 1)[0].strip()
+                if line:
+                    name, _, reason = line.partition(" ")
+                    known[name] = reason.strip()
+    return known
+
+
+def run_scene(vboxc, script, out_dir, timeout):
+    start = time.monotonic()
+    done = subprocess.run([vboxc, "--run", script, "--", "-j", "1", "--out", out_dir],
+                          cwd=SUITE_DIR, capture_output=True, text=True, timeout=timeout)
+    return done, time.monotonic() - start
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--vboxc", required=True)
+    ap.add_argument("--work", required=True, help="directory for the runs' outputs")
+    ap.add_argument("--only", action="append", default=[])
+    ap.add_argument("--timeout", type=float, default=150)
+    ap.add_argument("--residual-limit", type=float, default=0.1,
+                    help="largest |energy residual| of a stable run")
+    args = ap.parse_args()
+    vboxc = os.path.abspath(args.vboxc)
+    scripts = sorted(f for f in os.listdir(SUITE_DIR) if f.endswith(".py")
+                     )
+    if args.only:
+        scripts = [s for s in scripts if s in args.only or s[:-3] in args.only]
+    known = known_disagreements()
+    failures, agree, unexpected = [], 0, []
+    print("| script | predicted | --check | run | exit | observation |")
+    print("|---|---|---|---|---|---|")
+    for name in scripts:
+        script = os.path.join(SUITE_DIR, name)
+        expected = expected_verdict(script)
+        verdict, diag, other_errors, _ = check_verdict(vboxc, script)
+        problems = []
+        if expected is None:
+            problems.append("no STABILITY-EXPECT header")
+        if verdict != expected:
+            problems.append(f"--check says {verdict}, header predicts {expected}")
+        if other_errors:
+            problems.append("other errors: " + " | ".join(other_errors))
+        run_note, exit_code = "not run (refused)", "-"
+        if verdict != "refused" and not other_errors:
+            if name in CHECK_ONLY:
+                run_note = "not run: " + CHECK_ONLY[name]
+            else:
+                out_dir = os.path.join(os.path.abspath(args.work), name[:-3])
+                os.makedirs(out_dir, exist_ok=True)
+                try:
+                    done, seconds = run_scene(vboxc, script, out_dir, args.timeout)
+                except subprocess.TimeoutExpired:
+                    problems.append(f"run exceeded {args.timeout:.0f} s")
+                    done = None
+                if done is not None:
+                    exit_code = str(done.returncode)
+                    text = done.stdout + done.stderr
+                    residual = summary_residual(out_dir, done.stdout)
+                    energy = ("residual not reported by the compiled program" if residual is None
+                              else f"residual {residual:.3g}")
+                    if done.returncode == 0:
+                        run_note = f"ran to the end in {seconds:.1f} s, {energy}"
+                        if residual is not None and not (math.isfinite(residual)
+                                                         and abs(residual) < args.residual_limit):
+                            if verdict == "stable":
+                                problems.append(f"stable scene ends with energy {energy}")
+                    elif done.returncode == GUARD_EXIT and GUARD_TEXT in text:
+                        guard = next(l for l in text.splitlines() if GUARD_TEXT in l)
+                        run_note = "guard stopped it: " + guard.split("error: ", 1)[-1][:110]
+                        if verdict != "warned":
+                            problems.append("a scene predicted stable blew up")
+                    else:
+                        tail = " | ".join(text.strip().splitlines()[-3:])
+                        run_note = "failed: " + tail[:300]
+                        problems.append(f"exit {done.returncode}: the compiled path cannot run it: {tail[:300]}")
+                    bad = non_finite_files(out_dir)
+                    if bad:
+                        problems.append("NaN/Inf written to " + ", ".join(bad))
+        status = "FAIL: " + "; ".join(problems) if problems else "agrees"
+        if problems:
+            failures.append(name)
+            if name in known:
+                status += f" (known: {known[name]})"
+            else:
+                unexpected.append(name)
+        else:
+            agree += 1
+            if name in known:
+                status += " (listed in known_disagreements.txt: delete its line)"
+                unexpected.append(name)
+        print(f"| {name} | {expected} | {verdict} | {run_note} | {exit_code} | {status} |", flush=True)
+    print(f"\n{agree} of {len(scripts)} scripts agree with their prediction")
+    if failures:
+        print("disagreeing or not runnable: " + ", ".join(failures))
+    if unexpected:
+        print("unexpected (not as known_disagreements.txt says): " + ", ".join(unexpected))
+    return 1 if unexpected else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
