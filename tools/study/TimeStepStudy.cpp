@@ -37,8 +37,8 @@ struct LevelResult {
   std::int64_t factor = 1;
   double dt = 0;                 ///< s
   int exitCode = -1;
-  double runSeconds = 0;         ///< time stepping, as the program reports per phase
-  double processSeconds = 0;     ///< the whole program, measured here
+  double runSeconds = 0;         ///< time stepping, as the program reports per phase (ms resolution)
+  double processSeconds = 0;     ///< the whole program, measured here: the run time reported
   double particleSteps = 0;
   double residual = kNotReported; ///< energy residual of the program's summary
   double bonds = kNotReported;    ///< broken bonds (summary.json), else intact bonds (done line)
@@ -47,7 +47,17 @@ struct LevelResult {
   std::vector<io::XyrRow> final;
   bool hasFinal = false;
   StateDifference difference;
+  bool compared = false;          ///< difference (and bonds) taken against the reference
 };
+
+/// The level the others are compared with: the finest that ran to the end and wrote its
+/// final state (a finer level stopped by the guard has no final state).
+const LevelResult &reference(const std::vector<LevelResult> &levels) {
+  for (auto level = levels.rbegin(); level != levels.rend(); ++level)
+    if (level->hasFinal)
+      return *level;
+  return levels.back();
+}
 
 std::string readText(const std::filesystem::path &path) {
   std::ifstream in(path);
@@ -130,6 +140,13 @@ void readLevelOutputs(LevelResult &level, const std::filesystem::path &outDir, c
     level.hasFinal = io::readXyr(final.string(), level.final).ok();
 }
 
+/// Particle-steps per second of time stepping (the program's phase times; its whole run
+/// time when those round to zero).
+double particleStepsPerSecond(const LevelResult &l) {
+  const double seconds = l.runSeconds > 0 ? l.runSeconds : l.processSeconds;
+  return seconds > 0 && l.particleSteps > 0 ? l.particleSteps / seconds : kNotReported;
+}
+
 std::string number(double value, const char *format = "%.4g") {
   if (std::isnan(value))
     return "n/a";
@@ -140,25 +157,28 @@ std::string number(double value, const char *format = "%.4g") {
 
 void printTable(const std::vector<LevelResult> &levels, std::ostream &out) {
   const bool broken = !levels.empty() && levels.front().bondsAreBroken;
-  out << "level | DT (s) | exit | run time (s) | particle-steps/s | energy residual | "
+  out << "level | DT (s) | exit | run time (s) | stepping (s) | particle-steps/s | energy residual | "
          "RMS disp / mean R | top profile max |d| (m) | "
       << (broken ? "broken-bond diff" : "intact-bond diff") << "\n";
-  const LevelResult &finest = levels.back();
+  const LevelResult &finest = reference(levels);
   for (std::size_t k = 0; k < levels.size(); ++k) {
     const LevelResult &l = levels[k];
-    const bool compared = l.hasFinal && finest.hasFinal;
-    out << k << " | " << number(l.dt) << " | " << l.exitCode << " | " << number(l.runSeconds, "%.3f")
-        << " | " << number(l.runSeconds > 0 ? l.particleSteps / l.runSeconds : kNotReported, "%.3g")
+    const bool compared = l.compared;
+    out << k << " | " << number(l.dt) << " | " << l.exitCode << " | " << number(l.processSeconds, "%.3g")
+        << " | " << number(l.runSeconds, "%.3f") << " | " << number(particleStepsPerSecond(l), "%.3g")
         << " | " << number(l.residual, "%.3g") << " | "
         << (compared ? number(l.difference.rmsOverMeanRadius, "%.3g") : "n/a") << " | "
         << (compared ? number(l.difference.topProfileMax, "%.3g") : "n/a") << " | "
-        << (std::isnan(l.bonds) || std::isnan(finest.bonds) ? "n/a" : number(l.bonds - finest.bonds, "%.0f"));
+        << (!compared || std::isnan(l.bonds) || std::isnan(finest.bonds) ? "n/a" : number(l.bonds - finest.bonds, "%.0f"));
     if (compared && l.difference.unmatched)
       out << "  (" << l.difference.unmatched << " particles unmatched)";
     if (!l.stopped.empty())
       out << "  stopped: " << l.stopped;
     out << "\n";
   }
+  if (&finest != &levels.back())
+    out << "note: the finest level did not run to the end; differences are from DT " << number(finest.dt)
+        << " s\n";
   if (std::isnan(levels.front().residual))
     out << "note: the compiled program reports no energy residual (no summary.json and no "
            "'energy residual' line): n/a\n";
@@ -169,23 +189,24 @@ std::string jsonValue(double value) { return std::isfinite(value) ? number(value
 void writeJson(const std::vector<LevelResult> &levels, const std::string &script,
                const std::filesystem::path &path) {
   std::ofstream out(path);
-  const LevelResult &finest = levels.back();
-  out << "{\n  \"script\": \"" << script << "\",\n  \"levels\": [\n";
+  const LevelResult &finest = reference(levels);
+  out << "{\n  \"script\": \"" << script << "\",\n  \"reference_dt\": " << jsonValue(finest.dt)
+      << ",\n  \"levels\": [\n";
   for (std::size_t k = 0; k < levels.size(); ++k) {
     const LevelResult &l = levels[k];
-    const bool compared = l.hasFinal && finest.hasFinal;
+    const bool compared = l.compared;
     out << "    {\"dt\": " << jsonValue(l.dt) << ", \"exit_code\": " << l.exitCode
-        << ", \"run_time_s\": " << jsonValue(l.runSeconds) << ", \"process_time_s\": "
-        << jsonValue(l.processSeconds) << ", \"particle_steps\": " << jsonValue(l.particleSteps)
+        << ", \"run_time_s\": " << jsonValue(l.processSeconds) << ", \"stepping_time_s\": "
+        << jsonValue(l.runSeconds) << ", \"particle_steps\": " << jsonValue(l.particleSteps)
         << ", \"particle_steps_per_s\": "
-        << jsonValue(l.runSeconds > 0 ? l.particleSteps / l.runSeconds : kNotReported)
+        << jsonValue(particleStepsPerSecond(l))
         << ", \"energy_residual\": " << jsonValue(l.residual) << ", \"rms_displacement_over_mean_radius\": "
         << jsonValue(compared ? l.difference.rmsOverMeanRadius : kNotReported)
         << ", \"top_profile_max_diff_m\": " << jsonValue(compared ? l.difference.topProfileMax : kNotReported)
         << ", \"profile_bin_m\": " << jsonValue(compared ? l.difference.binWidth : kNotReported)
         << ", \"unmatched\": " << (compared ? l.difference.unmatched : 0) << ", \""
         << (l.bondsAreBroken ? "broken_bond_diff" : "intact_bond_diff") << "\": "
-        << jsonValue(l.bonds - finest.bonds) << "}" << (k + 1 < levels.size() ? "," : "") << "\n";
+        << jsonValue(compared ? l.bonds - finest.bonds : kNotReported) << "}" << (k + 1 < levels.size() ? "," : "") << "\n";
   }
   out << "  ]\n}\n";
 }
@@ -268,20 +289,22 @@ int runStudy(const ir::Scene &scene, const StudyOptions &options, std::vector<ir
     readLevelOutputs(level, levelDir / "data", readText(log));
     levels.push_back(std::move(level));
   }
-  const LevelResult &finest = levels.back();
+  const LevelResult &finest = reference(levels);
   for (LevelResult &level : levels)
-    if (level.hasFinal && finest.hasFinal)
+    if (level.hasFinal && finest.hasFinal) {
       level.difference = compareFinalStates(finest.final, level.final);
+      level.compared = true;
+    }
 
   printTable(levels, std::cout);
   writeJson(levels, scene.name, fs::path(options.dir) / "study_dt.json");
   PlotSeries rms{"RMS displacement / mean radius", {}}, top{"top profile max |d| / mean radius", {}};
   for (const LevelResult &level : levels) {
-    if (!(level.hasFinal && finest.hasFinal))
+    if (!level.compared)
       continue;
     const std::string label = "DT " + number(level.dt) + " s";
-    rms.points.push_back({level.runSeconds, level.difference.rmsOverMeanRadius, label});
-    top.points.push_back({level.runSeconds, level.difference.topProfileMax / (level.difference.binWidth / 4.0), label});
+    rms.points.push_back({level.processSeconds, level.difference.rmsOverMeanRadius, label});
+    top.points.push_back({level.processSeconds, level.difference.topProfileMax / (level.difference.binWidth / 4.0), label});
   }
   const std::string png = (fs::path(options.dir) / "study_dt.png").string();
   std::string why;
