@@ -1,16 +1,32 @@
 // TimeStepRefinement: DT/f with step counts times f, on the Scene IR (TimeStepRefinement.h).
 #include "TimeStepRefinement.h"
 
+#include <algorithm>
+
 namespace vbox::study {
 
+StudyProbes chooseProbes(const ir::Scene &scene, const std::string &finalExport) {
+  StudyProbes probes;
+  probes.finalExport = finalExport;
+  std::int64_t cycSteps = 0;
+  for (const ir::Op &op : scene.ops) {
+    if (const auto *history = op.as<ir::HistoryOp>())
+      probes.residualHistory = std::max(probes.residualHistory, history->id + 1);
+    if (const auto *run = op.as<ir::RunOp>())
+      cycSteps += run->steps;
+  }
+  probes.residualInterval = cycSteps > 0 ? std::max<std::int64_t>(1, cycSteps / 50) : 100;
+  return probes;
+}
+
 std::optional<ir::Scene> refineTimeStep(const ir::Scene &scene, std::int64_t factor,
-                                        const std::string &finalExport, std::string &why) {
+                                        const StudyProbes &probes, std::string &why) {
   using Key = ir::SetParamOp::Key;
   ir::Scene refined;
   refined.name = scene.name;
   refined.groups = scene.groups;
   bool hasDt = false;
-  std::size_t lastRun = 0;
+  std::size_t firstRun = 0, lastRun = 0;
   for (const ir::Op &op : scene.ops) {
     ir::Op copy = op;
     if (auto *set = copy.as<ir::SetParamOp>()) {
@@ -32,8 +48,11 @@ std::optional<ir::Scene> refineTimeStep(const ir::Scene &scene, std::int64_t fac
       history->interval *= factor;
     }
     refined.ops.push_back(std::move(copy));
-    if (ir::isRun(op))
+    if (ir::isRun(op)) {
       lastRun = refined.ops.size();
+      if (firstRun == 0)
+        firstRun = lastRun;
+    }
   }
   if (!hasDt) {
     why = "the scene has no SET DT to refine";
@@ -44,9 +63,15 @@ std::optional<ir::Scene> refineTimeStep(const ir::Scene &scene, std::int64_t fac
     return std::nullopt;
   }
   ir::ExportOp everything;
-  everything.path = finalExport;
+  everything.path = probes.finalExport;
   refined.ops.insert(refined.ops.begin() + static_cast<std::ptrdiff_t>(lastRun),
                      ir::Op{refined.ops[lastRun - 1].loc, ir::OpPayload(std::move(everything))});
+  ir::HistoryOp residual;
+  residual.id = probes.residualHistory;
+  residual.interval = probes.residualInterval * factor;
+  residual.quantity = ir::HistQuantity::Residual;
+  refined.ops.insert(refined.ops.begin() + static_cast<std::ptrdiff_t>(firstRun - 1),
+                     ir::Op{refined.ops[firstRun - 1].loc, ir::OpPayload(std::move(residual))});
   return refined;
 }
 

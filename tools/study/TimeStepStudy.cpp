@@ -40,7 +40,8 @@ struct LevelResult {
   double runSeconds = 0;         ///< time stepping, as the program reports per phase (ms resolution)
   double processSeconds = 0;     ///< the whole program, measured here: the run time reported
   double particleSteps = 0;
-  double residual = kNotReported; ///< energy residual of the program's summary
+  double residual = kNotReported; ///< energy residual: summary, else the last HIST record
+  std::uint64_t residualStep = 0; ///< the step of that HIST record (0: from the summary)
   double bonds = kNotReported;    ///< broken bonds (summary.json), else intact bonds (done line)
   bool bondsAreBroken = false;
   std::string stopped;            ///< the program's last error line when it did not end normally
@@ -105,7 +106,8 @@ int runProgram(const std::string &program, const std::vector<std::string> &args,
 }
 
 /// Fills the level's numbers from what its program printed and wrote.
-void readLevelOutputs(LevelResult &level, const std::filesystem::path &outDir, const std::string &log) {
+void readLevelOutputs(LevelResult &level, const std::filesystem::path &outDir, const std::string &log,
+                      const StudyProbes &probes) {
   static const std::regex phase(R"(: (\d+) steps of (\d+) particles in ([0-9.eE+-]+) s)");
   static const std::regex done(R"(: done: \d+ particles, step \d+, t = \S+ s, (\d+) bonds intact)");
   static const std::regex residual(R"(energy residual\s+([-+0-9.eEnaif]+))");
@@ -125,11 +127,23 @@ void readLevelOutputs(LevelResult &level, const std::filesystem::path &outDir, c
       level.stopped = m[1];
     }
   }
+  // The residual HIST: "step,residual" rows; its last row is the run's end (to an interval).
+  std::istringstream history(readText(outDir / ("hist_" + std::to_string(probes.residualHistory) + ".csv")));
+  while (std::getline(history, line)) {
+    unsigned long long step = 0;
+    double value = 0;
+    if (std::sscanf(line.c_str(), "%llu,%lf", &step, &value) == 2) {
+      level.residual = value;
+      level.residualStep = step;
+    }
+  }
   const std::filesystem::path summary = outDir / "summary.json";
   if (std::filesystem::exists(summary)) {
     const std::string json = readText(summary);
-    if (auto r = jsonNumber(json, "energy_residual"))
+    if (auto r = jsonNumber(json, "energy_residual")) {
       level.residual = *r;
+      level.residualStep = 0;
+    }
     if (auto b = jsonNumber(json, "bonds_broken")) {
       level.bonds = *b;
       level.bondsAreBroken = true;
@@ -179,9 +193,11 @@ void printTable(const std::vector<LevelResult> &levels, std::ostream &out) {
   if (&finest != &levels.back())
     out << "note: the finest level did not run to the end; differences are from DT " << number(finest.dt)
         << " s\n";
-  if (std::isnan(levels.front().residual))
-    out << "note: the compiled program reports no energy residual (no summary.json and no "
-           "'energy residual' line): n/a\n";
+  if (levels.front().residualStep > 0)
+    out << "energy residual: the relative ledger residual of the last HIST record (level 0: step "
+        << levels.front().residualStep << ")\n";
+  else if (std::isnan(levels.front().residual))
+    out << "note: the program reported no energy residual: n/a\n";
 }
 
 std::string jsonValue(double value) { return std::isfinite(value) ? number(value, "%.17g") : "null"; }
@@ -242,13 +258,14 @@ int runStudy(const ir::Scene &scene, const StudyOptions &options, std::vector<ir
     return 4;
   }
   const double dt = firstDt(scene);
+  const StudyProbes probes = chooseProbes(scene, kFinalExport);
   std::vector<LevelResult> levels;
   for (unsigned k = 0; k < options.levels; ++k) {
     LevelResult level;
     level.factor = std::int64_t{1} << k;
     level.dt = dt / static_cast<double>(level.factor);
     std::string why;
-    std::optional<ir::Scene> variant = refineTimeStep(scene, level.factor, kFinalExport, why);
+    std::optional<ir::Scene> variant = refineTimeStep(scene, level.factor, probes, why);
     if (!variant) {
       issues.push_back({ir::Issue::Error, where, "--study dt: " + why});
       return 1;
@@ -286,7 +303,7 @@ int runStudy(const ir::Scene &scene, const StudyOptions &options, std::vector<ir
     const auto start = std::chrono::steady_clock::now();
     level.exitCode = runProgram(program, {"-j", std::to_string(options.jobs), "--out", (levelDir / "data").string()}, log);
     level.processSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    readLevelOutputs(level, levelDir / "data", readText(log));
+    readLevelOutputs(level, levelDir / "data", readText(log), probes);
     levels.push_back(std::move(level));
   }
   const LevelResult &finest = reference(levels);

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Test of `vboxc --study dt --levels 2` (issue 6) on tests/stability/study/tiny_pile.py: the
 table (study_dt.json) holds real numbers: both levels ran (exit 0), run time and
-particle-steps/s positive, the energy residual finite where the program reports one, the
+particle-steps/s positive, the energy residual (the study's HIST) finite and small, the
 finest level's differences exactly zero, the coarse level's RMS displacement positive and
 finite, and the plot PNG exists.
 
@@ -44,11 +44,9 @@ def main():
         for key in ("run_time_s", "particle_steps_per_s", "particle_steps"):
             if not (level[key] is not None and level[key] > 0 and math.isfinite(level[key])):
                 failures.append(f"level {i} {key} = {level[key]}")
-        if level["energy_residual"] is None:
-            print(f"NOTE: level {i}: the compiled program reports no energy residual "
-                  "(no summary.json, no 'energy residual' line)")
-        elif not math.isfinite(level["energy_residual"]):
-            failures.append(f"level {i} energy residual {level['energy_residual']}")
+        residual = level["energy_residual"]
+        if not (residual is not None and math.isfinite(residual) and abs(residual) < 0.05):
+            failures.append(f"level {i} energy residual {residual}, not a small finite number")
         if level["unmatched"] != 0:
             failures.append(f"level {i}: {level['unmatched']} particles unmatched")
     if coarse["particle_steps"] >= finest["particle_steps"]:
