@@ -16,6 +16,7 @@ WALL ID 2, NODES ( 2000.0 , 10.0 ) ( 2000.0 , 2000.0 ), fric 0.0
 GEN NUM 4000 rad discrete 60.0 80.0, x ( 10.0, 2000.0 ), y ( 10.0, 2000.0 ), GROUP ball_rand
 PROP density 2.5e3, fric 0.0, shear 2.9e9, poiss 0.2, damp 0.4, hertz
 SET DT 5e-2, GRAVITY 0.0, -9.8
+HIST ID 1 INTERVAL 100 RESIDUAL
 CYC 3000
 DEL RANGE y 1000.0 999000.0
 CYC 500

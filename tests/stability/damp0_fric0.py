@@ -19,5 +19,6 @@ WALL ID 2, NODES ( 21.0 , 1.0 ) ( 21.0 , 35.0 ), KN 1e9 KS 1e9 FRIC 0.0
 GEN NUM 1000 rad discrete 0.4 0.5, x ( 1.0, 21.0 ), y ( 1.0, 31.0 ), GROUP pile
 PROP density 2.5e3, kn 1e9, ks 1e9, fric 0.0, damp 0.0
 SET DT 5e-4, GRAVITY 0.0, -9.8
+HIST ID 1 INTERVAL 100 RESIDUAL
 CYC 20000
 STOP

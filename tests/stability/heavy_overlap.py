@@ -16,5 +16,6 @@ WALL ID 3, NODES ( 1560.0 , 1265.99586 ) ( 0.0 , 1265.99586 ), FRIC 0.0
 LOAD inputs/lattice_r60_u1e-1.dat
 PROP density 2.5e3, fric 0.0, shear 2.9e9, poiss 0.2, damp 0.0, hertz
 SET DT 0.15, GRAVITY 0.0, 0.0
+HIST ID 1 INTERVAL 100 RESIDUAL
 CYC 2000
 STOP

@@ -17,5 +17,6 @@ WALL ID 3, NODES ( 0.027 , 0.0219572961 ) ( 0.0 , 0.0219572961 ), FRIC 0.0
 LOAD inputs/lattice_r1e-3_u1e-2.dat
 PROP density 2.5e3, fric 0.0, shear 2.9e9, poiss 0.2, damp 0.0, hertz
 SET DT 2e-6, GRAVITY 0.0, 0.0
+HIST ID 1 INTERVAL 100 RESIDUAL
 CYC 2000
 STOP

@@ -16,5 +16,6 @@ PROP density 2.5e3, fric 0.0, shear 2.9e9, poiss 0.2, damp 0.4, hertz
 PROP GROUP thrown RANGE y ( 800.0, 1000.0 )
 SET DT 5e-2, GRAVITY 0.0, -9.8
 INI yv 300.0 RANGE GROUP thrown
+HIST ID 1 INTERVAL 100 RESIDUAL
 CYC 3000
 STOP

@@ -18,5 +18,6 @@ LOAD inputs/lattice_r1e-3_u1e-3_mixed.dat
 PROP density 2.5e3, kn 1e12, ks 1e12, fric 0.0, damp 0.0
 PROP density 0.25 range group light
 SET DT 2e-8, GRAVITY 0.0, 0.0
+HIST ID 1 INTERVAL 100 RESIDUAL
 CYC 2000
 STOP

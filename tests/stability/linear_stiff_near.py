@@ -21,5 +21,6 @@ WALL ID 3, NODES ( 0.027 , 0.0220430326 ) ( 0.0 , 0.0220430326 ), KN 1e12 KS 1e1
 LOAD inputs/lattice_r1e-3_u1e-3.dat
 PROP density 2.5e3, kn 1e12, ks 1e12, fric 0.0, damp 0.0
 SET DT 9e-8, GRAVITY 0.0, 0.0
+HIST ID 1 INTERVAL 100 RESIDUAL
 CYC 2000
 STOP

@@ -15,5 +15,6 @@ WALL ID 2, NODES ( 40000.0 , 10.0 ) ( 40000.0 , 7000.0 ), fric 0.0
 GEN NUM 1000000 rad discrete 6.0 8.0, x ( 10.0, 40000.0 ), y ( 10.0, 7000.0 ), GROUP ball_rand
 PROP density 2.5e3, fric 0.0, shear 2.9e9, poiss 0.2, damp 0.4, hertz
 SET DT 5e-3, GRAVITY 0.0, -9.8
+HIST ID 1 INTERVAL 100 RESIDUAL
 CYC 2000
 STOP

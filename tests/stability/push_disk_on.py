@@ -19,5 +19,6 @@ WALL ID 2, NODES ( 4000.0 , 10.0 ) ( 4000.0 , 10000.0 ), kn=0e10 ks=0e10 fric 0.
 GEN NUM 10000 rad discrete 60.0 80.0, x ( 10.0, 4000.0 ), y ( 10.0, 10000.0 ), COLOR black GROUP ball_rand
 PROP density 2.5e3, fric 0.0, shear 2.9e9, poiss 0.2, damp 0.4, hertz
 SET DT 5e-2, GRAVITY 0.0, -9.8
+HIST ID 1 INTERVAL 100 RESIDUAL
 CYC 5000
 STOP

@@ -79,13 +79,21 @@ def non_finite_files(out_dir):
     return bad
 
 
-def summary_residual(out_dir, stdout):
-    """The energy residual of the run: data/summary.json when the program writes it, else
-    an `energy residual` line of its printed summary; None when it reports neither."""
+def run_residual(out_dir, stdout):
+    """The run's energy residual: data/summary.json when the program writes it, else the
+    largest |value| of the script's `HIST ID 1 INTERVAL 100 RESIDUAL` (hist_1.csv: every
+    suite script records it), else an `energy residual` line; None when there is none."""
     path = os.path.join(out_dir, "summary.json")
     if os.path.exists(path):
         with open(path) as f:
             return float(json.load(f)["energy_residual"])
+    hist = os.path.join(out_dir, "hist_1.csv")
+    if os.path.exists(hist):
+        with open(hist) as f:
+            rows = [line.strip().split(",") for line in f][1:]
+        values = [float(r[1]) for r in rows if len(r) == 2]
+        if values:
+            return max(values, key=lambda v: abs(v) if math.isfinite(v) else math.inf)
     m = re.search(r"energy residual\s+([-+0-9.eE]+|nan|inf)", stdout)
     return float(m.group(1)) if m else None
 
@@ -154,15 +162,14 @@ def main():
                 if done is not None:
                     exit_code = str(done.returncode)
                     text = done.stdout + done.stderr
-                    residual = summary_residual(out_dir, done.stdout)
+                    residual = run_residual(out_dir, done.stdout)
                     energy = ("residual not reported by the compiled program" if residual is None
-                              else f"residual {residual:.3g}")
+                              else f"largest residual {residual:.2g}")
                     if done.returncode == 0:
                         run_note = f"ran to the end in {seconds:.1f} s, {energy}"
-                        if residual is not None and not (math.isfinite(residual)
-                                                         and abs(residual) < args.residual_limit):
-                            if verdict == "stable":
-                                problems.append(f"stable scene ends with energy {energy}")
+                        if verdict == "stable" and not (residual is not None and math.isfinite(residual)
+                                                        and abs(residual) < args.residual_limit):
+                            problems.append(f"stable scene without bounded energy: {energy}")
                     elif done.returncode == GUARD_EXIT and GUARD_TEXT in text:
                         guard = next(l for l in text.splitlines() if GUARD_TEXT in l)
                         run_note = "guard stopped it: " + guard.split("error: ", 1)[-1][:110]
