@@ -29,4 +29,9 @@ if(TARGET vboxc)
     COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/runners/check_study.py
       --vboxc $<TARGET_FILE:vboxc> --work ${CMAKE_CURRENT_BINARY_DIR}/study_tiny)
   set_tests_properties(study_dt_tiny PROPERTIES TIMEOUT 300)
+  # No damping, no friction: the energy residual is integration error and shrinks with DT.
+  add_test(NAME study_dt_residual_converges
+    COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/runners/check_study.py --residual-converges
+      --vboxc $<TARGET_FILE:vboxc> --work ${CMAKE_CURRENT_BINARY_DIR}/study_residual)
+  set_tests_properties(study_dt_residual_converges PROPERTIES TIMEOUT 300)
 endif()

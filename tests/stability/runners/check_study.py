@@ -5,7 +5,11 @@ particle-steps/s positive, the energy residual (the study's HIST) finite and sma
 finest level's differences exactly zero, the coarse level's RMS displacement positive and
 finite, and the plot PNG exists.
 
-usage: check_study.py --vboxc build/bin/vboxc --work DIR
+With --residual-converges: `--levels 3` on tests/stability/damp0_fric0.py (no damping, no
+friction: the ledger residual is the integration error alone) and the residual must fall
+at least 2x per halving of DT (measured: 0.0228, 0.00236, 0.000276).
+
+usage: check_study.py --vboxc build/bin/vboxc --work DIR [--residual-converges]
 """
 import argparse
 import json
@@ -17,12 +21,34 @@ import sys
 HERE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
+def residual_converges(vboxc, study_dir):
+    done = subprocess.run([vboxc, "--study", "dt", "--levels", "3", "--study-dir", study_dir,
+                           os.path.join(HERE, "damp0_fric0.py")],
+                          capture_output=True, text=True, timeout=300)
+    print(done.stdout)
+    with open(os.path.join(study_dir, "study_dt.json")) as f:
+        residuals = [level["energy_residual"] for level in json.load(f)["levels"]]
+    failures = [] if done.returncode == 0 else [f"vboxc --study exit {done.returncode}"]
+    if any(r is None or not math.isfinite(r) for r in residuals):
+        failures.append(f"residuals {residuals} are not all finite")
+    else:
+        for coarse, fine in zip(residuals, residuals[1:]):
+            if not abs(fine) * 2 <= abs(coarse):
+                failures.append(f"residual {coarse:.3g} -> {fine:.3g}: not halved when DT halves")
+    for f in failures:
+        print("FAIL:", f)
+    return 1 if failures else 0
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--vboxc", required=True)
     ap.add_argument("--work", required=True)
+    ap.add_argument("--residual-converges", action="store_true")
     args = ap.parse_args()
     study_dir = os.path.abspath(args.work)
+    if args.residual_converges:
+        return residual_converges(os.path.abspath(args.vboxc), study_dir)
     done = subprocess.run([os.path.abspath(args.vboxc), "--study", "dt", "--levels", "2",
                            "--study-dir", study_dir, os.path.join(HERE, "study", "tiny_pile.py")],
                           capture_output=True, text=True, timeout=300)
