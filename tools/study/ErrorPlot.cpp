@@ -73,6 +73,21 @@ bool writeErrorPlot(const std::string &path, const std::string &title, const std
   // Grid and decade ticks.
   cairo_set_font_size(cr, 13);
   cairo_set_line_width(cr, 1);
+  // Minor ticks at 2..9 of each decade.
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  for (double e = xs.lo; e < xs.hi; ++e)
+    for (int m = 2; m <= 9; ++m) {
+      const double x = xs.map(m * std::pow(10.0, e), x0, x1);
+      cairo_move_to(cr, x, y0);
+      cairo_line_to(cr, x, y0 - 5);
+    }
+  for (double e = ys.lo; e < ys.hi; ++e)
+    for (int m = 2; m <= 9; ++m) {
+      const double y = ys.map(m * std::pow(10.0, e), y0, y1);
+      cairo_move_to(cr, x0, y);
+      cairo_line_to(cr, x0 + 5, y);
+    }
+  cairo_stroke(cr);
   for (double e = xs.lo; e <= xs.hi; ++e) {
     const double x = x0 + (e - xs.lo) / (xs.hi - xs.lo) * (x1 - x0);
     cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);

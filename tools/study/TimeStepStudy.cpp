@@ -238,14 +238,18 @@ double firstDt(const ir::Scene &scene) {
 } // namespace
 
 void addStudyOptions(CLI::App &app, StudyOptions &options) {
-  app.add_option("--study", options.study, "Run an accuracy study: dt (the scene at DT, DT/2, DT/4 ...)")
-      ->check(CLI::IsMember({"dt"}));
+  CLI::Option *study =
+      app.add_option("--study", options.study, "Run an accuracy study: dt (the scene at DT, DT/2, DT/4 ...)")
+          ->check(CLI::IsMember({"dt"}));
   app.add_option("--levels", options.levels, "Time-step levels of --study dt (default 3)")
-      ->check(CLI::Range(2u, 8u));
+      ->check(CLI::Range(2u, 8u))
+      ->needs(study);
   app.add_option("--study-dir", options.dir, "Directory for the study's programs, outputs, table and plot")
-      ->type_name("DIR");
+      ->type_name("DIR")
+      ->needs(study);
   app.add_option("--study-jobs", options.jobs, "Threads of each level's program (default 1)")
-      ->check(CLI::Range(1u, 4096u));
+      ->check(CLI::Range(1u, 4096u))
+      ->needs(study);
 }
 
 int runStudy(const ir::Scene &scene, const StudyOptions &options, std::vector<ir::Issue> &issues) {
