@@ -53,7 +53,7 @@ void Checker::assignGroup(const Word &group, const Command &by) {
   }
 }
 
-std::optional<std::string> Checker::resolveFile(const Word &name, const Command &c, bool isCheckpoint) {
+std::optional<std::string> Checker::resolveFile(const Word &name, bool isCheckpoint) {
   namespace fs = std::filesystem;
   fs::path p(name.text);
   if (p.is_relative()) {
@@ -68,7 +68,6 @@ std::optional<std::string> Checker::resolveFile(const Word &name, const Command 
     diags_.report(name.range.begin, diag::err_file_unreadable) << name.text << why << name.range;
     if (path != name.text) diags_.report(name.range.begin, diag::note_file_searched) << path;
     if (isCheckpoint) diags_.report(name.range.begin, diag::note_file_made_by) << ".sav";
-    (void)c;
     return std::nullopt;
   }
   return path;
@@ -181,7 +180,7 @@ void Checker::checkCommand(const Command &c) {
 void Checker::checkRestore(const RestoreCmd &c) {
   facts_.restoredState = true;
   if (!c.file) return;
-  if (std::optional<std::string> path = resolveFile(*c.file, c, true))
+  if (std::optional<std::string> path = resolveFile(*c.file, true))
     facts_.restores.push_back({&c, *path});
 }
 
@@ -191,7 +190,7 @@ void Checker::checkLoad(const LoadCmd &c) {
   for (const auto *iv : {&c.x, &c.y})
     if (*iv) checkInterval(**iv);
   if (!c.file) return;
-  std::optional<std::string> path = resolveFile(*c.file, c, false);
+  std::optional<std::string> path = resolveFile(*c.file, false);
   if (!path) return;
   FileId file = FileId(sm_.bufferCount() - 1);
   XyrContents contents = readXyrFile(sm_, file, diags_, c.file->range);

@@ -60,7 +60,7 @@ public:
   void run();
 
   // CheckRange.cpp
-  /// Checks a RANGE and marks its groups used. Returns true when it is valid.
+  /// Checks a RANGE and marks its groups used.
   void checkRange(const RangeExpr &range);
   /// The value of a coordinate now, if known ({top} is known only at run time).
   std::optional<double> evaluate(const Coord &c, bool report);
@@ -72,7 +72,6 @@ public:
 
 private:
   void checkCommand(const Command &c);
-  void checkStart(const Command &c);
   void checkLoad(const LoadCmd &c);
   void checkRestore(const RestoreCmd &c);
   void checkBox(const BoxCmd &c);
@@ -93,12 +92,10 @@ private:
   void outputInterval(const std::optional<Int> &n, const char *what);
   void assignGroup(const Word &group, const Command &by);
   void addPopulation(Population p);
-  std::optional<std::string> resolveFile(const Word &name, const Command &c, bool isCheckpoint);
+  std::optional<std::string> resolveFile(const Word &name, bool isCheckpoint);
   void checkWallInBox(const WallCmd &w);
   void checkGenInBox(const GenCmd &g);
 
-
-public:
   Program &program_;
   SourceManager &sm_;
   DiagnosticsEngine &diags_;
