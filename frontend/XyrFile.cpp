@@ -19,14 +19,14 @@ XyrContents readXyrFile(const SourceManager &sm, FileId file, DiagnosticsEngine 
     size_t i = 0;
     while (i < line.size()) {
       char c = line[i];
-      if (c == '#' || c == '!' || c == ';') break;
+      if (c == '#') break;
       if (c == ' ' || c == '\t' || c == '\r' || c == ',') {
         ++i;
         continue;
       }
       size_t start = i;
       while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r' && line[i] != ',' &&
-             line[i] != '#' && line[i] != '!' && line[i] != ';')
+             line[i] != '#')
         ++i;
       fields.emplace_back(line.substr(start, i - start), start);
     }

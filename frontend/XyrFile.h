@@ -1,7 +1,9 @@
 //===- XyrFile.h - read the `x y r [group]` particle files of LOAD --------===//
 // LANGUAGE.md §3 LOAD and the manual's `init_xyr.dat` (written by EXP): one
-// particle per line, fields separated by blanks or commas, blank lines and
-// `#`/`!`/`;` comment lines ignored. Errors point into the data file itself.
+// particle per line, fields separated by blanks or commas, blank lines and `#`
+// comments ignored: the same rules as runtime/io's parseXyr, which reads the file
+// at run time, so what the checker accepts the run accepts. Errors point into the
+// data file itself, every bad line at its own line and column.
 #pragma once
 
 #include "Diagnostic.h"
