@@ -8,8 +8,9 @@ No file a run writes may hold NaN or Inf. Prints one table row per script.
 
 Known disagreements (a checker or compiler gap another area owns) are listed, with the
 reason, in known_disagreements.txt, like lit's XFAIL: such a script is still run and its row
-says FAIL; the test fails if any other script disagrees, or if a listed one now agrees (then
-delete its line). Nothing is skipped silently.
+says FAIL; the test fails if any other script disagrees. A listed script that now agrees is
+reported as XPASS (delete its line) without failing, so that the owner's fix merges cleanly.
+Nothing is skipped silently.
 
 usage: run_compiled_suite.py --vboxc build/bin/vboxc --work DIR [--only NAME ...]
 """
@@ -133,7 +134,7 @@ def main():
     if args.only:
         scripts = [s for s in scripts if s in args.only or s[:-3] in args.only]
     known = known_disagreements()
-    failures, agree, unexpected = [], 0, []
+    failures, agree, unexpected, fixed = [], 0, [], []
     print("| script | predicted | --check | run | exit | observation |")
     print("|---|---|---|---|---|---|")
     for name in scripts:
@@ -192,12 +193,14 @@ def main():
         else:
             agree += 1
             if name in known:
-                status += " (listed in known_disagreements.txt: delete its line)"
-                unexpected.append(name)
+                status += " (XPASS: listed in known_disagreements.txt, delete its line)"
+                fixed.append(name)
         print(f"| {name} | {expected} | {verdict} | {run_note} | {exit_code} | {status} |", flush=True)
     print(f"\n{agree} of {len(scripts)} scripts agree with their prediction")
     if failures:
         print("disagreeing or not runnable: " + ", ".join(failures))
+    if fixed:
+        print("XPASS, now agreeing (delete from known_disagreements.txt): " + ", ".join(fixed))
     if unexpected:
         print("unexpected (not as known_disagreements.txt says): " + ", ".join(unexpected))
     return 1 if unexpected else 0
