@@ -15,7 +15,7 @@ namespace {
 /// The finest run's particles in square cells of `cell` metres, for the pair search.
 class CellIndex {
 public:
-  CellIndex(const std::vector<io::XyrRow> &rows, double cell) : rows_(rows), cell_(cell) {
+  CellIndex(const std::vector<io::XyrRow> &rows, double cell) : cell_(cell) {
     for (std::size_t i = 0; i < rows.size(); ++i)
       cells_[key(rows[i].x, rows[i].y)].push_back(i);
   }
@@ -34,7 +34,6 @@ private:
   std::pair<std::int64_t, std::int64_t> key(double x, double y) const {
     return {static_cast<std::int64_t>(std::floor(x / cell_)), static_cast<std::int64_t>(std::floor(y / cell_))};
   }
-  const std::vector<io::XyrRow> &rows_;
   double cell_;
   std::map<std::pair<std::int64_t, std::int64_t>, std::vector<std::size_t>> cells_;
 };
