@@ -10,9 +10,11 @@ namespace vbox {
 
 std::string instabilityMessage(const ParticleStore &p, uint64_t step, int64_t code,
                                std::size_t particle, double dt, double criticalStep) {
-  const char *what = code == VBOX_GUARD_NOT_FINITE ? "position or velocity is not finite (NaN or Inf)"
-                     : code == VBOX_GUARD_OVERLAP ? "overlap exceeds half the smaller radius"
-                                                  : "kinetic energy grows without energy input";
+  const char *what =
+      code == VBOX_GUARD_NOT_FINITE ? "position or velocity is not finite (NaN or Inf)"
+      : code == VBOX_GUARD_OVERLAP
+          ? "overlap exceeds half the smaller radius and grew by over a twentieth of it in one step"
+          : "kinetic energy grows without energy input";
   const char *verdict = dt > criticalStep ? "DT exceeds it: lower DT or use SET FRAC"
                                           : "DT is below it, so look for overlapping initial "
                                             "particles or an impact too fast for the stiffness";

@@ -45,6 +45,15 @@ struct Sums {
 
 inline double smaller(double a, double b) { return a < b ? a : b; }
 
+// The overlap guard: a contact deeper than half the smaller radius that also closed by more
+// than a twentieth of that radius in the last step (dU = -v_n dt). Depth alone is no sign of
+// instability: a slowly loaded Hertz pile (the manual's bonded push, 100-200 MPa on
+// G = 2.9 GPa spheres) reaches U = R/2 quasi-statically, closing by 1e-4 R per step, while a
+// diverging contact or an impact too fast to resolve closes by a sizeable part of R per step.
+inline bool runawayOverlap(double overlap, double closing, double rMin) {
+  return overlap > 0.5 * rMin && closing > 0.05 * rMin;
+}
+
 inline void flagStatus(KernelView *v, uint64_t chunk, int64_t code, uint64_t particle) {
   int64_t *s = v->chunkStatus + 2 * chunk;
   if (s[0] == VBOX_GUARD_OK) {
@@ -89,7 +98,7 @@ inline void pairForce(const KernelConfig *cfg, KernelView *v, uint64_t chunk, ui
   double dt = cfg->dt;
   double dU = -vn * dt, dUs = vs * dt;
 
-  if (U > 0.5 * smaller(rA, rB))
+  if (runawayOverlap(U, dU, smaller(rA, rB)))
     flagStatus(v, chunk, VBOX_GUARD_OVERLAP, i);
 
   Material mA = materialOf(cfg, v, i), mB = materialOf(cfg, v, j);
@@ -206,15 +215,14 @@ inline void wallForce(const KernelConfig *cfg, KernelView *v, uint64_t chunk, ui
     v->wallM[e] = 0.0;
     return;
   }
-  if (delta > 0.5 * r)
-    flagStatus(v, chunk, VBOX_GUARD_OVERLAP, p);
   double sx = -ny, sy = nx;
   double lever = r - 0.5 * delta;
   double dvx = v->vx[p] - w->vx, dvy = v->vy[p] - w->vy;
   double vn = dvx * nx + dvy * ny;
   double vs = dvx * sx + dvy * sy - v->spin[p] * lever;
   double dUs = vs * cfg->dt;
-  (void)vn;
+  if (runawayOverlap(delta, -vn * cfg->dt, r))
+    flagStatus(v, chunk, VBOX_GUARD_OVERLAP, p);
 
   Material m = materialOf(cfg, v, p);
   double mu = smaller(m.fric, w->fric);

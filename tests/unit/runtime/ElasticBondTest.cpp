@@ -96,5 +96,29 @@ TEST(ElasticBond, FricSetsBallFriction) {
   EXPECT_EQ(s.w.particles().fric[at(s.w, s.a)], 0.3);
 }
 
+// Tension, shear and rotation coupled, spins free, no damping, no contact (a 1 m gap inside
+// TOLERATE): the bond alone must conserve energy. A sign error in the shear/moment coupling
+// or a wrong lever arm would make bonded rotation an energy source; V9's separate loads with
+// spins fixed cannot see it.
+TEST(ElasticBond, FreeSpinningPairConservesEnergy) {
+  World w;
+  ASSERT_EQ(w.setDisk(false), Status::Ok);
+  Material m = hertz(2500.0, 2.9e9, 0.2, 0.3);
+  uint64_t a = addBall(w, 0.0, 0.0, 60.0, m);
+  uint64_t b = addBall(w, 141.0, 0.0, 80.0, m);
+  ASSERT_EQ(w.createElasticBonds(all(w), kEb, kEb, 1e20, 1e20, 10.0, 1.0, true, 0.3),
+            Status::Ok);
+  ASSERT_EQ(w.setVelocity(only(w, b), 7u, 0.3, 1.0, 0.02), Status::Ok);
+  ASSERT_EQ(w.setVelocity(only(w, a), 4u, 0.0, 0.0, -0.01), Status::Ok);
+  ASSERT_EQ(w.setTimeStep(5e-4), Status::Ok);
+  for (int k = 0; k < 10; ++k) {
+    ASSERT_EQ(w.cycle(4000), Status::Ok) << w.lastError();
+    EXPECT_LT(std::fabs(w.ledger().relativeResidual()), 1e-6);
+  }
+  EXPECT_GT(w.ledger().bondStrain, 1e8); // the bond is loaded
+  EXPECT_EQ(w.ledger().contactStrain, 0.0);
+  EXPECT_EQ(w.intactBondCount(), 1u);
+}
+
 } // namespace
 } // namespace vbox::test

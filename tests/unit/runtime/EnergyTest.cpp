@@ -72,5 +72,40 @@ TEST(Energy, GuardStopsATooLargeTimeStep) {
     EXPECT_TRUE(std::isfinite(y));
 }
 
+// Two of the manual's 60 m Hertz spheres squeezed slowly between a fixed and a moving wall
+// (0.5 m/s, damped), as the bonded push loads its base: the overlap passes R/2 while closing
+// by about 2e-4 R per step. That is a loaded pile, not an instability: the run goes on and the
+// ledger balances.
+TEST(Energy, SlowlySqueezedHertzPairPassesHalfTheRadius) {
+  World w;
+  ASSERT_EQ(w.setDisk(false), Status::Ok);
+  ASSERT_EQ(w.createWall(0, 0.0, 1000.0, 0.0, -1000.0, 0.0, 0.0, 0.0), Status::Ok);
+  ASSERT_EQ(w.createWall(1, 240.0, -1000.0, 240.0, 1000.0, 0.0, 0.0, 0.0), Status::Ok);
+  Material m = hertz(2500.0, 2.9e9, 0.2, 0.3, 0.7);
+  uint64_t a = addBall(w, 60.0, 0.0, 60.0, m);
+  uint64_t b = addBall(w, 180.0, 0.0, 60.0, m);
+  ASSERT_EQ(w.setWallVelocity(1, -0.5, 0.0), Status::Ok);
+  ASSERT_EQ(w.setTimeStep(0.05), Status::Ok);
+  ASSERT_EQ(w.cycle(4000), Status::Ok) << w.lastError();
+  const ParticleStore &p = w.particles();
+  double overlap = 120.0 - (p.x[at(w, b)] - p.x[at(w, a)]);
+  EXPECT_GT(overlap, 0.55 * 60.0);
+  EXPECT_LT(std::fabs(w.ledger().relativeResidual()), 1e-3);
+}
+
+// A 60 m Hertz sphere hitting a wall at 400 m/s closes 20 m = R/3 per step at DT 0.05 s: the
+// guard stops it once the overlap passes R/2, before the ball can pass through.
+TEST(Energy, GuardStopsAnImpactTooFastToResolve) {
+  World w;
+  ASSERT_EQ(w.setDisk(false), Status::Ok);
+  ASSERT_EQ(w.createWall(0, 0.0, 1000.0, 0.0, -1000.0, 0.0, 0.0, 0.0), Status::Ok);
+  uint64_t a = addBall(w, 100.0, 0.0, 60.0, hertz(2500.0, 2.9e9, 0.2));
+  ASSERT_EQ(w.setVelocity(only(w, a), 1u, -400.0, 0.0, 0.0), Status::Ok);
+  ASSERT_EQ(w.setTimeStep(0.05), Status::Ok);
+  EXPECT_EQ(w.cycle(100), Status::Instability);
+  EXPECT_NE(w.lastError().find("overlap exceeds half the smaller radius"), std::string::npos)
+      << w.lastError();
+}
+
 } // namespace
 } // namespace vbox::test
