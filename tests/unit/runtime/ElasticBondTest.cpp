@@ -120,5 +120,32 @@ TEST(ElasticBond, FreeSpinningPairConservesEnergy) {
   EXPECT_EQ(w.intactBondCount(), 1u);
 }
 
+// A bonded row of the manual's spheres (60 and 80 m, DAMP 0.4, FRIC 0.3) pushed by a wall at
+// 2 m/s against a fixed one, as in the push scene: bonds, Hertz contacts, slip and walls
+// together must not create energy: the residual stays below 1e-3 of the wall's work (a
+// flipped bond moment makes it 1e4 times the work).
+TEST(ElasticBond, PushedBondedRowGainsNoEnergy) {
+  World w;
+  ASSERT_EQ(w.setDisk(false), Status::Ok);
+  ASSERT_EQ(w.createWall(0, 0.0, 1000.0, 0.0, -1000.0, 0.0, 0.0, 0.3), Status::Ok);
+  ASSERT_EQ(w.createWall(1, 700.0, -1000.0, 700.0, 1000.0, 0.0, 0.0, 0.3), Status::Ok);
+  Material m = hertz(2500.0, 2.9e9, 0.2, 0.3, 0.4);
+  double x = 0.0;
+  for (int k = 0; k < 5; ++k) {
+    double r = k % 2 ? 80.0 : 60.0;
+    addBall(w, x + r, 3.0 * (k % 2), r, m);
+    x += 2.0 * r;
+  }
+  ASSERT_EQ(w.createElasticBonds(all(w), kEb, kEb, kSigma, kTau, 1.0, 1.0, true, 0.3),
+            Status::Ok);
+  ASSERT_EQ(w.intactBondCount(), 4u);
+  ASSERT_EQ(w.setWallVelocity(0, 2.0, 0.0), Status::Ok);
+  ASSERT_EQ(w.setTimeStep(0.05), Status::Ok);
+  ASSERT_EQ(w.cycle(600), Status::Ok) << w.lastError();
+  const EnergyLedger &l = w.ledger();
+  EXPECT_GT(l.wallWork, 1e12);
+  EXPECT_LT(std::fabs(l.residual()), 1e-3 * l.wallWork);
+}
+
 } // namespace
 } // namespace vbox::test
