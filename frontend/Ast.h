@@ -83,7 +83,7 @@ struct Coord {
   bool dependsOnTop() const;
 };
 
-struct Interval {
+struct IntervalExpr {
   Coord low, high;
   SourceRange range;
 };
@@ -91,7 +91,7 @@ struct Interval {
 /// One term of a RANGE: a rectangle (X and/or Y interval), P4, ELLIPSE or GROUP.
 struct RangeTerm {
   enum Kind { Rect, P4, Ellipse, Group } kind = Rect;
-  std::optional<Interval> x, y;  // Rect
+  std::optional<IntervalExpr> x, y;  // Rect
   std::array<Point, 4> corners;  // P4, as written (counter-clockwise required)
   Point centre;                  // Ellipse
   Num a, b;                      // Ellipse semi-axes along x and y
@@ -140,7 +140,7 @@ struct RestoreCmd : CommandOf<CommandKind::Restore> {
 struct LoadCmd : CommandOf<CommandKind::Load> {
   std::optional<Word> file;
   std::optional<Num> scale;
-  std::optional<Interval> x, y;
+  std::optional<IntervalExpr> x, y;
 };
 
 /// BOX LEFT <f> RIGHT <f> BOTTOM <f> HEIGHT <f> [KN <f>] [KS <f>] [FRIC <f>]
@@ -172,7 +172,7 @@ struct GenCmd : CommandOf<CommandKind::Gen> {
   std::optional<Int> num;
   std::vector<Num> radii;
   SourceRange radRange;
-  std::optional<Interval> x, y;
+  std::optional<IntervalExpr> x, y;
   std::optional<Colour> colour;
   std::optional<Word> group;
 };

@@ -66,7 +66,7 @@ private:
     }
     os_ << "}";
   }
-  void interval(const char *k, const std::optional<Interval> &iv) {
+  void interval(const char *k, const std::optional<IntervalExpr> &iv) {
     if (!iv) return;
     os_ << " " << k << "=(";
     coord(iv->low);

@@ -2,6 +2,7 @@
 #include "CheckerImpl.h"
 
 #include "Spelling.h"
+#include "select/Selector.h"
 
 #include <cmath>
 
@@ -48,47 +49,25 @@ std::optional<double> Checker::evaluate(const Coord &c, bool report) {
   return stack.back();
 }
 
-void Checker::checkInterval(const Interval &iv) {
+void Checker::checkInterval(const IntervalExpr &iv, const char *axis) {
   std::optional<double> lo = evaluate(iv.low, true), hi = evaluate(iv.high, true);
-  if (lo && hi && *lo > *hi)
-    diags_.report(iv.low.range.begin, diag::err_min_above_max) << *lo << *hi << iv.low.range << iv.high.range;
+  if (!lo || !hi) return;
+  if (std::optional<InputError> err = validateInterval(axis, Interval{*lo, *hi}))
+    diags_.report(iv.low.range.begin, diag::err_interval_invalid) << err->message << iv.low.range << iv.high.range;
 }
-
-namespace {
-double cross(const Point &o, const Point &a, const Point &b) {
-  return (a.x.value - o.x.value) * (b.y.value - o.y.value) - (a.y.value - o.y.value) * (b.x.value - o.x.value);
-}
-bool segmentsCross(const Point &a, const Point &b, const Point &c, const Point &d) {
-  double d1 = cross(c, d, a), d2 = cross(c, d, b), d3 = cross(a, b, c), d4 = cross(a, b, d);
-  return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
-}
-} // namespace
 
 void Checker::checkRange(const RangeExpr &range) {
   for (const RangeTerm &t : range.terms) {
     switch (t.kind) {
     case RangeTerm::Rect:
-      if (t.x) checkInterval(*t.x);
-      if (t.y) checkInterval(*t.y);
+      if (t.x) checkInterval(*t.x, "x");
+      if (t.y) checkInterval(*t.y, "y");
       break;
     case RangeTerm::P4: {
-      const auto &p = t.corners;
-      // Opposite edges 0-1/2-3 and 1-2/3-0 must not cross.
-      if (segmentsCross(p[0], p[1], p[2], p[3])) {
-        diags_.report(t.range.begin, diag::err_p4_self_intersecting) << "1-2" << "3-4" << t.range;
-        break;
-      }
-      if (segmentsCross(p[1], p[2], p[3], p[0])) {
-        diags_.report(t.range.begin, diag::err_p4_self_intersecting) << "2-3" << "4-1" << t.range;
-        break;
-      }
-      double area2 = 0;
-      for (int i = 0; i < 4; ++i) {
-        const Point &a = p[i], &b = p[(i + 1) % 4];
-        area2 += a.x.value * b.y.value - b.x.value * a.y.value;
-      }
-      if (area2 < 0) diags_.report(t.range.begin, diag::err_p4_clockwise) << t.range;
-      else if (!(area2 > 0)) diags_.report(t.range.begin, diag::err_p4_degenerate) << t.range;
+      double x[4], y[4];
+      for (int i = 0; i < 4; ++i) x[i] = t.corners[i].x.value, y[i] = t.corners[i].y.value;
+      if (std::optional<InputError> err = validateQuad(x, y))
+        diags_.report(t.range.begin, diag::err_p4_invalid) << err->message << t.range;
       break;
     }
     case RangeTerm::Ellipse:

@@ -50,7 +50,8 @@ std::string signature(const Population &p) {
     }
     s += p.anyGroup ? '\2' : '\1';
   }
-  for (const PossibleValue *v : {&p.density, &p.shear, &p.poiss, &p.kn, &p.ks, &p.fric, &p.ebmod, &p.gbmod}) {
+  for (const PossibleValue *v :
+       {&p.density, &p.shear, &p.poiss, &p.kn, &p.ks, &p.fric, &p.ebmod, &p.gbmod, &p.damp}) {
     put(&v->lo, sizeof v->lo);
     put(&v->hi, sizeof v->hi);
     s += char(v->maybeUnset);
@@ -61,8 +62,8 @@ std::string signature(const Population &p) {
 }
 
 auto kindKey(const stability::MaterialKind &k) {
-  return std::tuple(int(k.model), k.density, k.kn, k.ks, k.shear, k.poiss, k.radius, k.fric, k.bondEbmod,
-                    k.bondGbmod, k.contactBond);
+  return std::tuple(int(k.model), k.density, k.kn, k.ks, k.shear, k.poiss, k.radius, k.fric, k.damp,
+                    k.bondEbmod, k.bondGbmod, k.contactBond);
 }
 
 bool sameScene(const stability::SceneInput &a, const stability::SceneInput &b) {
@@ -163,6 +164,7 @@ void Checker::applyMaterial(const PropCmd &p) {
     apply(pop.fric, p.fric, certain);
     apply(pop.ebmod, p.ebmod, certain);
     apply(pop.gbmod, p.gbmod, certain);
+    apply(pop.damp, p.damp, certain);
     bool linear = !p.hertz && (p.kn || p.ks);
     if (p.hertz || linear) {
       if (certain) {
@@ -250,6 +252,9 @@ void Checker::checkRunPhase(const Command &run) {
         k.poiss = pop.poiss.everSet() ? pop.poiss.hi : 0.0;
         k.radius = r;
         k.fric = pop.fric.everSet() ? pop.fric.hi : 0.0;
+        // Local damping lowers the limit (stability::localDampingFactor): the largest DAMP
+        // the particles may hold; unset is the engine's 0.
+        k.damp = pop.damp.everSet() ? std::max(0.0, pop.damp.hi) : 0.0;
         k.bondEbmod = pop.ebmod.everSet() ? pop.ebmod.hi : 0.0;
         k.bondGbmod = pop.gbmod.everSet() ? pop.gbmod.hi : 0.0;
         k.contactBond = pop.maybeContactBond;
@@ -270,6 +275,7 @@ void Checker::checkRunPhase(const Command &run) {
   scene.load.gravity = gravity_;
   scene.load.pileHeight = std::max(0.0, pileTop_ - pileBottom_);
   scene.load.impactSpeed = fastestSpeed_;
+  if (startingPack_) stability::applyPackStatistics(scene, *startingPack_);
   // Most runs of a long script repeat the scene of the run before.
   if (!lastScene_ || !sameScene(*lastScene_, scene)) {
     lastEstimate_ = stability::estimateScene(scene);
@@ -291,11 +297,33 @@ void Checker::checkRunPhase(const Command &run) {
       diags_.report(run.nameRange.begin, diag::note_run_starts_here) << run.nameRange;
     }
   }
+  if (phase.dt) checkWallSpeeds(run, *phase.dt);
   lastPhase_ = phase;
   lastWallsVersion_ = wallsVersion_;
   lastGravity_ = gravity_;
   lastSpeed_ = fastestSpeed_;
   facts_.phases.push_back(phase);
+}
+
+/// A wall that advances a large part of the smallest radius per step (classifyWallSpeed):
+/// each wall is reported once for a given speed, DT and radius.
+void Checker::checkWallSpeeds(const Command &run, double dt) {
+  double minRadius = std::numeric_limits<double>::infinity();
+  for (size_t i : compactLive(livePopulations_))
+    for (double r : populations_[i].radii) minRadius = std::min(minRadius, r);
+  if (!std::isfinite(minRadius)) return;
+  for (auto &[id, w] : walls_) {
+    double speed = std::hypot(w.xv, w.yv);
+    if (!w.velocityKnown || !w.velocitySetBy || speed == 0) continue;
+    stability::Verdict verdict = stability::classifyWallSpeed(speed, dt, minRadius);
+    auto key = std::tuple(speed, dt, minRadius);
+    if (verdict == stability::Verdict::Stable || w.reportedSpeed == key) continue;
+    w.reportedSpeed = key;
+    bool refused = verdict == stability::Verdict::Refused;
+    diags_.report(run.nameRange.begin, refused ? diag::err_wall_too_fast : diag::warn_wall_fast)
+        << id << speed * dt << dt << minRadius << run.nameRange;
+    diags_.report(w.velocitySetBy->nameRange.begin, diag::note_wall_velocity_here) << id << w.velocitySetBy->range;
+  }
 }
 
 } // namespace vbox

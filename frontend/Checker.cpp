@@ -184,41 +184,88 @@ void Checker::checkRestore(const RestoreCmd &c) {
     facts_.restores.push_back({&c, *path});
 }
 
+SourceLoc Checker::dataFileLoc(FileId file, const InputError &err) const {
+  // The reader names places `path:line[:col]`, path being the buffer's name.
+  const std::string &name = sm_.bufferName(file);
+  std::string_view where = err.location;
+  if (where.size() <= name.size() || where.substr(0, name.size()) != name || where[name.size()] != ':')
+    return sm_.locFor(file, 0);
+  where.remove_prefix(name.size() + 1);
+  uint32_t line = 0, column = 1;
+  size_t i = 0;
+  for (; i < where.size() && where[i] >= '0' && where[i] <= '9'; ++i) line = line * 10 + uint32_t(where[i] - '0');
+  if (i < where.size() && where[i] == ':') {
+    column = 0;
+    for (++i; i < where.size() && where[i] >= '0' && where[i] <= '9'; ++i)
+      column = column * 10 + uint32_t(where[i] - '0');
+  }
+  std::string_view text = sm_.bufferText(file);
+  size_t offset = text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0; // the reader skips a byte-order mark
+  for (uint32_t l = 1; l < line && offset < text.size(); ++l) {
+    size_t nl = text.find('\n', offset);
+    offset = nl == std::string_view::npos ? text.size() : nl + 1;
+  }
+  return sm_.locFor(file, uint32_t(std::min(text.size(), offset + (column > 0 ? column - 1 : 0))));
+}
+
 void Checker::checkLoad(const LoadCmd &c) {
-  if (c.scale && !(c.scale->value > 0))
-    diags_.report(c.scale->range.begin, diag::err_load_scale) << c.scale->value << c.scale->range;
-  for (const auto *iv : {&c.x, &c.y})
-    if (*iv) checkInterval(**iv);
+  LoadRequest request;
+  if (c.scale) {
+    LoadRequest scaleOnly;
+    scaleOnly.scale = c.scale->value;
+    if (std::optional<InputError> err = validateLoad(scaleOnly))
+      diags_.report(c.scale->range.begin, diag::err_load_scale) << err->message << c.scale->range;
+    else request.scale = c.scale->value;
+  }
+  struct Window {
+    const std::optional<IntervalExpr> &iv;
+    const char *axis;
+    std::optional<Interval> &into;
+  } windows[] = {{c.x, "x", request.x}, {c.y, "y", request.y}};
+  for (const Window &w : windows) {
+    if (!w.iv) continue;
+    checkInterval(*w.iv, w.axis);
+    std::optional<double> lo = evaluate(w.iv->low, false), hi = evaluate(w.iv->high, false);
+    if (lo && hi && !validateInterval(w.axis, Interval{*lo, *hi})) w.into = Interval{*lo, *hi};
+  }
   if (!c.file) return;
   std::optional<std::string> path = resolveFile(*c.file, false);
   if (!path) return;
   FileId file = FileId(sm_.bufferCount() - 1);
-  XyrContents contents = readXyrFile(sm_, file, diags_, c.file->range);
-  double scale = c.scale && c.scale->value > 0 ? c.scale->value : 1.0;
-  std::vector<XyrParticle> kept;
-  for (XyrParticle p : contents.particles) {
-    p.x *= scale, p.y *= scale, p.r *= scale;
-    if (c.x && (p.x < c.x->low.value || p.x > c.x->high.value)) continue;
-    if (c.y && (p.y < c.y->low.value || p.y > c.y->high.value)) continue;
-    kept.push_back(std::move(p));
+  LoadResult loaded = parseXyr(sm_.bufferText(file), sm_.bufferName(file), request);
+  for (const InputError &err : loaded.errors) {
+    diags_.report(dataFileLoc(file, err), diag::err_xyr_line) << err.message;
+    diags_.report(c.file->range.begin, diag::note_loaded_here) << c.file->range;
   }
-  if (kept.empty() && contents.errors == 0)
+  const XyrParticles &kept = loaded.particles;
+  if (kept.r.empty() && loaded.errors.empty())
     diags_.report(c.file->range.begin, diag::warn_xyr_empty) << c.file->text << c.file->range;
-  if (!kept.empty()) {
+  if (!kept.r.empty()) {
     Population pop;
     pop.origin = &c;
-    double rMin = kept[0].r, rMax = kept[0].r;
-    pop.yLow = kept[0].y, pop.yHigh = kept[0].y;
-    for (const XyrParticle &p : kept) {
-      rMin = std::min(rMin, p.r), rMax = std::max(rMax, p.r);
-      pop.yLow = std::min(pop.yLow, p.y - p.r), pop.yHigh = std::max(pop.yHigh, p.y + p.r);
-      pop.groups.insert(toLower(p.group));
-      if (!p.group.empty()) assignGroup(Word{p.group, c.file->range}, c);
+    double rMin = kept.r[0], rMax = kept.r[0];
+    pop.yLow = kept.y[0], pop.yHigh = kept.y[0];
+    std::vector<bool> groupSeen(kept.groupNames.size(), false);
+    for (size_t i = 0; i < kept.r.size(); ++i) {
+      rMin = std::min(rMin, kept.r[i]), rMax = std::max(rMax, kept.r[i]);
+      pop.yLow = std::min(pop.yLow, kept.y[i] - kept.r[i]), pop.yHigh = std::max(pop.yHigh, kept.y[i] + kept.r[i]);
+      if (kept.group[i] == kNoGroup) pop.groups.insert("");
+      else groupSeen[size_t(kept.group[i])] = true;
     }
+    for (size_t g = 0; g < groupSeen.size(); ++g)
+      if (groupSeen[g]) {
+        pop.groups.insert(toLower(kept.groupNames[g]));
+        assignGroup(Word{kept.groupNames[g], c.file->range}, c);
+      }
     pop.radii = rMin == rMax ? std::vector<double>{rMin} : std::vector<double>{rMin, rMax};
     addPopulation(std::move(pop));
+    // Particles that start in contact load it from the first step (docs/stability.md §4).
+    stability::PackStatistics pack = stability::packStatistics(kept.x.data(), kept.y.data(), kept.r.data(), kept.r.size());
+    if (!startingPack_) startingPack_ = pack;
+    startingPack_->maxOverlapRatio = std::max(startingPack_->maxOverlapRatio, pack.maxOverlapRatio);
+    startingPack_->maxCoordination = std::max(startingPack_->maxCoordination, pack.maxCoordination);
   }
-  facts_.loads.push_back({&c, *path, std::move(kept)});
+  facts_.loads.push_back({&c, *path, std::move(loaded.particles)});
 }
 
 void Checker::checkBox(const BoxCmd &c) {
@@ -294,6 +341,7 @@ void Checker::checkWall(const WallCmd &c) {
   if (c.fric) s.fric = c.fric->value;
   if (c.xv) s.xv = c.xv->value;
   if (c.yv) s.yv = c.yv->value;
+  if (c.xv || c.yv) s.velocitySetBy = &c;
   if (c.xv && c.yv) s.velocityKnown = true;
   else if ((c.xv || c.yv) && s.created) s.velocityKnown = true;
   if ((c.xv && c.xv->value != 0) || (c.yv && c.yv->value != 0)) {
@@ -327,7 +375,7 @@ void Checker::checkGenInBox(const GenCmd &g) {
   const BoxBounds &b = *box_;
   struct Axis {
     const char *name;
-    const std::optional<Interval> &iv;
+    const std::optional<IntervalExpr> &iv;
     double lo, hi;
   } axes[] = {{"X", g.x, b.left, b.right}, {"Y", g.y, b.bottom, b.top}};
   for (const Axis &a : axes) {
@@ -348,8 +396,8 @@ void Checker::checkGen(const GenCmd &c) {
       diags_.report(r.range.begin, diag::err_not_positive) << "GEN radius" << r.value << r.range;
       radiiOk = false;
     }
-  if (c.x) checkInterval(*c.x);
-  if (c.y) checkInterval(*c.y);
+  if (c.x) checkInterval(*c.x, "x");
+  if (c.y) checkInterval(*c.y, "y");
   if (c.group) assignGroup(*c.group, c);
   if (c.x && c.y) {
     if (box_) checkGenInBox(c);

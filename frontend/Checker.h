@@ -13,8 +13,8 @@
 
 #include "Ast.h"
 #include "Diagnostic.h"
-#include "XyrFile.h"
 
+#include "generate/LoadXyr.h"
 #include "stability/CriticalTimeStep.h"
 
 #include <map>
@@ -40,7 +40,7 @@ struct WallFacts {
 struct LoadFacts {
   const LoadCmd *command = nullptr;
   std::string path;                 // as resolved (script directory + name)
-  std::vector<XyrParticle> particles;
+  XyrParticles particles;           // as the runtime reads them: scaled and windowed
 };
 
 /// A RES checkpoint: only its existence and readability are checked so far

@@ -7,6 +7,7 @@
 
 #include <limits>
 #include <set>
+#include <tuple>
 #include <unordered_map>
 
 namespace vbox {
@@ -37,7 +38,7 @@ struct Population {
   std::set<std::string> groups;       // lower-case names its particles may carry ("" = none)
   bool anyGroup = false;              // too many names to follow: may carry any group
   static constexpr size_t kMaxTrackedGroups = 64; // keeps a script of many groups linear
-  PossibleValue density, shear, poiss, kn, ks, fric, ebmod, gbmod;
+  PossibleValue density, shear, poiss, kn, ks, fric, ebmod, gbmod, damp;
   bool maybeHertz = false, maybeLinear = false, modelMaybeUnset = true, maybeContactBond = false;
   bool reportedMissing = false;
   bool merged = false; // joined into another population; skipped everywhere
@@ -64,7 +65,8 @@ public:
   void checkRange(const RangeExpr &range);
   /// The value of a coordinate now, if known ({top} is known only at run time).
   std::optional<double> evaluate(const Coord &c, bool report);
-  void checkInterval(const Interval &iv);
+  /// Checks an interval by the runtime's rule (validateInterval); `axis` is "x" or "y".
+  void checkInterval(const IntervalExpr &iv, const char *axis);
 
   // CheckTimeStep.cpp
   void applyMaterial(const PropCmd &p);
@@ -73,6 +75,8 @@ public:
 private:
   void checkCommand(const Command &c);
   void checkLoad(const LoadCmd &c);
+  /// Where in LOAD file `file` the shared reader's error points.
+  SourceLoc dataFileLoc(FileId file, const InputError &err) const;
   void checkRestore(const RestoreCmd &c);
   void checkBox(const BoxCmd &c);
   void checkWall(const WallCmd &c);
@@ -114,6 +118,8 @@ private:
     bool velocityKnown = true;
     double xv = 0, yv = 0;
     double kn = 0, ks = 0, fric = 0;
+    const WallCmd *velocitySetBy = nullptr; // the last WALL command giving XV or YV
+    std::optional<std::tuple<double, double, double>> reportedSpeed; // speed, DT, radius
   };
   std::map<int64_t, WallState> walls_;
   std::unordered_map<int64_t, const BallCmd *> balls_;
@@ -156,6 +162,9 @@ private:
   std::vector<const WallCmd *> wallsAwaitingBox_;
   std::vector<const GenCmd *> gensAwaitingBox_;
   std::optional<std::pair<double, double>> lastReportedStep_;
+  /// Contacts of the packs that start touching (LOAD files), folded into every estimate.
+  std::optional<stability::PackStatistics> startingPack_;
+  void checkWallSpeeds(const Command &run, double dt);
   std::optional<stability::SceneInput> lastScene_;
   std::optional<RunPhaseFacts> lastPhase_;
   unsigned wallsVersion_ = 0, lastWallsVersion_ = 0; // bumped by every WALL command

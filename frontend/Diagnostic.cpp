@@ -44,11 +44,20 @@ const char *severityName(Severity s) {
 
 const DiagInfo &diagInfo(diag::DiagId id) { return kDiagTable[id]; }
 
-std::string formatNumber(double v) {
+std::string formatNumber(double v, int maxDigits) {
   if (std::isnan(v)) return "nan";
   if (std::isinf(v)) return v < 0 ? "-inf" : "inf";
   char buf[64];
   auto res = std::to_chars(buf, buf + sizeof buf, v);
+  std::string_view shortest(buf, size_t(res.ptr - buf));
+  // Significant digits of the shortest form: past maxDigits they are binary noise of a
+  // computed value (1.2000000000000002e-07), shown rounded instead.
+  std::string_view mantissa = shortest.substr(0, shortest.find('e'));
+  int digits = 0;
+  bool leading = true;
+  for (char c : mantissa)
+    if (c >= '0' && c <= '9' && !(leading && c == '0')) ++digits, leading = false;
+  if (digits > maxDigits) res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, maxDigits);
   std::string s(buf, res.ptr);
   // Keep a visible decimal point for integral values the way scripts write them.
   if (s.find_first_of(".e") == std::string::npos) s += ".0";
@@ -76,7 +85,7 @@ DiagnosticBuilder &DiagnosticBuilder::operator<<(int64_t v) {
   return *this;
 }
 DiagnosticBuilder &DiagnosticBuilder::operator<<(double v) {
-  args_.push_back(formatNumber(v));
+  args_.push_back(formatNumber(v, kReadableDigits));
   return *this;
 }
 DiagnosticBuilder &DiagnosticBuilder::operator<<(SourceRange r) {

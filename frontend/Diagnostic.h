@@ -83,8 +83,12 @@ private:
   std::vector<std::string> args_;
 };
 
-/// Shortest decimal text that reads back as the same double ("5e-02" -> "0.05").
-std::string formatNumber(double v);
+/// Shortest decimal text that reads back as the same double ("5e-02" -> "0.05"), rounded to
+/// `maxDigits` significant digits when it needs more.
+std::string formatNumber(double v, int maxDigits = 17);
+/// What messages show: 15 digits hide the noise of computed values (1.2e-07, not
+/// 1.2000000000000002e-07) and keep every number a script can usefully write.
+inline constexpr int kReadableDigits = 15;
 
 class DiagnosticsEngine {
 public:

@@ -772,7 +772,7 @@ bool Parser::parseRangeTerm(Command &cmd, RangeTerm &term) {
     for (int i = 0; i < 2; ++i) {
       KeyValue kv;
       if (!parseValue(kRangeKeys[axis == Keyword::X ? 0 : 1], keyTok, kv)) return false;
-      (axis == Keyword::X ? term.x : term.y) = Interval{kv.coords[0], kv.coords[1], kv.range};
+      (axis == Keyword::X ? term.x : term.y) = IntervalExpr{kv.coords[0], kv.coords[1], kv.range};
       const Token &n = peek();
       if (i == 1 || !n.is(TokenKind::Word)) break;
       bool otherAmb = false;
@@ -887,9 +887,9 @@ template <class T> const T *findKey(const std::vector<T> &kvs, Keyword k) {
   cmd->FIELD = Point{kv->nums[0], kv->nums[1], SourceRange::join(kv->nums[0].range, kv->nums[1].range)}
 #define KV_INTERVAL(FIELD, KEY)                                                                              \
   if (auto *kv = findKey(keys, Keyword::KEY)) {                                                              \
-    Interval iv;                                                                                             \
-    if (!kv->coords.empty()) iv = Interval{kv->coords[0], kv->coords[1], kv->range};                         \
-    else iv = Interval{Coord{kv->nums[0].value, {}, kv->nums[0].range}, Coord{kv->nums[1].value, {}, kv->nums[1].range}, kv->range}; \
+    IntervalExpr iv;                                                                                             \
+    if (!kv->coords.empty()) iv = IntervalExpr{kv->coords[0], kv->coords[1], kv->range};                         \
+    else iv = IntervalExpr{Coord{kv->nums[0].value, {}, kv->nums[0].range}, Coord{kv->nums[1].value, {}, kv->nums[1].range}, kv->range}; \
     cmd->FIELD = iv;                                                                                         \
   }
 

@@ -92,7 +92,7 @@ private:
     }
     return Value::expression(std::move(steps));
   }
-  Range range(const vbox::Interval &i) const { return {coord(i.low), coord(i.high)}; }
+  Range range(const vbox::IntervalExpr &i) const { return {coord(i.low), coord(i.high)}; }
 
   Selector selector(const std::optional<RangeExpr> &expr) {
     Selector s;

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 using namespace vbox;
@@ -87,12 +88,22 @@ TEST(Checker, LoadFileParticlesAndGroups) {
   Checked c("LOAD p.dat SCALE 2\nPROP COLOR red RANGE GROUP base\nSTOP\n", dir);
   EXPECT_TRUE(c.result.ok);
   ASSERT_EQ(c.result.facts.loads.size(), 1u);
-  ASSERT_EQ(c.result.facts.loads[0].particles.size(), 2u);
-  EXPECT_DOUBLE_EQ(c.result.facts.loads[0].particles[1].r, 4.0);
+  ASSERT_EQ(c.result.facts.loads[0].particles.r.size(), 2u);
+  EXPECT_DOUBLE_EQ(c.result.facts.loads[0].particles.r[1], 4.0);
   EXPECT_EQ(c.result.facts.groups, std::vector<std::string>{"base"});
 }
 
 TEST(Checker, ImpleOnAWallAtRest) {
   Checked c("START\nWALL ID 1 NODES (0 0) (0 10)\nSET DT 1\nIMPLE WALL ID 1 XMOVE 10\nSTOP\n");
   EXPECT_TRUE(c.has(diag::err_imple_wall_at_rest));
+}
+
+TEST(Diagnostics, NumbersInMessagesAreReadable) {
+  const double noisy = std::nextafter(1.2e-7, 1.0); // 1.2000000000000002e-07, as arithmetic makes it
+  EXPECT_EQ(formatNumber(noisy), "1.2000000000000002e-07"); // exact where round trips matter
+  EXPECT_EQ(formatNumber(noisy, kReadableDigits), "1.2e-07");
+  EXPECT_EQ(formatNumber(0.1 + 0.2, kReadableDigits), "0.3");
+  EXPECT_EQ(formatNumber(4000.0, kReadableDigits), "4000.0");
+  EXPECT_EQ(formatNumber(0.05, kReadableDigits), "0.05");
+  EXPECT_EQ(formatNumber(123456789.125, kReadableDigits), "123456789.125");
 }
