@@ -2,8 +2,10 @@
 # the PDF's line wraps, glued keywords and page-break marks are repaired. Check it with
 #   vboxc --check examples/syn_erosion.py
 # It resumes from 0000046000.sav, the checkpoint push.py writes at step 46000. The file of
-# that name beside it is a fixture for checking only (vboxc --check can so far only test
-# that a checkpoint exists and is readable); run push.py to make the real one.
+# that name beside it is a real but small checkpoint (55 settled particles of push.py's
+# material and walls 0-2) made by our runtime with tests/unit/frontend/MakeCheckpoint.cpp
+# (`make_checkpoint examples/0000046000.sav`), since compiled scenes do not write SAV yet;
+# vboxc --check reads it (header, feature set, particles, DT). Run push.py for the real one.
 #####
 # title: 同构造沉积
 # date: 2019-01-19

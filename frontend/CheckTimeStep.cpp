@@ -203,7 +203,7 @@ void Checker::checkRunPhase(const Command &run) {
   phase.dt = frac_ ? std::nullopt : dt_;
   phase.frac = frac_;
   phase.diskMasses = diskMasses_;
-  if (facts_.restoredState || populations_.empty()) {
+  if ((facts_.restoredState && !restoredParticles_) || populations_.empty()) {
     facts_.phases.push_back(phase);
     return;
   }

@@ -2,6 +2,7 @@
 #include "CheckerImpl.h"
 
 #include "Spelling.h"
+#include "io/WorldCheckpoint.h"
 
 #include <algorithm>
 #include <cmath>
@@ -47,7 +48,7 @@ void Checker::assignGroup(const Word &group, const Command &by) {
     it->second.spelling = group.text;
     it->second.firstAssigned = &by;
     it->second.range = group.range;
-    it->second.fromFile = by.kind == CommandKind::Load;
+    it->second.fromFile = by.kind == CommandKind::Load || by.kind == CommandKind::Restore;
     groupOrder_.push_back(key);
     facts_.groups.push_back(group.text);
   }
@@ -180,8 +181,74 @@ void Checker::checkCommand(const Command &c) {
 void Checker::checkRestore(const RestoreCmd &c) {
   facts_.restoredState = true;
   if (!c.file) return;
-  if (std::optional<std::string> path = resolveFile(*c.file, true))
-    facts_.restores.push_back({&c, *path});
+  std::optional<std::string> path = resolveFile(*c.file, true);
+  if (!path) return;
+  FileId file = FileId(sm_.bufferCount() - 1);
+  // The runtime's own reader: a truncated, corrupted, foreign or newer file is named here.
+  io::Checkpoint checkpoint;
+  io::IoStatus status = io::decodeCheckpoint(sm_.bufferText(file), *path, checkpoint);
+  if (status.ok()) status = restoredParticles(c, checkpoint, *path);
+  if (!status.ok()) {
+    diags_.report(c.file->range.begin, diag::err_checkpoint_invalid) << status.message() << c.file->range;
+    diags_.report(c.file->range.begin, diag::note_file_made_by) << ".sav";
+    return;
+  }
+  facts_.restores.push_back({&c, *path, checkpoint.features, checkpoint.step});
+}
+
+io::IoStatus Checker::restoredParticles(const RestoreCmd &c, const io::Checkpoint &checkpoint, const std::string &path) {
+  const io::SavTable *table = checkpoint.table(io::kSavParticles);
+  if (!table) return io::IoStatus::failure(path, "it has no particle table");
+  if (table->rows() == 0) return io::IoStatus::success(); // no particles: nothing to estimate
+  std::vector<double> x, y, r, mass;
+  std::vector<std::uint8_t> model;
+  struct Column {
+    const char *name;
+    PossibleValue Population::*value;
+  } columns[] = {{"density", &Population::density}, {"shear", &Population::shear}, {"poiss", &Population::poiss},
+                 {"kn", &Population::kn},           {"ks", &Population::ks},       {"fric", &Population::fric},
+                 {"damp", &Population::damp}};
+  for (auto [name, out] : {std::pair{"x", &x}, std::pair{"y", &y}, std::pair{"radius", &r}, std::pair{"mass", &mass}})
+    if (io::IoStatus s = table->get(name, *out, path); !s.ok()) return s;
+  if (io::IoStatus s = table->get("model", model, path); !s.ok()) return s;
+  // Its particles, with the materials they hold, start the run (a population of known values).
+  Population pop;
+  pop.origin = &c;
+  pop.anyGroup = true;
+  pop.modelMaybeUnset = false;
+  std::vector<double> values;
+  for (const Column &col : columns) {
+    if (io::IoStatus s = table->get(col.name, values, path); !s.ok()) return s;
+    PossibleValue &v = pop.*col.value;
+    for (double value : values) v.assign(value, false);
+    v.maybeUnset = false;
+  }
+  double rMin = r[0], rMax = r[0];
+  pop.yLow = y[0], pop.yHigh = y[0];
+  for (size_t i = 0; i < r.size(); ++i) {
+    rMin = std::min(rMin, r[i]), rMax = std::max(rMax, r[i]);
+    pop.yLow = std::min(pop.yLow, y[i] - r[i]), pop.yHigh = std::max(pop.yHigh, y[i] + r[i]);
+    (model[i] == VBOX_MODEL_HERTZ ? pop.maybeHertz : pop.maybeLinear) = true;
+  }
+  pop.radii = rMin == rMax ? std::vector<double>{rMin} : std::vector<double>{rMin, rMax};
+  // Disc or sphere masses, as the run that wrote it had them.
+  diskMasses_ = std::fabs(mass[0] - pop.density.lo * M_PI * r[0] * r[0]) <= 1e-9 * mass[0] ||
+                std::fabs(mass[0] - pop.density.hi * M_PI * r[0] * r[0]) <= 1e-9 * mass[0];
+  for (const std::string &g : checkpoint.groupNames) assignGroup(Word{g, c.file->range}, c);
+  addPopulation(std::move(pop));
+  restoredParticles_ = true;
+  addStartingPack(x, y, r);
+  double dt = 0;
+  if (checkpoint.value("dt", dt, path).ok() && dt > 0 && !dt_) dt_ = dt, dtRange_ = c.file->range;
+  return io::IoStatus::success();
+}
+
+void Checker::addStartingPack(const std::vector<double> &x, const std::vector<double> &y,
+                              const std::vector<double> &r) {
+  stability::PackStatistics pack = stability::packStatistics(x.data(), y.data(), r.data(), r.size());
+  if (!startingPack_) startingPack_ = pack;
+  startingPack_->maxOverlapRatio = std::max(startingPack_->maxOverlapRatio, pack.maxOverlapRatio);
+  startingPack_->maxCoordination = std::max(startingPack_->maxCoordination, pack.maxCoordination);
 }
 
 SourceLoc Checker::dataFileLoc(FileId file, const InputError &err) const {
@@ -260,10 +327,7 @@ void Checker::checkLoad(const LoadCmd &c) {
     pop.radii = rMin == rMax ? std::vector<double>{rMin} : std::vector<double>{rMin, rMax};
     addPopulation(std::move(pop));
     // Particles that start in contact load it from the first step (docs/stability.md §4).
-    stability::PackStatistics pack = stability::packStatistics(kept.x.data(), kept.y.data(), kept.r.data(), kept.r.size());
-    if (!startingPack_) startingPack_ = pack;
-    startingPack_->maxOverlapRatio = std::max(startingPack_->maxOverlapRatio, pack.maxOverlapRatio);
-    startingPack_->maxCoordination = std::max(startingPack_->maxCoordination, pack.maxCoordination);
+    addStartingPack(kept.x, kept.y, kept.r);
   }
   facts_.loads.push_back({&c, *path, std::move(loaded.particles)});
 }

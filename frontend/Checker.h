@@ -43,11 +43,12 @@ struct LoadFacts {
   XyrParticles particles;           // as the runtime reads them: scaled and windowed
 };
 
-/// A RES checkpoint: only its existence and readability are checked so far
-/// (the SAV format belongs to runtime/io).
+/// A RES checkpoint, read and checked by the runtime's reader (runtime/io/SavFormat.h).
 struct RestoreFacts {
   const RestoreCmd *command = nullptr;
   std::string path;
+  std::uint64_t features = 0; // the feature bits of the program that wrote it
+  std::uint64_t step = 0;     // the step it was written at
 };
 
 /// One CYC or IMPLE and the time step it runs with.

@@ -5,6 +5,8 @@
 
 #include "Checker.h"
 
+#include "io/SavFormat.h"
+
 #include <limits>
 #include <set>
 #include <tuple>
@@ -78,6 +80,11 @@ private:
   /// Where in LOAD file `file` the shared reader's error points.
   SourceLoc dataFileLoc(FileId file, const InputError &err) const;
   void checkRestore(const RestoreCmd &c);
+  /// The checkpoint's particles as a population of known materials, and its pack and DT.
+  io::IoStatus restoredParticles(const RestoreCmd &c, const io::Checkpoint &checkpoint, const std::string &path);
+  bool restoredParticles_ = false;
+  /// Particles that start in contact (a LOAD file, a checkpoint): their pack statistics.
+  void addStartingPack(const std::vector<double> &x, const std::vector<double> &y, const std::vector<double> &r);
   void checkBox(const BoxCmd &c);
   void checkWall(const WallCmd &c);
   void checkBall(const BallCmd &c);

@@ -15,7 +15,8 @@ set(fuzzer "${CMAKE_CURRENT_BINARY_DIR}/vboxc-frontend-fuzzer")
 # The runtime rules the checker calls (time step, RANGE, the LOAD reader), compiled with it.
 set(runtime_src "${CMAKE_SOURCE_DIR}/runtime/stability/CriticalTimeStep.cpp"
     "${CMAKE_SOURCE_DIR}/runtime/select/Selector.cpp" "${CMAKE_SOURCE_DIR}/runtime/generate/LoadXyr.cpp"
-    "${CMAKE_SOURCE_DIR}/runtime/io/AtomicFile.cpp" "${CMAKE_SOURCE_DIR}/runtime/io/IoStatus.cpp")
+    "${CMAKE_SOURCE_DIR}/runtime/io/AtomicFile.cpp" "${CMAKE_SOURCE_DIR}/runtime/io/IoStatus.cpp"
+    "${CMAKE_SOURCE_DIR}/runtime/io/SavReader.cpp" "${CMAKE_SOURCE_DIR}/runtime/io/SavWriter.cpp")
 file(GLOB frontend_headers "${CMAKE_SOURCE_DIR}/frontend/*.h" "${CMAKE_SOURCE_DIR}/frontend/*.def"
      "${CMAKE_SOURCE_DIR}/runtime/stability/*.h" "${CMAKE_SOURCE_DIR}/runtime/select/*.h"
      "${CMAKE_SOURCE_DIR}/runtime/generate/LoadXyr.h" "${CMAKE_SOURCE_DIR}/runtime/io/*.h")
@@ -24,9 +25,9 @@ add_custom_command(
   COMMAND "${VBOXC_CLANGXX19}" -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined
           -fno-sanitize-recover=undefined -ffp-contract=off
           "-DFUZZ_FILES_DIR=\"${CMAKE_SOURCE_DIR}/tests/lit/Inputs\""
-          -I "${CMAKE_SOURCE_DIR}/frontend" -I "${CMAKE_SOURCE_DIR}/runtime"
+          -I "${CMAKE_SOURCE_DIR}/frontend" -I "${CMAKE_SOURCE_DIR}/runtime" -I "${CMAKE_SOURCE_DIR}/runtime/include"
           "${CMAKE_CURRENT_SOURCE_DIR}/FrontendFuzzer.cpp" ${VBOXC_FRONTEND_SOURCES} ${runtime_src}
-          -o "${fuzzer}"
+          -lxxhash -o "${fuzzer}"
   DEPENDS FrontendFuzzer.cpp ${VBOXC_FRONTEND_SOURCES} ${runtime_src} ${frontend_headers}
   COMMENT "Building the front-end fuzzer with clang-19 (ASan, UBSan, libFuzzer)"
   VERBATIM)

@@ -1,6 +1,7 @@
 //===- CheckerTest.cpp - facts and errors of the checker (LANGUAGE.md §9) --===//
 #include "Checker.h"
 #include "Parser.h"
+#include "io/SavFormat.h"
 
 #include <gtest/gtest.h>
 
@@ -74,7 +75,9 @@ TEST(Checker, AllErrorsInOnePass) {
 
 TEST(Checker, RestoreMakesWallsAndGroupsUnknownNotMissing) {
   std::string dir = ::testing::TempDir();
-  std::ofstream(dir + "/r.sav") << "x";
+  io::Checkpoint empty; // a checkpoint of a world without particles
+  empty.tables.emplace_back("particles", 0);
+  std::ofstream(dir + "/r.sav", std::ios::binary) << io::encodeCheckpoint(empty);
   Checked c("RES r.sav\nWALL id 1 xv 2.0\nPROP COLOR red RANGE GROUP sed\nIMPLE wall id 1 xmove 10\nSTOP\n", dir);
   EXPECT_TRUE(c.result.ok) << c.diags.errorCount();
   EXPECT_TRUE(c.result.facts.restoredState);
