@@ -28,8 +28,10 @@ SEVERITY = {"stable": 0, "warned": 1, "refused": 2}
 # Benchmark-size scenes: checked, not run in the tests (docs/stability.md §4 says why).
 KNOWN_FILE = os.path.join(SUITE_DIR, "known_disagreements.txt")
 CHECK_ONLY = {"million.py": "10^6 particles is benchmark size (bench/engine); checked only"}
-TIME_STEP_ERROR = "err_time_step_unstable"
-TIME_STEP_WARNING = "warn_time_step_large"
+# The checker's stability verdicts: the time step against the scene's critical step, and a
+# moving wall's advance per step against the smallest radius (classifyWallSpeed).
+STABILITY_ERRORS = ("err_time_step_unstable", "err_wall_too_fast")
+STABILITY_WARNINGS = ("warn_time_step_large", "warn_wall_fast")
 GUARD_EXIT = 3
 GUARD_TEXT = "instability at step"
 NON_FINITE = re.compile(rb"(?<![A-Za-z])[-+]?(nan|inf|infinity)(?![A-Za-z])", re.IGNORECASE)
@@ -48,13 +50,13 @@ def expected_verdict(path):
 
 
 def check_verdict(vboxc, script):
-    """(verdict, the time-step diagnostic lines) from `vboxc --check --diagnostic-ids`."""
+    """(verdict, the stability diagnostic lines) from `vboxc --check --diagnostic-ids`."""
     done = subprocess.run([vboxc, "--check", "--diagnostic-ids", script], cwd=SUITE_DIR,
                           capture_output=True, text=True, timeout=120)
     lines = done.stderr.splitlines()
-    errors = [l for l in lines if TIME_STEP_ERROR in l]
-    warnings = [l for l in lines if TIME_STEP_WARNING in l]
-    other_errors = [l for l in lines if " error: " in l and TIME_STEP_ERROR not in l]
+    errors = [l for l in lines if any(d in l for d in STABILITY_ERRORS)]
+    warnings = [l for l in lines if any(d in l for d in STABILITY_WARNINGS)]
+    other_errors = [l for l in lines if " error: " in l and l not in errors]
     verdict = "refused" if errors else "warned" if warnings else "stable"
     return verdict, (errors or warnings), other_errors, done.returncode
 
