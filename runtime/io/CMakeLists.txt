@@ -11,7 +11,6 @@ add_library(vboxrt_io OBJECT
   StopSignal.cpp
   WorldCheckpoint.cpp
   WorldFrame.cpp
-  XyrFile.cpp
 )
 target_include_directories(vboxrt_io PUBLIC ${PROJECT_SOURCE_DIR}/runtime ${PROJECT_SOURCE_DIR}/runtime/include)
 target_compile_options(vboxrt_io PUBLIC ${OpenMP_CXX_FLAGS})

@@ -15,7 +15,7 @@ namespace {
 /// The finest run's particles in square cells of `cell` metres, for the pair search.
 class CellIndex {
 public:
-  CellIndex(const std::vector<io::XyrRow> &rows, double cell) : cell_(cell) {
+  CellIndex(const std::vector<FinalParticle> &rows, double cell) : cell_(cell) {
     for (std::size_t i = 0; i < rows.size(); ++i)
       cells_[key(rows[i].x, rows[i].y)].push_back(i);
   }
@@ -41,9 +41,9 @@ private:
 bool sameRadius(double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max(a, b); }
 
 /// Highest particle top per bin of `width` metres from x = `origin`.
-std::map<std::int64_t, double> topProfile(const std::vector<io::XyrRow> &rows, double origin, double width) {
+std::map<std::int64_t, double> topProfile(const std::vector<FinalParticle> &rows, double origin, double width) {
   std::map<std::int64_t, double> top;
-  for (const io::XyrRow &p : rows) {
+  for (const FinalParticle &p : rows) {
     const auto bin = static_cast<std::int64_t>(std::floor((p.x - origin) / width));
     auto [slot, added] = top.emplace(bin, p.y + p.r);
     if (!added)
@@ -54,15 +54,22 @@ std::map<std::int64_t, double> topProfile(const std::vector<io::XyrRow> &rows, d
 
 } // namespace
 
-StateDifference compareFinalStates(const std::vector<io::XyrRow> &finest,
-                                   const std::vector<io::XyrRow> &run) {
+std::vector<FinalParticle> finalParticles(const XyrParticles &file) {
+  std::vector<FinalParticle> particles(file.x.size());
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    particles[i] = {file.x[i], file.y[i], file.r[i]};
+  return particles;
+}
+
+StateDifference compareFinalStates(const std::vector<FinalParticle> &finest,
+                                   const std::vector<FinalParticle> &run) {
   StateDifference d;
   if (finest.empty() || run.empty()) {
     d.unmatched = finest.size() + run.size();
     return d;
   }
   double sumR = 0, maxR = 0, minX = finest.front().x;
-  for (const io::XyrRow &p : finest) {
+  for (const FinalParticle &p : finest) {
     sumR += p.r;
     maxR = std::max(maxR, p.r);
     minX = std::min(minX, p.x);

@@ -3,12 +3,20 @@
 // the top-surface profile difference.
 #pragma once
 
-#include "io/XyrFile.h"
+#include "generate/LoadXyr.h"
 
 #include <cstddef>
 #include <vector>
 
 namespace vbox::study {
+
+/// One particle of a final-state EXP file: centre and radius (m).
+struct FinalParticle {
+  double x = 0, y = 0, r = 0;
+};
+
+/// The particles of an EXP file as LOAD's own reader returns them (generate/LoadXyr.h).
+std::vector<FinalParticle> finalParticles(const XyrParticles &file);
 
 struct StateDifference {
   double rmsOverMeanRadius = 0;  ///< sqrt(mean |x - x_finest|^2) / mean radius of the finest
@@ -24,7 +32,7 @@ struct StateDifference {
 /// the same radius (shortest pairs first, candidates within two largest radii). The pairing
 /// is exact while the runs differ by less than about half the particle spacing; beyond that
 /// the RMS saturates near the spacing (a particle then matches a neighbour).
-StateDifference compareFinalStates(const std::vector<io::XyrRow> &finest,
-                                   const std::vector<io::XyrRow> &run);
+StateDifference compareFinalStates(const std::vector<FinalParticle> &finest,
+                                   const std::vector<FinalParticle> &run);
 
 } // namespace vbox::study

@@ -45,7 +45,7 @@ struct LevelResult {
   double bonds = kNotReported;    ///< broken bonds (summary.json), else intact bonds (done line)
   bool bondsAreBroken = false;
   std::string stopped;            ///< the program's last error line when it did not end normally
-  std::vector<io::XyrRow> final;
+  std::vector<FinalParticle> final;
   bool hasFinal = false;
   StateDifference difference;
   bool compared = false;          ///< difference (and bonds) taken against the reference
@@ -150,8 +150,11 @@ void readLevelOutputs(LevelResult &level, const std::filesystem::path &outDir, c
     }
   }
   const std::filesystem::path final = outDir / kFinalExport;
-  if (level.exitCode == 0 && std::filesystem::exists(final))
-    level.hasFinal = io::readXyr(final.string(), level.final).ok();
+  if (level.exitCode == 0 && std::filesystem::exists(final)) {
+    const LoadResult loaded = loadXyr(final.string(), LoadRequest{});
+    level.hasFinal = loaded.errors.empty();
+    level.final = finalParticles(loaded.particles);
+  }
 }
 
 /// Particle-steps per second of time stepping (the program's phase times; its whole run

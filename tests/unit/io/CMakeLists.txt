@@ -11,7 +11,6 @@ add_executable(vboxrt_io_tests
   JobScriptTest.cpp
   WorldCheckpointTest.cpp
   WorldFrameTest.cpp
-  XyrFileTest.cpp
 )
 target_link_libraries(vboxrt_io_tests PRIVATE vboxrt vboxc_jobs GTest::gtest_main)
 gtest_discover_tests(vboxrt_io_tests DISCOVERY_TIMEOUT 30)

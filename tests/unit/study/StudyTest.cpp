@@ -80,17 +80,17 @@ TEST(TimeStepRefinement, RefusesSetFracAndScenesWithoutDt) {
   EXPECT_NE(why.find("SET DT"), std::string::npos);
 }
 
-std::vector<io::XyrRow> grid(double dx, double dy) {
-  std::vector<io::XyrRow> rows;
+std::vector<FinalParticle> grid(double dx, double dy) {
+  std::vector<FinalParticle> rows;
   for (int i = 0; i < 10; ++i)
     for (int j = 0; j < 5; ++j)
-      rows.push_back({4.0 * i + dx, 4.0 * j + dy, j % 2 ? 2.0 : 1.0, ""});
+      rows.push_back({4.0 * i + dx, 4.0 * j + dy, j % 2 ? 2.0 : 1.0});
   return rows;
 }
 
 TEST(FinalStateDifference, PairsAcrossStorageOrder) {
-  const std::vector<io::XyrRow> finest = grid(0, 0);
-  std::vector<io::XyrRow> run = grid(0.3, 0.4); // every particle 0.5 m away
+  const std::vector<FinalParticle> finest = grid(0, 0);
+  std::vector<FinalParticle> run = grid(0.3, 0.4); // every particle 0.5 m away
   std::reverse(run.begin(), run.end());
   const StateDifference d = compareFinalStates(finest, run);
   EXPECT_EQ(d.matched, finest.size());
@@ -108,7 +108,7 @@ TEST(FinalStateDifference, IdenticalStatesDifferByZero) {
 }
 
 TEST(FinalStateDifference, FarParticlesStayUnpaired) {
-  std::vector<io::XyrRow> run = grid(0, 0);
+  std::vector<FinalParticle> run = grid(0, 0);
   run.front().x += 100; // beyond two largest radii of anything of its size
   const StateDifference d = compareFinalStates(grid(0, 0), run);
   EXPECT_EQ(d.unmatched, 2u); // one of each run
