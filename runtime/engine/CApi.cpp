@@ -1,16 +1,12 @@
 // The C ABI of vboxrt.h over vbox::World: selection conversion, status codes, no exceptions out.
 #include "vboxrt.h"
 
-#include "engine/World.h"
+#include "engine/WorldHandle.h"
 
 #include <exception>
 #include <new>
 #include <string>
 #include <unordered_map>
-
-struct vbox_world {
-  vbox::World world;
-};
 
 namespace {
 

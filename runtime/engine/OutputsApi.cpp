@@ -4,7 +4,7 @@
 // call it only when the scene has those outputs, so it is not behind this always-linked file.)
 #include "vboxrt_outputs.h"
 
-#include "engine/World.h"
+#include "engine/WorldHandle.h"
 #include "contact/ElasticBond.h"
 #include "io/AtomicFile.h"
 #include "io/StopSignal.h"
@@ -16,11 +16,6 @@
 #include <exception>
 #include <new>
 #include <string>
-
-// The handle of vboxrt.h; the same definition as engine/CApi.cpp's (one member, the World).
-struct vbox_world {
-  vbox::World world;
-};
 
 namespace {
 
