@@ -10,10 +10,9 @@
 # Observed: LAMMPS, settled 4 km pile of these spheres, FRIC 0.3, undamped, no bonds: limit
 #   0.085-0.087 s (x0.845 for DAMP 0.4 gives about 0.072 s), so the manual's DT 0.05 runs, at
 #   about 0.7 of the limit. VBOX itself ran this scene at DT 0.05.
-# Our engine (C ABI, this geometry): deposition stable (residual 2e-3). The push is stopped
-#   after about 230 m by the guard "overlap exceeds half the smaller radius" at the pushing
-#   wall, at the same place with DT 0.05 and 0.025, with and without bonds: not a time-step
-#   instability; the Hertz overlap at the wall under the push load approaches R/2.
+# Our engine (compiled, this geometry): deposition and push run to the end (residual 1e-4).
+#   Wall contacts at the bottom of the pile reach about R/2 of Hertz overlap quasi-statically
+#   under the push; the guard stops only contacts that are deep and closing fast (docs/physics.md).
 START
 SET disk off
 BOX left 0.0 right 4100.0 bottom 0.0 height 11000.0 kn=0e10 ks=0e10 fric 0.00
