@@ -14,6 +14,7 @@
 #include "ir/BuildScene.h"
 #include "ir/Printer.h"
 #include "study/TimeStepStudy.h"
+#include "JobScript.h"
 
 #include <CLI/CLI.hpp>
 
@@ -44,6 +45,9 @@ struct DriverOptions {
   std::string targetCpu; // --target-cpu
   std::vector<std::string> programArgs; // after `--`, for --run
   vbox::study::StudyOptions study;      // --study dt (tools/study)
+  // --emit-job (tools/jobs): a cluster job script for a script that checks clean
+  std::string emitJob, jobName, sweep;
+  unsigned cores = 0;
 };
 
 void addActionOptions(CLI::App &app, DriverOptions &o) {
@@ -60,6 +64,34 @@ void addActionOptions(CLI::App &app, DriverOptions &o) {
   app.add_option("--target-cpu", o.targetCpu, "CPU to generate code for (default: this machine's)")
       ->type_name("CPU");
   vbox::study::addStudyOptions(app, o.study);
+  app.add_option("--emit-job", o.emitJob, "Check the script, then write a cluster job script beside it")
+      ->type_name("lsf|sge|pbs|slurm");
+  app.add_option("--cores", o.cores, "--emit-job: threads to ask the scheduler for (default: the manual's)");
+  app.add_option("--name", o.jobName, "--emit-job: the job's name (default: the script's name)");
+  app.add_option("--sweep", o.sweep, "--emit-job: a job array, one variant per value: 'PROP fric 0.0,0.3,0.6'");
+}
+
+int runPipeline(Action action, const DriverOptions &o);
+
+/// --emit-job: the script must check clean first (a job that fails on the cluster costs a queue wait).
+int emitJobScript(const DriverOptions &o) {
+  vbox::jobs::JobRequest request;
+  if (!vbox::jobs::parseScheduler(o.emitJob, request.scheduler)) {
+    std::cerr << "vboxc: error: --emit-job takes lsf, sge, pbs or slurm, not '" << o.emitJob << "'\n";
+    return ExitUsage;
+  }
+  std::string error;
+  if (!o.sweep.empty() && !vbox::jobs::parseSweep(o.sweep, request.sweep, error)) {
+    std::cerr << "vboxc: error: --sweep: " << error << "\n";
+    return ExitUsage;
+  }
+  request.sweepEnabled = !o.sweep.empty();
+  request.scriptPath = o.inputs.front();
+  request.cores = o.cores;
+  request.name = o.jobName;
+  if (const int checked = runPipeline(Action::Check, o); checked != ExitClean)
+    return checked;
+  return vbox::jobs::emitJob(request);
 }
 
 /// IR-pass and lowering problems as diagnostics at their commands.
@@ -208,7 +240,7 @@ int main(int argc, char **argv) {
   }
   if (o.emitScene) o.emit = o.emit.empty() ? "scene" : o.emit + ",";
   if (o.emitIr) o.emit = o.emit.empty() ? "ir" : o.emit + ",";
-  const int chosen = (o.check ? 1 : 0) + (o.emit.empty() ? 0 : 1) + (o.output.empty() ? 0 : 1) + (o.run ? 1 : 0) + (o.study.active() ? 1 : 0);
+  const int chosen = (o.check ? 1 : 0) + (o.emit.empty() ? 0 : 1) + (o.output.empty() ? 0 : 1) + (o.run ? 1 : 0) + (o.study.active() ? 1 : 0) + (o.emitJob.empty() ? 0 : 1);
   if (chosen > 1 || o.emit.find(',') != std::string::npos) {
     std::cerr << "vboxc: error: --check, --emit, -o and --run choose different actions; give one\n";
     return ExitUsage;
@@ -222,8 +254,20 @@ int main(int argc, char **argv) {
   else if (o.run) action = Action::Run;
   else if (o.check) action = Action::Check;
   else if (o.study.active()) action = Action::Scene; // the study starts from the analysed scene
+  else if (!o.emitJob.empty()) action = Action::Check; // then the job script (emitJobScript)
   else {
     std::cerr << "vboxc: error: no action given; use --check, -o FILE, --run or --emit=tokens|ast|scene|ir\n";
+    return ExitUsage;
+  }
+  if (!o.emitJob.empty()) {
+    if (o.inputs.size() != 1) {
+      std::cerr << "vboxc: error: --emit-job takes one script\n";
+      return ExitUsage;
+    }
+    return emitJobScript(o);
+  }
+  if (o.cores || !o.jobName.empty() || !o.sweep.empty()) {
+    std::cerr << "vboxc: error: --cores, --name and --sweep go with --emit-job\n";
     return ExitUsage;
   }
   if (!o.targetCpu.empty()) {
