@@ -2,10 +2,8 @@
 # the PDF's line wraps, glued keywords and page-break marks are repaired. Check it with
 #   vboxc --check examples/syn_erosion.py
 # It resumes from 0000046000.sav, the checkpoint push.py writes at step 46000. The file of
-# that name beside it is a real but small checkpoint (55 settled particles of push.py's
-# material and walls 0-2) made by our runtime with tests/unit/frontend/MakeCheckpoint.cpp
-# (`make_checkpoint examples/0000046000.sav`), since compiled scenes do not write SAV yet;
-# vboxc --check reads it (header, feature set, particles, DT). Run push.py for the real one.
+# that name is a small real one (55 settled particles of push.py's material, walls 0-2) made
+# by our runtime: `make_checkpoint examples/0000046000.sav` (tests/unit/frontend/MakeCheckpoint.cpp).
 #####
 # title: 同构造沉积
 # date: 2019-01-19

@@ -20,5 +20,5 @@ set(VBOXC_FRONTEND_SOURCES "${VBOXC_FRONTEND_SOURCES}" CACHE INTERNAL "front-end
 
 add_library(vboxc_frontend STATIC ${VBOXC_FRONTEND_SOURCES})
 target_include_directories(vboxc_frontend PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(vboxc_frontend PUBLIC nlohmann_json::nlohmann_json vboxrt_stability vboxrt_generate vboxrt_select vboxrt_io)
+target_link_libraries(vboxc_frontend PUBLIC vboxrt_stability vboxrt_generate vboxrt_select vboxrt_io)
 target_compile_options(vboxc_frontend PRIVATE -Wall -Wextra)
