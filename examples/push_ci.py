@@ -26,6 +26,6 @@ WALL id 0 fric 0.3
 WALL id 1 fric 0.3
 WALL id 2 fric 0.3
 WALL id 1 xv 2.0
-IMPLE wall id 1 xmove 3000.0 print 500.0 ps 500.0 vtk 500.0
+IMPLE wall id 1 xmove 3000.0 print 500.0 ps 500.0 vtk 500.0 save 1500.0
 EXP push_ci_final.dat
 STOP

@@ -74,6 +74,10 @@ times = [float(t) for t in re.findall(r'timestep="([^"]+)" part="0"', pvd)]
 if len(times) < 6 or times != sorted(times):
     fail(f"vbox.pvd frames {times}")
 
+checkpoints = sorted(os.path.basename(f) for f in glob.glob(os.path.join(out, "*.sav")))
+if checkpoints != ["0000020000.sav", "0000035000.sav"]:
+    fail(f"IMPLE SAVE 1500 m should checkpoint at steps 20000 and 35000: {checkpoints}")
+
 pictures = glob.glob(os.path.join(out, "all_*.png"))
 if len(pictures) != len(frames):
     fail(f"{len(pictures)} pictures for {len(frames)} frames")
