@@ -104,7 +104,74 @@ void Checker::joinPopulation(size_t into, size_t from) {
     anyGroupPopulations_.push_back(into);
   }
   b.merged = true;
+  b.mergedInto = into;
   b.groups.clear();
+}
+
+size_t Checker::livePopulation(size_t i) const {
+  while (populations_[i].merged) i = populations_[i].mergedInto;
+  return i;
+}
+
+stability::PackInput Checker::packInput(bool preferHertz) const {
+  stability::PackInput in;
+  in.hertzWall = hertzWallMode_;
+  auto convention = diskMasses_ ? stability::MassConvention::Disk : stability::MassConvention::Sphere;
+  for (const StartingPack &pack : startingPacks_) {
+    const Population &pop = populations_[livePopulation(pack.population)];
+    const Population &was = pack.restoredValues;
+    // The checkpoint's value while the population still holds what was restored, else the
+    // conservative extreme of what it may hold now.
+    auto value = [&](const std::vector<double> &file, PossibleValue Population::*v, bool lowest, size_t i) {
+      const PossibleValue &now = pop.*v, &then = was.*v;
+      if (pack.restored && now.lo == then.lo && now.hi == then.hi) return file[i];
+      if (!now.everSet()) return 0.0;
+      return lowest ? now.lo : now.hi;
+    };
+    bool modelKept = pack.restored && pop.maybeHertz == was.maybeHertz && pop.maybeLinear == was.maybeLinear;
+    size_t first = in.particles.size();
+    for (size_t i = 0; i < pack.r.size(); ++i) {
+      stability::PackParticle p;
+      p.x = pack.x[i], p.y = pack.y[i], p.radius = pack.r[i];
+      bool hertz = modelKept ? bool(pack.hertz[i]) : pop.maybeHertz && (preferHertz || !pop.maybeLinear);
+      p.model = hertz ? stability::ContactModel::Hertz : stability::ContactModel::Linear;
+      double density = value(pack.density, &Population::density, true, i);
+      stability::MassProperties mp = stability::particleMass(p.radius, density, convention);
+      p.mass = mp.mass, p.inertia = mp.inertia;
+      p.kn = value(pack.kn, &Population::kn, false, i);
+      p.ks = value(pack.ks, &Population::ks, false, i);
+      p.shear = value(pack.shear, &Population::shear, false, i);
+      p.poiss = value(pack.poiss, &Population::poiss, false, i);
+      p.fric = value(pack.fric, &Population::fric, false, i);
+      p.damp = std::max(0.0, value(pack.damp, &Population::damp, false, i));
+      in.particles.push_back(p);
+    }
+    for (stability::PackBond b : pack.bonds) {
+      b.a += first, b.b += first;
+      in.bonds.push_back(b);
+    }
+  }
+  for (const auto &[id, w] : walls_) in.walls.insert(in.walls.end(), w.segments.begin(), w.segments.end());
+  return in;
+}
+
+void Checker::estimateStartingPacks() {
+  std::string key(1, char(diskMasses_));
+  key.append(reinterpret_cast<const char *>(&wallsVersion_), sizeof wallsVersion_);
+  for (const StartingPack &pack : startingPacks_) key += signature(populations_[livePopulation(pack.population)]);
+  if (key == packKey_) return;
+  packKey_ = std::move(key);
+  packInput_ = packInput(true);
+  packEstimate_ = stability::estimatePack(packInput_);
+  bool eitherModel = false;
+  for (const StartingPack &pack : startingPacks_) {
+    const Population &pop = populations_[livePopulation(pack.population)];
+    eitherModel |= pop.maybeHertz && pop.maybeLinear;
+  }
+  if (!eitherModel) return;
+  stability::PackInput linear = packInput(false);
+  stability::PackEstimate e = stability::estimatePack(linear);
+  if (e.critical < packEstimate_.critical) packInput_ = std::move(linear), packEstimate_ = e;
 }
 
 /// Drops merged and repeated entries from a list of population indices, in place.
@@ -270,18 +337,23 @@ void Checker::checkRunPhase(const Command &run) {
                                 [](const auto &a, const auto &b) { return kindKey(a) == kindKey(b); }),
                     scene.kinds.end());
   for (const auto &[id, w] : walls_)
-    if (w.created) scene.walls.push_back({w.kn, w.ks, w.fric});
+    if (w.created || w.restored) scene.walls.push_back({w.kn, w.ks, w.fric});
   scene.mass = diskMasses_ ? stability::MassConvention::Disk : stability::MassConvention::Sphere;
   scene.load.gravity = gravity_;
   scene.load.pileHeight = std::max(0.0, pileTop_ - pileBottom_);
   scene.load.impactSpeed = fastestSpeed_;
-  if (startingPack_) stability::applyPackStatistics(scene, *startingPack_);
   // Most runs of a long script repeat the scene of the run before.
   if (!lastScene_ || !sameScene(*lastScene_, scene)) {
     lastEstimate_ = stability::estimateScene(scene);
     lastScene_ = std::move(scene);
   }
-  const stability::SceneEstimate &estimate = lastEstimate_;
+  // Particles whose places are known: their real contacts, with the a-priori estimate for
+  // what the pack does not show (impacts from moving walls, contacts still to form).
+  stability::SceneEstimate estimate = lastEstimate_;
+  if (!startingPacks_.empty()) {
+    estimateStartingPacks();
+    estimate = stability::withPack(lastEstimate_, packEstimate_, packInput_, lastScene_->mass);
+  }
   phase.estimate = estimate;
   if (phase.dt) {
     stability::Verdict verdict = stability::classifyTimeStep(*phase.dt, estimate);

@@ -235,20 +235,79 @@ io::IoStatus Checker::restoredParticles(const RestoreCmd &c, const io::Checkpoin
   diskMasses_ = std::fabs(mass[0] - pop.density.lo * M_PI * r[0] * r[0]) <= 1e-9 * mass[0] ||
                 std::fabs(mass[0] - pop.density.hi * M_PI * r[0] * r[0]) <= 1e-9 * mass[0];
   for (const std::string &g : checkpoint.groupNames) assignGroup(Word{g, c.file->range}, c);
+  // Its particles start in contact: each one's material, and its intact bonds.
+  StartingPack pack;
+  pack.restored = true;
+  pack.hertz.resize(model.size());
+  for (size_t i = 0; i < model.size(); ++i) pack.hertz[i] = model[i] == VBOX_MODEL_HERTZ;
+  for (auto [name, out] : {std::pair{"density", &pack.density}, std::pair{"kn", &pack.kn}, std::pair{"ks", &pack.ks},
+                           std::pair{"shear", &pack.shear}, std::pair{"poiss", &pack.poiss},
+                           std::pair{"fric", &pack.fric}, std::pair{"damp", &pack.damp}})
+    if (io::IoStatus s = table->get(name, *out, path); !s.ok()) return s;
+  if (io::IoStatus s = restoredBonds(checkpoint, path, r.size(), pack.bonds, pop); !s.ok()) return s;
+  if (io::IoStatus s = restoredWalls(checkpoint, path); !s.ok()) return s;
+  double mode = 0;
+  if (checkpoint.value("hertz_wall_mode", mode, path).ok() && mode >= 0 && mode <= 2)
+    hertzWallMode_ = stability::HertzWallMode(int(mode));
+  pack.restoredValues = pop;
+  pack.population = populations_.size();
   addPopulation(std::move(pop));
   restoredParticles_ = true;
-  addStartingPack(x, y, r);
+  pack.x = std::move(x), pack.y = std::move(y), pack.r = std::move(r);
+  startingPacks_.push_back(std::move(pack));
   double dt = 0;
   if (checkpoint.value("dt", dt, path).ok() && dt > 0 && !dt_) dt_ = dt, dtRange_ = c.file->range;
   return io::IoStatus::success();
 }
 
-void Checker::addStartingPack(const std::vector<double> &x, const std::vector<double> &y,
-                              const std::vector<double> &r) {
-  stability::PackStatistics pack = stability::packStatistics(x.data(), y.data(), r.data(), r.size());
-  if (!startingPack_) startingPack_ = pack;
-  startingPack_->maxOverlapRatio = std::max(startingPack_->maxOverlapRatio, pack.maxOverlapRatio);
-  startingPack_->maxCoordination = std::max(startingPack_->maxCoordination, pack.maxCoordination);
+io::IoStatus Checker::restoredBonds(const io::Checkpoint &checkpoint, const std::string &path, size_t particles,
+                                    std::vector<stability::PackBond> &out, Population &pop) {
+  const io::SavTable *table = checkpoint.table(io::kSavBonds);
+  if (!table) return io::IoStatus::failure(path, "it has no bond table");
+  std::vector<std::uint32_t> a, b, kind, broken;
+  std::vector<double> knA, ksA, knI;
+  for (auto [name, column] : {std::pair{"a", &a}, std::pair{"b", &b}, std::pair{"kind", &kind}, std::pair{"broken", &broken}})
+    if (io::IoStatus s = table->get(name, *column, path); !s.ok()) return s;
+  for (auto [name, column] : {std::pair{"knA", &knA}, std::pair{"ksA", &ksA}, std::pair{"knI", &knI}})
+    if (io::IoStatus s = table->get(name, *column, path); !s.ok()) return s;
+  for (size_t k = 0; k < a.size(); ++k) {
+    if (a[k] >= particles || b[k] >= particles)
+      return io::IoStatus::failure(path, "corrupted: bond " + std::to_string(k) + " names a particle it does not hold");
+    if (broken[k]) continue;
+    bool elastic = kind[k] == VBOX_BOND_ELASTIC;
+    if (!elastic) pop.maybeContactBond = true; // its shear springs stick whatever FRIC is
+    out.push_back({a[k], b[k], elastic ? stability::BondKind::Elastic : stability::BondKind::Contact, knA[k], ksA[k],
+                   knI[k]});
+  }
+  return io::IoStatus::success();
+}
+
+io::IoStatus Checker::restoredWalls(const io::Checkpoint &checkpoint, const std::string &path) {
+  const io::SavTable *table = checkpoint.table(io::kSavWalls);
+  if (!table) return io::IoStatus::failure(path, "it has no wall table");
+  std::vector<std::int32_t> ids;
+  std::vector<double> x1, y1, x2, y2, vx, vy, kn, ks, fric;
+  if (io::IoStatus s = table->get("id", ids, path); !s.ok()) return s;
+  for (auto [name, column] : {std::pair{"x1", &x1}, std::pair{"y1", &y1}, std::pair{"x2", &x2}, std::pair{"y2", &y2},
+                              std::pair{"vx", &vx}, std::pair{"vy", &vy}, std::pair{"kn", &kn},
+                              std::pair{"ks", &ks}, std::pair{"fric", &fric}})
+    if (io::IoStatus s = table->get(name, *column, path); !s.ok()) return s;
+  // The walls as the run left them (they replace the script's): stiffness, friction, place
+  // and velocity.
+  walls_.clear();
+  for (size_t k = 0; k < ids.size(); ++k) {
+    auto [it, first] = walls_.try_emplace(ids[k]);
+    WallState &w = it->second;
+    if (first) {
+      w.restored = true;
+      w.kn = kn[k], w.ks = ks[k], w.fric = fric[k], w.xv = vx[k], w.yv = vy[k];
+      facts_.walls[ids[k]] = WallFacts{ids[k], nullptr, vx[k] != 0 || vy[k] != 0};
+    }
+    w.segments.push_back({x1[k], y1[k], x2[k], y2[k], kn[k], ks[k], fric[k]});
+    fastestSpeed_ = std::max(fastestSpeed_, std::hypot(vx[k], vy[k]));
+  }
+  ++wallsVersion_;
+  return io::IoStatus::success();
 }
 
 SourceLoc Checker::dataFileLoc(FileId file, const InputError &err) const {
@@ -325,9 +384,12 @@ void Checker::checkLoad(const LoadCmd &c) {
         assignGroup(Word{kept.groupNames[g], c.file->range}, c);
       }
     pop.radii = rMin == rMax ? std::vector<double>{rMin} : std::vector<double>{rMin, rMax};
-    addPopulation(std::move(pop));
     // Particles that start in contact load it from the first step (docs/stability.md §4).
-    addStartingPack(kept.x, kept.y, kept.r);
+    StartingPack pack;
+    pack.population = populations_.size();
+    pack.x = kept.x, pack.y = kept.y, pack.r = kept.r;
+    startingPacks_.push_back(std::move(pack));
+    addPopulation(std::move(pop));
   }
   facts_.loads.push_back({&c, *path, std::move(loaded.particles)});
 }
@@ -382,6 +444,7 @@ void Checker::checkWall(const WallCmd &c) {
       diags_.report(n[0].range.begin, diag::err_wall_zero_length) << id << c.nodesRange;
     WallState s;
     s.created = &c;
+    s.segments.push_back({n[0].x.value, n[0].y.value, n[1].x.value, n[1].y.value, 0, 0, 0});
     walls_[id] = s;
     facts_.walls[id] = WallFacts{id, &c, false};
     if (box_) checkWallInBox(c);
@@ -403,6 +466,7 @@ void Checker::checkWall(const WallCmd &c) {
   if (c.kn) s.kn = c.kn->value;
   if (c.ks) s.ks = c.ks->value;
   if (c.fric) s.fric = c.fric->value;
+  for (stability::PackWall &seg : s.segments) seg.kn = s.kn, seg.ks = s.ks, seg.fric = s.fric;
   if (c.xv) s.xv = c.xv->value;
   if (c.yv) s.yv = c.yv->value;
   if (c.xv || c.yv) s.velocitySetBy = &c;

@@ -6,6 +6,7 @@
 #include "Checker.h"
 
 #include "io/SavFormat.h"
+#include "stability/PackTimeStep.h"
 
 #include <limits>
 #include <set>
@@ -44,6 +45,7 @@ struct Population {
   bool maybeHertz = false, maybeLinear = false, modelMaybeUnset = true, maybeContactBond = false;
   bool reportedMissing = false;
   bool merged = false; // joined into another population; skipped everywhere
+  size_t mergedInto = 0; // when merged: the population it joined
 };
 
 /// What a population still lacks for a run ("DENSITY", ...), or null when complete.
@@ -82,9 +84,12 @@ private:
   void checkRestore(const RestoreCmd &c);
   /// The checkpoint's particles as a population of known materials, and its pack and DT.
   io::IoStatus restoredParticles(const RestoreCmd &c, const io::Checkpoint &checkpoint, const std::string &path);
+  /// The checkpoint's intact bonds (a contact bond marks `pop` maybeContactBond).
+  io::IoStatus restoredBonds(const io::Checkpoint &checkpoint, const std::string &path, size_t particles,
+                             std::vector<stability::PackBond> &out, Population &pop);
+  /// The checkpoint's walls replace the script's.
+  io::IoStatus restoredWalls(const io::Checkpoint &checkpoint, const std::string &path);
   bool restoredParticles_ = false;
-  /// Particles that start in contact (a LOAD file, a checkpoint): their pack statistics.
-  void addStartingPack(const std::vector<double> &x, const std::vector<double> &y, const std::vector<double> &r);
   void checkBox(const BoxCmd &c);
   void checkWall(const WallCmd &c);
   void checkBall(const BallCmd &c);
@@ -126,6 +131,8 @@ private:
     double xv = 0, yv = 0;
     double kn = 0, ks = 0, fric = 0;
     const WallCmd *velocitySetBy = nullptr; // the last WALL command giving XV or YV
+    std::vector<stability::PackWall> segments; // where it stands (NODES, or the checkpoint's)
+    bool restored = false;                     // from a RES checkpoint's wall table
     std::optional<std::tuple<double, double, double>> reportedSpeed; // speed, DT, radius
   };
   std::map<int64_t, WallState> walls_;
@@ -169,8 +176,32 @@ private:
   std::vector<const WallCmd *> wallsAwaitingBox_;
   std::vector<const GenCmd *> gensAwaitingBox_;
   std::optional<std::pair<double, double>> lastReportedStep_;
-  /// Contacts of the packs that start touching (LOAD files), folded into every estimate.
-  std::optional<stability::PackStatistics> startingPack_;
+  /// Particles whose places are known (a LOAD file, a checkpoint): their real contacts bound
+  /// every later run's time step too (stability::estimatePack).
+  struct StartingPack {
+    size_t population = 0; // made by this LOAD or RES (follow mergedInto)
+    std::vector<double> x, y, r;
+    /// RES: each particle's material as the checkpoint holds it, used while the population's
+    /// value of that property is still the one restored (`restoredValues`); after a PROP that
+    /// may have changed it, its conservative extreme applies, as for a LOAD file.
+    bool restored = false;
+    std::vector<uint8_t> hertz;
+    std::vector<double> density, kn, ks, shear, poiss, fric, damp;
+    Population restoredValues;
+    std::vector<stability::PackBond> bonds; // intact, rows of this pack
+  };
+  std::vector<StartingPack> startingPacks_;
+  stability::HertzWallMode hertzWallMode_ = stability::HertzWallMode::A; // the checkpoint's
+  /// The starting packs with the materials they hold now (`preferHertz` picks the model of
+  /// a population that may be either; both are tried).
+  stability::PackInput packInput(bool preferHertz) const;
+  /// Updates packInput_/packEstimate_ (the stricter model choice) when the packs' populations,
+  /// the walls or the mass convention changed since the last run.
+  void estimateStartingPacks();
+  std::string packKey_;
+  stability::PackInput packInput_;
+  stability::PackEstimate packEstimate_;
+  size_t livePopulation(size_t i) const;
   void checkWallSpeeds(const Command &run, double dt);
   std::optional<stability::SceneInput> lastScene_;
   std::optional<RunPhaseFacts> lastPhase_;

@@ -171,13 +171,17 @@ std::string describeKind(const SceneInput& scene, const MaterialKind& k) {
   return text;
 }
 
+} // namespace
+
 std::string formatSeconds(double t) {
   char text[32];
   std::snprintf(text, sizeof text, "%.3g", t);
   return text;
 }
 
-} // namespace
+std::string dampingReason(double damp, double factor) {
+  return "DAMP " + formatSeconds(damp) + " lowers the limit by " + formatSeconds(factor);
+}
 
 SceneEstimate estimateScene(const SceneInput& scene) {
   SceneEstimate best;
@@ -288,17 +292,15 @@ SceneEstimate estimateScene(const SceneInput& scene) {
                   scene.coordination, best.kRot / z);
   best.reason = best.label + ": " + text;
   if (k.damp > 0.0)
-    best.reason += "; DAMP " + formatSeconds(k.damp) + " lowers the limit by " +
-                   formatSeconds(best.dampingFactor);
+    best.reason += "; " + dampingReason(k.damp, best.dampingFactor);
   return best;
 }
 
-PackStatistics packStatistics(const double* x, const double* y, const double* radius,
-                              std::size_t n) {
-  PackStatistics stats;
-  stats.particles = n;
+std::vector<TouchingPair> touchingPairs(const double* x, const double* y, const double* radius,
+                                        std::size_t n) {
+  std::vector<TouchingPair> pairs;
   if (n == 0)
-    return stats;
+    return pairs;
   double rMax = 0.0, xMin = x[0], yMin = y[0];
   for (std::size_t i = 0; i < n; ++i) {
     rMax = std::max(rMax, radius[i]);
@@ -306,7 +308,7 @@ PackStatistics packStatistics(const double* x, const double* y, const double* ra
     yMin = std::min(yMin, y[i]);
   }
   if (!(rMax > 0.0))
-    return stats;
+    return pairs;
   const double cell = 2.0 * rMax;
   auto cellOf = [&](std::size_t i) {
     return std::pair<std::int64_t, std::int64_t>{
@@ -318,7 +320,6 @@ PackStatistics packStatistics(const double* x, const double* y, const double* ra
   for (std::size_t i = 0; i < n; ++i)
     sorted[i] = {cellOf(i), i};
   std::sort(sorted.begin(), sorted.end());
-  std::vector<int> coordination(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
     auto [cx, cy] = cellOf(i);
     for (std::int64_t dx = -1; dx <= 1; ++dx)
@@ -332,15 +333,27 @@ PackStatistics packStatistics(const double* x, const double* y, const double* ra
             continue; // each pair once
           double ddx = x[j] - x[i], ddy = y[j] - y[i];
           double overlap = radius[i] + radius[j] - std::sqrt(ddx * ddx + ddy * ddy);
-          if (overlap <= 0.0)
-            continue;
-          ++stats.contacts;
-          ++coordination[i];
-          ++coordination[j];
-          stats.maxOverlapRatio =
-              std::max(stats.maxOverlapRatio, overlap / std::min(radius[i], radius[j]));
+          if (overlap > 0.0)
+            pairs.push_back({i, j, overlap});
         }
       }
+  }
+  return pairs;
+}
+
+PackStatistics packStatistics(const double* x, const double* y, const double* radius,
+                              std::size_t n) {
+  PackStatistics stats;
+  stats.particles = n;
+  if (n == 0)
+    return stats;
+  std::vector<int> coordination(n, 0);
+  for (const TouchingPair& p : touchingPairs(x, y, radius, n)) {
+    ++stats.contacts;
+    ++coordination[p.i];
+    ++coordination[p.j];
+    stats.maxOverlapRatio =
+        std::max(stats.maxOverlapRatio, p.overlap / std::min(radius[p.i], radius[p.j]));
   }
   stats.maxCoordination = *std::max_element(coordination.begin(), coordination.end());
   stats.meanCoordination = 2.0 * static_cast<double>(stats.contacts) / static_cast<double>(n);

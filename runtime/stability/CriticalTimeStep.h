@@ -193,13 +193,28 @@ struct PackStatistics {
   int maxCoordination = 0;        // → SceneInput::coordination when above the default
 };
 
-/// Finds every touching pair with a uniform grid of cell 2·r_max (O(n log n)).
+/// A touching pair i < j of a particle set and its overlap rA + rB − d > 0, in m.
+struct TouchingPair {
+  std::size_t i = 0, j = 0;
+  double overlap = 0.0;
+};
+
+/// Every touching pair, found with a uniform grid of cell 2·r_max (O(n log n)).
+std::vector<TouchingPair> touchingPairs(const double* x, const double* y, const double* radius,
+                                        std::size_t n);
+
+/// The statistics of touchingPairs().
 PackStatistics packStatistics(const double* x, const double* y, const double* radius,
                               std::size_t n);
 
 /// Folds a starting pack into the scene: coordination ≥ its largest, overlapRatio ≥ its
 /// largest (what the checker and the Scene IR do for LOAD and RES).
 void applyPackStatistics(SceneInput& scene, const PackStatistics& pack);
+
+/// Three significant digits ("0.0225"), as the reasons print times and factors.
+std::string formatSeconds(double t);
+/// "DAMP 0.4 lowers the limit by 0.845", the reasons' note on local damping.
+std::string dampingReason(double damp, double factor);
 
 enum class Verdict { Stable, Warned, Refused };
 

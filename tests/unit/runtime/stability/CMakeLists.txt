@@ -14,3 +14,8 @@ if(TARGET vboxrt)
     VBOX_STABILITY_SUITE_DIR="${PROJECT_SOURCE_DIR}/tests/stability")
   gtest_discover_tests(stability_engine_tests DISCOVERY_TIMEOUT 60)
 endif()
+
+# The starting pack's estimate from its real contacts (PackTimeStep.h; used by vboxc --check).
+add_executable(pack_time_step_tests PackTimeStepTest.cpp)
+target_link_libraries(pack_time_step_tests PRIVATE vboxrt_stability GTest::gtest_main)
+gtest_discover_tests(pack_time_step_tests)
