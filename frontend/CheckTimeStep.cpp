@@ -1,11 +1,14 @@
 //===- CheckTimeStep.cpp - materials per population and the time step (§5, §9) -===//
-// What PROP sets is tracked per particle population (one GEN, BALL, GLINE or
-// LOAD) as the range of values it may hold, since a RANGE other than a GROUP
-// reaches particles only the run can tell. At each CYC and IMPLE the
-// populations must have a complete material, and the scene's critical time
-// step (vbox::stability, PHYSICS.md §9) bounds DT: above the limit is an error,
-// above the safe fraction a warning. Extremes are combined (lightest density,
-// stiffest modulus), so the estimate errs on the safe side.
+// What PROP sets is tracked per particle population (one GEN, BALL, GLINE, LOAD
+// or RES) as the range of values it may hold. A RANGE that may reach only some
+// of a population's particles splits it into the part it reaches (given the
+// values for certain) and the rest, since which particles those are only the
+// run can tell. At each CYC and IMPLE the populations must have a complete
+// material, and the scene's critical time step (vbox::stability, PHYSICS.md §9)
+// bounds DT: above the limit is an error, above the safe fraction a warning.
+// Within a population extremes are combined (lightest density, stiffest
+// modulus), so the estimate errs on the safe side; particles whose places are
+// known (LOAD, RES) add the estimate of their real contacts (estimatePack).
 #include "CheckerImpl.h"
 
 #include "Spelling.h"
@@ -43,7 +46,8 @@ std::string signature(const Population &p) {
   size_t n = p.radii.size();
   put(&n, sizeof n);
   put(p.radii.data(), n * sizeof(double));
-  if (!complete) {
+  // A split part's groups tell it from its other part (kept apart, or the split is lost).
+  if (!complete || p.splitPart) {
     for (const std::string &g : p.groups) {
       s += g;
       s += '\0';
@@ -57,7 +61,7 @@ std::string signature(const Population &p) {
     s += char(v->maybeUnset);
   }
   s.push_back(char(p.maybeHertz | p.maybeLinear << 1 | p.modelMaybeUnset << 2 | p.maybeContactBond << 3 |
-                   p.reportedMissing << 4));
+                   p.reportedMissing << 4 | p.splitPart << 5));
   return s;
 }
 
@@ -113,12 +117,47 @@ size_t Checker::livePopulation(size_t i) const {
   return i;
 }
 
+std::vector<size_t> Checker::familyMembers(size_t family) const {
+  // Its own populations, the ones they merged into, and the parts later split from any of
+  // those (a part always comes after the population it was split from).
+  std::vector<bool> holds(populations_.size(), false);
+  std::vector<size_t> members;
+  for (size_t i = family; i < populations_.size(); ++i) {
+    const Population &pop = populations_[i];
+    if (pop.family != family && !(pop.splitFrom && holds[*pop.splitFrom])) continue;
+    holds[i] = true;
+    size_t live = livePopulation(i);
+    holds[live] = true;
+    members.push_back(live);
+  }
+  std::sort(members.begin(), members.end());
+  members.erase(std::unique(members.begin(), members.end()), members.end());
+  return members;
+}
+
+Population Checker::familyValues(size_t family) const {
+  std::vector<size_t> members = familyMembers(family);
+  Population all = populations_[members.front()];
+  for (size_t k = 1; k < members.size(); ++k) {
+    const Population &m = populations_[members[k]];
+    for (PossibleValue Population::*v : {&Population::density, &Population::shear, &Population::poiss,
+                                         &Population::kn, &Population::ks, &Population::fric, &Population::ebmod,
+                                         &Population::gbmod, &Population::damp}) {
+      (all.*v).lo = std::min((all.*v).lo, (m.*v).lo);
+      (all.*v).hi = std::max((all.*v).hi, (m.*v).hi);
+    }
+    all.maybeHertz |= m.maybeHertz;
+    all.maybeLinear |= m.maybeLinear;
+  }
+  return all;
+}
+
 stability::PackInput Checker::packInput(bool preferHertz) const {
   stability::PackInput in;
   in.hertzWall = hertzWallMode_;
   auto convention = diskMasses_ ? stability::MassConvention::Disk : stability::MassConvention::Sphere;
   for (const StartingPack &pack : startingPacks_) {
-    const Population &pop = populations_[livePopulation(pack.population)];
+    const Population pop = familyValues(pack.population);
     const Population &was = pack.restoredValues;
     // The checkpoint's value while the population still holds what was restored, else the
     // conservative extreme of what it may hold now.
@@ -158,14 +197,15 @@ stability::PackInput Checker::packInput(bool preferHertz) const {
 void Checker::estimateStartingPacks() {
   std::string key(1, char(diskMasses_));
   key.append(reinterpret_cast<const char *>(&wallsVersion_), sizeof wallsVersion_);
-  for (const StartingPack &pack : startingPacks_) key += signature(populations_[livePopulation(pack.population)]);
+  for (const StartingPack &pack : startingPacks_)
+    for (size_t i : familyMembers(pack.population)) key += signature(populations_[i]);
   if (key == packKey_) return;
   packKey_ = std::move(key);
   packInput_ = packInput(true);
   packEstimate_ = stability::estimatePack(packInput_);
   bool eitherModel = false;
   for (const StartingPack &pack : startingPacks_) {
-    const Population &pop = populations_[livePopulation(pack.population)];
+    Population pop = familyValues(pack.population);
     eitherModel |= pop.maybeHertz && pop.maybeLinear;
   }
   if (!eitherModel) return;
@@ -194,16 +234,57 @@ void Checker::addPopulation(Population p) {
   pileBottom_ = std::min(pileBottom_, p.yLow);
   size_t i = populations_.size();
   for (const std::string &g : p.groups) populationsByGroup_[g].push_back(i);
+  if (p.anyGroup) anyGroupPopulations_.push_back(i);
+  p.family = i;
   populations_.push_back(std::move(p));
   livePopulations_.push_back(i);
   indexPopulation(i);
   populationsChanged_ = true;
 }
 
-void Checker::applyMaterial(const PropCmd &p) {
-  // A RANGE of one GROUP term reaches only the populations filed under that group.
+/// Gives `pop` (population index i) what PROP `p` sets, certainly or possibly.
+void Checker::assignMaterial(Population &pop, size_t i, const PropCmd &p, bool certain) {
+  apply(pop.density, p.density, certain);
+  apply(pop.shear, p.shear, certain);
+  apply(pop.poiss, p.poiss, certain);
+  apply(pop.kn, p.kn, certain);
+  apply(pop.ks, p.ks, certain);
+  apply(pop.fric, p.fric, certain);
+  apply(pop.ebmod, p.ebmod, certain);
+  apply(pop.gbmod, p.gbmod, certain);
+  apply(pop.damp, p.damp, certain);
+  bool linear = !p.hertz && (p.kn || p.ks);
+  if (p.hertz || linear) {
+    if (certain) {
+      pop.maybeHertz = bool(p.hertz);
+      pop.maybeLinear = linear;
+      pop.modelMaybeUnset = false;
+    } else {
+      pop.maybeHertz |= bool(p.hertz);
+      pop.maybeLinear |= linear;
+    }
+  }
+  if (p.setsContactBond()) pop.maybeContactBond = true;
+  if (!p.group) return;
+  std::string group = toLower(p.group->text);
+  if (certain) {
+    pop.groups = {group};
+    pop.anyGroup = false;
+    populationsByGroup_[group].push_back(i);
+  } else if (!pop.anyGroup && pop.groups.insert(group).second) {
+    populationsByGroup_[group].push_back(i);
+    if (pop.groups.size() > Population::kMaxTrackedGroups) {
+      pop.groups.clear();
+      pop.anyGroup = true;
+      anyGroupPopulations_.push_back(i);
+    }
+  }
+}
+
+/// The live populations a RANGE may reach: a RANGE of one GROUP term only those filed
+/// under that group (and those that may carry any group).
+std::vector<size_t> Checker::rangeCandidates(const std::optional<RangeExpr> &sel) {
   std::vector<size_t> candidates;
-  const auto &sel = p.selection;
   if (sel && sel->terms.size() == 1 && sel->terms[0].kind == RangeTerm::Group) {
     auto it = populationsByGroup_.find(toLower(sel->terms[0].group.text));
     if (it != populationsByGroup_.end()) candidates = compactLive(it->second);
@@ -212,9 +293,17 @@ void Checker::applyMaterial(const PropCmd &p) {
   } else {
     candidates = compactLive(livePopulations_);
   }
-  std::string group = p.group ? toLower(p.group->text) : std::string();
+  return candidates;
+}
+
+void Checker::applyMaterial(const PropCmd &p) {
+  bool material = p.density || p.shear || p.poiss || p.kn || p.ks || p.fric || p.ebmod || p.gbmod || p.damp ||
+                  p.hertz || p.setsContactBond() || p.group;
+  if (!material) return; // colour, velocity: nothing the checker follows
+  const auto &sel = p.selection;
   std::vector<size_t> touched;
-  for (size_t i : candidates) {
+  std::vector<Population> parts; // the reached parts of populations a RANGE splits
+  for (size_t i : rangeCandidates(sel)) {
     Population &pop = populations_[i];
     if (pop.merged) continue;
     bool may = false, certain = false;
@@ -223,44 +312,31 @@ void Checker::applyMaterial(const PropCmd &p) {
     auto old = populationIndex_.find(signature(pop));
     if (old != populationIndex_.end() && old->second == i) populationIndex_.erase(old);
     touched.push_back(i);
-    apply(pop.density, p.density, certain);
-    apply(pop.shear, p.shear, certain);
-    apply(pop.poiss, p.poiss, certain);
-    apply(pop.kn, p.kn, certain);
-    apply(pop.ks, p.ks, certain);
-    apply(pop.fric, p.fric, certain);
-    apply(pop.ebmod, p.ebmod, certain);
-    apply(pop.gbmod, p.gbmod, certain);
-    apply(pop.damp, p.damp, certain);
-    bool linear = !p.hertz && (p.kn || p.ks);
-    if (p.hertz || linear) {
-      if (certain) {
-        pop.maybeHertz = bool(p.hertz);
-        pop.maybeLinear = linear;
-        pop.modelMaybeUnset = false;
-      } else {
-        pop.maybeHertz |= bool(p.hertz);
-        pop.maybeLinear |= linear;
-      }
+    if (!certain && splitParts_ < kMaxSplitParts) {
+      // The RANGE may reach some of its particles: those it reaches get the values for
+      // certain, the others keep theirs. Which particles, and whether either part is empty,
+      // only the run can tell; both parts stay, each with the values it really holds.
+      ++splitParts_;
+      pop.splitPart = true;
+      Population part = pop;
+      part.splitFrom = i;
+      size_t index = populations_.size() + parts.size();
+      for (const std::string &g : part.groups) populationsByGroup_[g].push_back(index);
+      assignMaterial(part, index, p, true);
+      parts.push_back(std::move(part));
+      continue;
     }
-    if (p.setsContactBond()) pop.maybeContactBond = true;
-    if (p.group) {
-      if (certain) {
-        pop.groups = {group};
-        pop.anyGroup = false;
-        populationsByGroup_[group].push_back(i);
-      } else if (!pop.anyGroup && pop.groups.insert(group).second) {
-        populationsByGroup_[group].push_back(i);
-        if (pop.groups.size() > Population::kMaxTrackedGroups) {
-          pop.groups.clear();
-          pop.anyGroup = true;
-          anyGroupPopulations_.push_back(i);
-        }
-      }
-    }
+    assignMaterial(pop, i, p, certain);
   }
   for (size_t i : touched)
     if (!populations_[i].merged) indexPopulation(i);
+  for (Population &part : parts) {
+    size_t i = populations_.size();
+    if (part.anyGroup) anyGroupPopulations_.push_back(i);
+    populations_.push_back(std::move(part));
+    livePopulations_.push_back(i);
+    indexPopulation(i);
+  }
   if (!touched.empty()) populationsChanged_ = true;
 }
 

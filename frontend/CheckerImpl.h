@@ -46,6 +46,9 @@ struct Population {
   bool reportedMissing = false;
   bool merged = false; // joined into another population; skipped everywhere
   size_t mergedInto = 0; // when merged: the population it joined
+  size_t family = 0;     // the population (GEN, BALL, LOAD, RES) its particles came from
+  bool splitPart = false; // a RANGE split it from the rest of its family
+  std::optional<size_t> splitFrom; // the population it was split from
 };
 
 /// What a population still lacks for a run ("DENSITY", ...), or null when complete.
@@ -159,6 +162,12 @@ private:
   const std::vector<size_t> &compactLive(std::vector<size_t> &list) const;
   bool populationsChanged_ = true; // since the last run phase
   void indexPopulation(size_t i);
+  void assignMaterial(Population &pop, size_t i, const PropCmd &p, bool certain);
+  std::vector<size_t> rangeCandidates(const std::optional<RangeExpr> &sel);
+  /// Splits so far; beyond the cap a RANGE widens a population's values instead (still
+  /// conservative), which keeps the checker linear in the script's size.
+  size_t splitParts_ = 0;
+  static constexpr size_t kMaxSplitParts = 16;
   void joinPopulation(size_t into, size_t from);
   double pileTop_ = -std::numeric_limits<double>::infinity();
   double pileBottom_ = std::numeric_limits<double>::infinity();
@@ -202,6 +211,10 @@ private:
   stability::PackInput packInput_;
   stability::PackEstimate packEstimate_;
   size_t livePopulation(size_t i) const;
+  /// The live populations holding the particles of `family` (split parts, merged ones).
+  std::vector<size_t> familyMembers(size_t family) const;
+  /// What any particle of `family` may hold: each value's range over its members.
+  Population familyValues(size_t family) const;
   void checkWallSpeeds(const Command &run, double dt);
   std::optional<stability::SceneInput> lastScene_;
   std::optional<RunPhaseFacts> lastPhase_;
