@@ -3,9 +3,7 @@
 # push scene (examples/push_ci.py) to a native program, run it end to end, and draw its frames.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh
-BUILD_DIR="${BUILD_DIR:-build}"
-cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release
+source scripts/prepare-build.sh
 cmake --build "$BUILD_DIR" -j "$(nproc)" --target vboxc vboxplot
 "$BUILD_DIR/bin/vboxc" --check examples/*.py
 "$BUILD_DIR/bin/vboxc" examples/push_ci.py -o "$BUILD_DIR/push_ci"
