@@ -1,7 +1,7 @@
 // LowerScene: Scene IR -> LLVM module (ARCHITECTURE.md §1-§2). The module holds the engine's
 // kernel bitcode and the scene support bitcode; `main` performs the ops in order, one support
 // call each with literal arguments, and every run phase gets step kernels bound to what the
-// phase's analyses proved (absent features cleared, uniform material as literals).
+// phase's analyses proved (the feature word, uniform material and gravity as literals).
 #include "codegen/LowerScene.h"
 
 #include "codegen/BitcodeLoader.h"
@@ -31,9 +31,10 @@ struct KernelPlan {
   vbox_material material{};
   bool gravityBound = false; // false after RES: the checkpoint's gravity is a run-time value
   double gx = 0, gy = 0;
+  bool featuresBound = false; // false after RES: the checkpoint's features are run-time bits
   bool operator<(const KernelPlan &o) const {
     auto key = [](const KernelPlan &p) {
-      return std::tuple(p.offFeatures, p.uniform, p.material.fric, p.material.damp, p.material.kn,
+      return std::tuple(p.offFeatures, p.featuresBound, p.uniform, p.material.fric, p.material.damp, p.material.kn,
                         p.material.ks, p.material.shear, p.material.poiss, p.material.model,
                         p.gravityBound, p.gx, p.gy);
     };
@@ -87,6 +88,7 @@ KernelPlan planFor(const ir::Phase &phase) {
   if (!plan.uniform)
     plan.material = {};
   plan.gravityBound = !f.restored;
+  plan.featuresBound = !f.restored;
   if (plan.gravityBound) {
     plan.gx = phase.gx;
     plan.gy = phase.gy;
@@ -314,8 +316,18 @@ private:
                                   fieldOf(config, config.model)})
         fields.push_back(std::move(field));
     }
-    const std::vector<MaskedField> masked{{offsetof(vbox_kernel_config, features), 4,
-                                           plan.offFeatures | setBits, setBits}};
+    // The feature word is a literal too, outside a restored state: every bit the phase may
+    // use is set, whether or not the world turns out to use it, so the kernels test no
+    // feature at run time. A set bit without its data costs only the test: a bond, wall, FIX,
+    // DAMP or second-model test on a world without them leaves every result bit unchanged
+    // (useKernels still refuses a world using a cleared bit). After RES the checkpoint's
+    // bits come from the caller, absent ones cleared.
+    constexpr std::uint32_t kAllFeatures = (VBOX_FEAT_LEDGER << 1) - 1;
+    const std::vector<MaskedField> masked{
+        plan.featuresBound
+            ? MaskedField{offsetof(vbox_kernel_config, features), 4, kAllFeatures,
+                          (kAllFeatures & ~plan.offFeatures & ~VBOX_FEAT_UNIFORM_MATERIAL) | setBits}
+            : MaskedField{offsetof(vbox_kernel_config, features), 4, plan.offFeatures | setBits, setBits}};
     llvm::Function *entries[2] = {nullptr, nullptr};
     const char *chunks[2] = {"vbox_kernel_contact_forces", "vbox_kernel_integrate"};
     const char *names[2] = {"vboxc_forces_", "vboxc_integrate_"};

@@ -22,6 +22,7 @@
 #include <memory>
 #include <string>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 #include <vector>
 
@@ -76,7 +77,7 @@ namespace {
 
 /// A run stopped by a signal after its checkpoint: not an error, the program ends with 0.
 constexpr int kStoppedBySignal = 256;
-/// Steps between polls of the stop signal (and at most between two engine calls).
+/// Steps between polls of the stop signal.
 constexpr uint64_t kPollSteps = 100;
 
 vbox::World &engine(vboxc_program *p) { return vbox_world_engine(p->world); }
@@ -272,10 +273,9 @@ int writeStepOutputs(vboxc_program *p) {
   return 0;
 }
 
-/// After `taken` steps of a run: HIST, outputs, STEPBAR; on a stop signal the checkpoint and
+/// At an event step of a run: HIST, outputs, STEPBAR; on a stop signal the checkpoint and
 /// the resume hint (kStoppedBySignal).
-int afterSteps(vboxc_program *p, uint32_t line, uint64_t taken, double fractionDone) {
-  p->particleSteps += taken * vbox_particle_count(p->world);
+int afterSteps(vboxc_program *p, uint32_t line, double fractionDone) {
   recordHistories(p);
   if (int status = writeStepOutputs(p))
     return fail(p, line, status, vbox_last_error(p->world));
@@ -293,6 +293,77 @@ int afterSteps(vboxc_program *p, uint32_t line, uint64_t taken, double fractionD
     return kStoppedBySignal;
   }
   return 0;
+}
+
+/// One CYC or IMPLE while the engine runs it: the step observer meets the run's events at
+/// their steps inside a single engine call, so no result depends on where events fall.
+struct RunInProgress {
+  vboxc_program *p = nullptr;
+  uint32_t line = 0;
+  uint64_t steps = 0;            // CYC: steps to run
+  int32_t wall = -1;             // IMPLE: the wall, its distance and its travel at the start
+  double distance = 0, start = 0;
+  bool distanceOutputs = false;  // IMPLE PRINT/VTK/PS/SAVE d are set
+  uint64_t firstStep = 0, nextEvent = 0, handled = UINT64_MAX;
+  int status = 0;                // an event's failure or kStoppedBySignal
+};
+
+/// The run's progress for STEPBAR: steps done over steps, or travel over distance.
+double fractionDone(const RunInProgress &run) {
+  if (run.wall < 0)
+    return static_cast<double>(vbox_step(run.p->world) - run.firstStep) / static_cast<double>(run.steps);
+  const double travel = vbox_wall_travelled(run.p->world, run.wall) - run.start;
+  return run.distance > 0 ? std::min(1.0, travel / run.distance) : 1.0;
+}
+
+/// The IMPLE outputs due at this step's travel (the engine's end test, travelled >=
+/// d (1 - 1e-12), at every multiple of d), each written once.
+int writeDistanceOutputs(RunInProgress &run) {
+  vboxc_program *p = run.p;
+  const double travel = vbox_wall_travelled(p->world, run.wall) - run.start;
+  auto reached = [](double moved, double mark) { return moved >= mark * (1.0 - 1e-12); };
+  for (DistanceOutput &o : p->distanceOutputs)
+    if (o.writer && reached(travel, o.next)) {
+      while (reached(travel, o.next))
+        o.next += o.distance;
+      if (int status = o.writer(p))
+        return fail(p, run.line, status, vbox_last_error(p->world));
+    }
+  return 0;
+}
+
+/// The step observer: counts the step and handles what is due at it; true stops the run.
+bool observeStep(RunInProgress &run) {
+  vboxc_program *p = run.p;
+  p->particleSteps += vbox_particle_count(p->world);
+  if (run.distanceOutputs && (run.status = writeDistanceOutputs(run)) != 0)
+    return true;
+  const uint64_t step = vbox_step(p->world);
+  if (step < run.nextEvent)
+    return false;
+  run.handled = step;
+  run.status = afterSteps(p, run.line, fractionDone(run));
+  run.nextEvent = step + stepsToNextEvent(p);
+  return run.status != 0;
+}
+
+/// Runs `engineCall` (one vbox_cycle or vbox_run_wall_distance) with the step observer, then
+/// handles the last step's events (a poll of the stop signal at least) unless the observer
+/// already did or no step was taken.
+template <class EngineCall> int observed(RunInProgress &run, EngineCall engineCall) {
+  vboxc_program *p = run.p;
+  run.firstStep = vbox_step(p->world);
+  run.nextEvent = run.firstStep + stepsToNextEvent(p);
+  vbox::World &world = engine(p);
+  world.setStepObserver([&run] { return observeStep(run); });
+  const int status = engineCall();
+  world.setStepObserver(nullptr);
+  if (int failed = checked(p, run.line, status))
+    return failed;
+  const uint64_t step = vbox_step(p->world);
+  if (run.status != 0 || step == run.handled || step == run.firstStep)
+    return run.status;
+  return afterSteps(p, run.line, fractionDone(run));
 }
 
 /// Writes DIR/hist_<id>.csv for every HIST; false (after a message) when one fails.
@@ -318,23 +389,34 @@ bool writeHistories(vboxc_program *p) {
   return ok;
 }
 
+/// CPU seconds the process has used (all threads): on a shared machine the fairer measure
+/// of a phase's work than the wall clock (docs/compiler.md, Measurements).
+double processCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 /// Runs `cycle` between the STEPBAR phase lines and, unless quiet, reports the phase's speed:
-/// steps, seconds and particle-steps per second (the benchmark figure of docs/compiler.md).
+/// steps, wall and CPU seconds and particle-steps per second (the benchmark figure of
+/// docs/compiler.md).
 template <class Cycle> int timedRun(vboxc_program *p, uint32_t line, const std::string &phase, Cycle cycle) {
   const uint64_t step0 = vbox_step(p->world);
   const uint64_t particles = vbox_particle_count(p->world);
   if (p->bar)
     p->bar->beginPhase(phase, step0);
   const auto start = std::chrono::steady_clock::now();
+  const double cpuStart = processCpuSeconds();
   const int status = cycle();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double cpuSeconds = processCpuSeconds() - cpuStart;
   const uint64_t steps = vbox_step(p->world) - step0;
   if (p->bar && status != kStoppedBySignal)
     p->bar->endPhase(vbox_step(p->world));
   if (!p->quiet && status == 0)
-    std::printf("%s:%u: %llu steps of %llu particles in %.3f s, %.3g particle-steps/s\n",
+    std::printf("%s:%u: %llu steps of %llu particles in %.3f s (CPU %.3f s), %.3g particle-steps/s\n",
                 p->script.c_str(), line, static_cast<unsigned long long>(steps),
-                static_cast<unsigned long long>(particles), seconds,
+                static_cast<unsigned long long>(particles), seconds, cpuSeconds,
                 seconds > 0 ? static_cast<double>(steps) * static_cast<double>(particles) / seconds : 0.0);
   return status;
 }
@@ -742,15 +824,9 @@ int vboxc_restore(vboxc_program *p, uint32_t line, const char *path, uint32_t co
 int vboxc_run(vboxc_program *p, uint32_t line, const vboxc_kernel_plan *plan, uint64_t steps) {
   useKernels(p, line, plan);
   return timedRun(p, line, "CYC " + std::to_string(steps), [&] {
-    for (uint64_t done = 0; done < steps;) {
-      const uint64_t chunk = std::min(steps - done, stepsToNextEvent(p));
-      if (int status = checked(p, line, vbox_cycle(p->world, chunk)))
-        return status;
-      done += chunk;
-      if (int status = afterSteps(p, line, chunk, static_cast<double>(done) / static_cast<double>(steps)))
-        return status;
-    }
-    return 0;
+    RunInProgress run{p, line};
+    run.steps = steps;
+    return observed(run, [&] { return vbox_cycle(p->world, steps); });
   });
 }
 
@@ -758,32 +834,13 @@ int vboxc_run_wall(vboxc_program *p, uint32_t line, const vboxc_kernel_plan *pla
                    double distance) {
   useKernels(p, line, plan);
   const int status = timedRun(p, line, "IMPLE " + numberText(distance) + " m", [&] {
-    const double start = vbox_wall_travelled(p->world, wall);
-    auto moved = [&] { return vbox_wall_travelled(p->world, wall) - start; };
-    // The engine's own end test: travelled >= distance (1 - 1e-12).
-    auto reached = [](double travel, double mark) { return travel >= mark * (1.0 - 1e-12); };
-    for (;;) {
-      double target = distance;
-      for (const DistanceOutput &o : p->distanceOutputs)
-        if (o.writer)
-          target = std::min(target, o.next);
-      const uint64_t before = vbox_step(p->world), allowed = stepsToNextEvent(p);
-      if (int status = checked(p, line, vbox_run_wall_distance(p->world, wall, target - moved(), allowed)))
-        return status;
-      const uint64_t taken = vbox_step(p->world) - before;
-      const double travel = moved();
-      for (DistanceOutput &o : p->distanceOutputs)
-        if (o.writer && reached(travel, o.next)) {
-          while (reached(travel, o.next))
-            o.next += o.distance;
-          if (int status = o.writer(p))
-            return fail(p, line, status, vbox_last_error(p->world));
-        }
-      if (int status = afterSteps(p, line, taken, distance > 0 ? std::min(1.0, travel / distance) : 1.0))
-        return status;
-      if (reached(travel, distance) || taken == 0)
-        return 0;
-    }
+    RunInProgress run{p, line};
+    run.wall = wall;
+    run.distance = distance;
+    run.start = vbox_wall_travelled(p->world, wall);
+    for (const DistanceOutput &o : p->distanceOutputs)
+      run.distanceOutputs |= o.writer != nullptr;
+    return observed(run, [&] { return vbox_run_wall_distance(p->world, wall, distance, 0); });
   });
   for (DistanceOutput &o : p->distanceOutputs)
     o = DistanceOutput{};

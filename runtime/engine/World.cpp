@@ -896,6 +896,8 @@ Status World::runUntil(uint64_t maxSteps, const std::function<bool()> &done) {
     }
     if (Status s = stepOnce(cfg, forces, integrate); s != Status::Ok)
       return s;
+    if (observer_ && observer_())
+      break;
   }
   return Status::Ok;
 }

@@ -123,6 +123,10 @@ public:
   void setStepKernels(uint32_t supported, vbox_chunk_kernel forces, vbox_chunk_kernel integrate);
   /// Called with the last good state restored, before an instability returns (SAV hook).
   void setInstabilityHook(std::function<void(World &)> hook) { hook_ = std::move(hook); }
+  /// Called after every step of cycle and runUntilWallMoved; true ends the run there (Ok).
+  /// Lets a caller meet its output events inside one engine call, so results never depend
+  /// on how a run is cut into calls (SET FRAC re-estimates DT at the start of each call).
+  void setStepObserver(std::function<bool()> observer) { observer_ = std::move(observer); }
 
   // --- queries ---------------------------------------------------------------------------
   /// {top}: highest particle top y + R (0 without particles); over `sel` when non-null.
@@ -202,6 +206,7 @@ private:
   vbox_chunk_kernel specialisedForces_ = nullptr, specialisedIntegrate_ = nullptr;
   bool usedSpecialised_ = false;
   std::function<void(World &)> hook_;
+  std::function<bool()> observer_;
 
   struct GoodState;
   std::shared_ptr<GoodState> good_;
