@@ -53,6 +53,9 @@ struct vboxc_program {
   /// them does not link cairo or the VTK writer.
   std::unique_ptr<vbox::io::RunOutputs, void (*)(vbox::io::RunOutputs *)> files{nullptr, nullptr};
   std::vector<std::pair<int32_t, int32_t>> wallColours; // WALL ... COLOR, for the files
+  /// Passes a later WALL COLOR to the files once they exist; set by files(), so a program
+  /// without PRINT, VTK or PS refers to no writer (and links no cairo) for its wall colours.
+  void (*recolourWall)(vboxc_program *p, int32_t id, int32_t colour) = nullptr;
   uint64_t resumedAt = UINT64_MAX;                      // the step RES restored, if any
   std::string script;
   std::string outDir = "data"; // --out DIR
@@ -89,6 +92,7 @@ vbox::io::RunOutputs &files(vboxc_program *p) {
     p->files = {new vbox::io::RunOutputs(p->outDir), [](vbox::io::RunOutputs *o) { delete o; }};
     for (const auto &[id, colour] : p->wallColours)
       p->files->setWallColour(id, colour);
+    p->recolourWall = [](vboxc_program *q, int32_t id, int32_t colour) { q->files->setWallColour(id, colour); };
     if (p->resumedAt != UINT64_MAX)
       (void)p->files->resumed(p->resumedAt); // a failure shows at the first VTK write
   }
@@ -613,8 +617,8 @@ int vboxc_wall_create(vboxc_program *p, uint32_t line, int32_t id, double x1, do
 
 int vboxc_wall_colour(vboxc_program *p, uint32_t, int32_t id, int32_t colour) {
   p->wallColours.emplace_back(id, colour);
-  if (p->files)
-    p->files->setWallColour(id, colour);
+  if (p->recolourWall)
+    p->recolourWall(p, id, colour);
   return 0;
 }
 
