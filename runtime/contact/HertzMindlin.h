@@ -11,9 +11,24 @@ namespace vbox {
 /// k_s = 2 (3 G^2 (1-nu) R~)^{1/3} / (2-nu) F_n^{1/3} (§5.1). Both follow from
 /// s = sqrt(2 R~ U): F_n = 2G/(3(1-nu)) s U and k_s = 2G/(2-nu) s, so no pow or cbrt.
 /// U must be > 0 (Hertz contacts never carry tension).
-inline ContactStiffness hertzMindlin(double G, double nu, double rTilde, double U) {
+struct HertzCoefficients {
+  double normal; ///< 2G / (3(1-nu)), Pa: F_n = normal s U
+  double shear;  ///< 2G / (2-nu), Pa: k_s = shear s
+};
+
+/// The material part of the law: two divisions that a kernel with one material does once
+/// per call instead of once per contact (same operations, so the same bits).
+inline HertzCoefficients hertzCoefficients(double G, double nu) {
+  return {2.0 * G / (3.0 * (1.0 - nu)), 2.0 * G / (2.0 - nu)};
+}
+
+inline ContactStiffness hertzMindlin(const HertzCoefficients &h, double rTilde, double U) {
   double s = sqrt(2.0 * rTilde * U);
-  return {2.0 * G / (3.0 * (1.0 - nu)) * s * U, 2.0 * G / (2.0 - nu) * s};
+  return {h.normal * s * U, h.shear * s};
+}
+
+inline ContactStiffness hertzMindlin(double G, double nu, double rTilde, double U) {
+  return hertzMindlin(hertzCoefficients(G, nu), rTilde, U);
 }
 
 /// Ball-ball combination, PFC 4.0 (§5.2): R~ = 2 RA RB / (RA + RB), arithmetic G and nu.

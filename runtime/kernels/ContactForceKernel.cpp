@@ -29,6 +29,17 @@ inline Material materialOf(const KernelConfig *cfg, const KernelView *v, uint64_
   return {v->fric[i], v->kn[i], v->ks[i], v->shear[i], v->poiss[i], v->model[i]};
 }
 
+// Per-call constants of a uniform material: the Hertz coefficients of a ball-ball contact
+// (arithmetic mean of two equal materials, §5.2) and of a ball-wall contact (§5.3).
+struct UniformHertz {
+  HertzCoefficients ballBall, ballWall;
+};
+
+inline UniformHertz uniformHertz(const KernelConfig *cfg) {
+  return {hertzCoefficients(0.5 * (cfg->shear + cfg->shear), 0.5 * (cfg->poiss + cfg->poiss)),
+          hertzCoefficients(cfg->shear, cfg->poiss)};
+}
+
 inline bool useHertz(const KernelConfig *cfg, unsigned modelA, unsigned modelB) {
   if (!(cfg->features & VBOX_FEAT_HERTZ))
     return false;
@@ -63,8 +74,8 @@ inline void flagStatus(KernelView *v, uint64_t chunk, int64_t code, uint64_t par
 }
 
 // Ball-ball pair k of row i (A = i, B = j; n from A to B, s = (-n_y, n_x), §3.1, §3.3-§3.4).
-inline void pairForce(const KernelConfig *cfg, KernelView *v, uint64_t chunk, uint64_t i,
-                      uint32_t k, Sums &sums) {
+inline void pairForce(const KernelConfig *cfg, KernelView *v, const UniformHertz &uh,
+                      uint64_t chunk, uint64_t i, uint32_t k, Sums &sums) {
   uint32_t j = v->pairJ[k];
   double rA = v->radius[i], rB = v->radius[j];
   double dx = v->x[j] - v->x[i], dy = v->y[j] - v->y[i];
@@ -109,8 +120,11 @@ inline void pairForce(const KernelConfig *cfg, KernelView *v, uint64_t chunk, ui
     ContactStiffness c;
     bool hertz = useHertz(cfg, mA.model, mB.model);
     if (hertz) {
-      c = hertzMindlin(0.5 * (mA.shear + mB.shear), 0.5 * (mA.poiss + mB.poiss),
-                       hertzRadiusBallBall(rA, rB, d * inv), U);
+      HertzCoefficients h = (cfg->features & VBOX_FEAT_UNIFORM_MATERIAL)
+                                ? uh.ballBall
+                                : hertzCoefficients(0.5 * (mA.shear + mB.shear),
+                                                    0.5 * (mA.poiss + mB.poiss));
+      c = hertzMindlin(h, hertzRadiusBallBall(rA, rB, d * inv), U);
     } else {
       c = linearSpring(seriesStiffness(mA.kn, mB.kn), seriesStiffness(mA.ks, mB.ks), U);
     }
@@ -174,8 +188,8 @@ inline void pairForce(const KernelConfig *cfg, KernelView *v, uint64_t chunk, ui
 }
 
 // Ball-wall entry e of particle p (wall = body A, ball = body B, §3.2).
-inline void wallForce(const KernelConfig *cfg, KernelView *v, uint64_t chunk, uint64_t p,
-                      uint32_t e, Sums &sums) {
+inline void wallForce(const KernelConfig *cfg, KernelView *v, const UniformHertz &uh,
+                      uint64_t chunk, uint64_t p, uint32_t e, Sums &sums) {
   const WallSegment *w = v->walls + v->wallIndex[e];
   double bx = v->x[p], by = v->y[p], r = v->radius[p];
   double relx = bx - w->x1, rely = by - w->y1;
@@ -231,7 +245,10 @@ inline void wallForce(const KernelConfig *cfg, KernelView *v, uint64_t chunk, ui
   if (useHertz(cfg, m.model, m.model)) {
     double rTilde, uEff;
     hertzWallGeometry(cfg->hertzWallMode, r, delta, &rTilde, &uEff);
-    c = hertzMindlin(m.shear, m.poiss, rTilde, uEff);
+    HertzCoefficients h = (cfg->features & VBOX_FEAT_UNIFORM_MATERIAL)
+                              ? uh.ballWall
+                              : hertzCoefficients(m.shear, m.poiss);
+    c = hertzMindlin(h, rTilde, uEff);
     strain = 0.4 * c.fn * uEff;
   } else {
     double kn = seriesStiffness(m.kn, w->kn);
@@ -268,20 +285,21 @@ extern "C" void vbox_kernel_contact_forces(const vbox_kernel_config *config,
   KernelView *v = &localView;
   uint64_t chunk = begin / cfg->chunkSize;
   double *ledger = v->chunkLedger + chunk * VBOX_LEDGER_SLOTS;
+  const UniformHertz uh = uniformHertz(cfg);
   Sums sums;
   for (uint64_t i = begin; i < end; ++i) {
     // Particle i's own side, summed here in a fixed order (its row, then its walls) into
     // fx/fy/moment; the integrate kernel adds the incoming pairs (body B) after it.
     double fx = 0.0, fy = 0.0, m = 0.0;
     for (uint32_t k = v->pairOffset[i], kEnd = v->pairOffset[i + 1]; k < kEnd; ++k) {
-      pairForce(cfg, v, chunk, i, k, sums);
+      pairForce(cfg, v, uh, chunk, i, k, sums);
       fx -= v->pairFx[k];
       fy -= v->pairFy[k];
       m += v->pairMa[k];
     }
     if (cfg->features & VBOX_FEAT_WALLS)
       for (uint32_t e = v->wallOffset[i], eEnd = v->wallOffset[i + 1]; e < eEnd; ++e) {
-        wallForce(cfg, v, chunk, i, e, sums);
+        wallForce(cfg, v, uh, chunk, i, e, sums);
         fx += v->wallFx[e];
         fy += v->wallFy[e];
         m += v->wallM[e];
