@@ -80,20 +80,29 @@ void VerletList::build(const ParticleStore &p, const Walls &walls,
     out.fs.reserve(8 * (end - begin));
     out.bond.reserve(8 * (end - begin));
     std::vector<std::pair<uint32_t, int32_t>> cand;
+    std::vector<uint32_t> near;
+    const double *px = p.x.data(), *py = p.y.data(), *pr = p.radius.data();
     for (std::size_t i = begin; i < end; ++i) {
       cand.clear();
-      double xi = p.x[i], yi = p.y[i], ri = p.radius[i];
+      double xi = px[i], yi = py[i], ri = pr[i];
       int64_t cx = grid_.cellX(xi), cy = grid_.cellY(yi);
-      for (int64_t gy = std::max<int64_t>(0, cy - 1); gy <= std::min(grid_.ny() - 1, cy + 1); ++gy)
-        for (int64_t gx = std::max<int64_t>(0, cx - 1); gx <= std::min(grid_.nx() - 1, cx + 1); ++gx)
-          for (const uint32_t *it = grid_.begin(gx, gy), *e = grid_.end(gx, gy); it != e; ++it) {
-            uint32_t j = *it;
-            if (j <= i)
-              continue;
-            double dx = p.x[j] - xi, dy = p.y[j] - yi, cut = ri + p.radius[j] + skin;
-            if (dx * dx + dy * dy < cut * cut)
-              cand.emplace_back(j, -1);
-          }
+      int64_t gx0 = std::max<int64_t>(0, cx - 1), gx1 = std::min(grid_.nx() - 1, cx + 1);
+      for (int64_t gy = std::max<int64_t>(0, cy - 1); gy <= std::min(grid_.ny() - 1, cy + 1); ++gy) {
+        // The three cells of a grid row are adjacent in the grid's item array: one range.
+        // Branch-free append (write always, advance for a neighbour): the test is a coin
+        // flip for the branch predictor.
+        const uint32_t *it = grid_.begin(gx0, gy), *e = grid_.end(gx1, gy);
+        near.resize(static_cast<std::size_t>(e - it));
+        std::size_t found = 0;
+        for (; it != e; ++it) {
+          uint32_t j = *it;
+          double dx = px[j] - xi, dy = py[j] - yi, cut = ri + pr[j] + skin;
+          near[found] = j;
+          found += (j > i) & (dx * dx + dy * dy < cut * cut);
+        }
+        for (std::size_t q = 0; q < found; ++q)
+          cand.emplace_back(near[q], -1);
+      }
       for (uint32_t q = bondStart[i]; q < bondStart[i + 1]; ++q)
         cand.emplace_back(bonds[bondOf[q]].b, static_cast<int32_t>(bondOf[q]));
       // Sort by partner; a bonded duplicate (bond index >= 0) sorts after its plain twin.
@@ -165,31 +174,72 @@ void VerletList::build(const ParticleStore &p, const Walls &walls,
     std::copy(r.wallFs.begin(), r.wallFs.end(), wallFs.begin() + wallBase[c]);
   });
 
-  finishLists(n);
+  finishLists(n, threads);
   x0 = p.x;
   y0 = p.y;
   ++builds_;
 }
 
-// The per-pair force arrays and the incoming transpose (pairs with pairJ == j, ascending).
-void VerletList::finishLists(std::size_t n) {
+// The per-pair force arrays and the incoming transpose (pairs with pairJ == j, ascending k),
+// in parallel: the rows are cut into `runs` contiguous runs; each run counts its partners
+// privately, a scan over j turns the counts into each run's first slot per j, and each run
+// scatters its pairs in order. The slots come out in ascending k for any number of runs, so
+// the transpose does not depend on the thread count.
+void VerletList::finishLists(std::size_t n, int threads) {
   const std::size_t nPairs = pairJ.size(), nWall = wallIndex.size();
-  pairFx.assign(nPairs, 0.0);
-  pairFy.assign(nPairs, 0.0);
-  pairMa.assign(nPairs, 0.0);
-  pairMb.assign(nPairs, 0.0);
-  wallFx.assign(nWall, 0.0);
-  wallFy.assign(nWall, 0.0);
-  wallM.assign(nWall, 0.0);
-  inOffset.assign(n + 1, 0);
-  for (uint32_t j : pairJ)
-    ++inOffset[j + 1];
-  for (std::size_t k = 1; k <= n; ++k)
-    inOffset[k] += inOffset[k - 1];
+  for (std::vector<double> *a : {&pairFx, &pairFy, &pairMa, &pairMb})
+    a->resize(nPairs);
+  for (std::vector<double> *a : {&wallFx, &wallFy, &wallM})
+    a->resize(nWall);
   inPair.resize(nPairs);
-  std::vector<uint32_t> fill(inOffset.begin(), inOffset.end() - 1);
-  for (std::size_t k = 0; k < nPairs; ++k)
-    inPair[fill[pairJ[k]]++] = static_cast<uint32_t>(k);
+  inOffset.resize(n + 1);
+  inOffset[0] = 0;
+  const std::size_t runs = std::clamp<std::size_t>(
+      static_cast<std::size_t>(threads > 0 ? threads : defaultThreadCount()), 1,
+      std::max<std::size_t>(n, 1));
+  auto first = [&](std::size_t r) { return n * r / runs; };
+  std::vector<std::vector<uint32_t>> slot(runs);
+  std::vector<uint32_t> runTotal(runs + 1, 0);
+  parallelFor(runs, threads, [&](uint64_t r) {
+    std::size_t b = first(r), e = first(r + 1);
+    std::fill(pairFx.begin() + pairOffset[b], pairFx.begin() + pairOffset[e], 0.0);
+    std::fill(pairFy.begin() + pairOffset[b], pairFy.begin() + pairOffset[e], 0.0);
+    std::fill(pairMa.begin() + pairOffset[b], pairMa.begin() + pairOffset[e], 0.0);
+    std::fill(pairMb.begin() + pairOffset[b], pairMb.begin() + pairOffset[e], 0.0);
+    std::fill(wallFx.begin() + wallOffset[b], wallFx.begin() + wallOffset[e], 0.0);
+    std::fill(wallFy.begin() + wallOffset[b], wallFy.begin() + wallOffset[e], 0.0);
+    std::fill(wallM.begin() + wallOffset[b], wallM.begin() + wallOffset[e], 0.0);
+    std::vector<uint32_t> &count = slot[r];
+    count.assign(n, 0);
+    for (uint32_t k = pairOffset[b]; k < pairOffset[e]; ++k)
+      ++count[pairJ[k]];
+  });
+  // Scan over j, itself split into the same runs: totals per j-range, then the slots.
+  parallelFor(runs, threads, [&](uint64_t q) {
+    uint32_t sum = 0;
+    for (std::size_t j = first(q); j < first(q + 1); ++j)
+      for (std::size_t r = 0; r < runs; ++r)
+        sum += slot[r][j];
+    runTotal[q + 1] = sum;
+  });
+  for (std::size_t q = 0; q < runs; ++q)
+    runTotal[q + 1] += runTotal[q];
+  parallelFor(runs, threads, [&](uint64_t q) {
+    uint32_t next = runTotal[q];
+    for (std::size_t j = first(q); j < first(q + 1); ++j) {
+      for (std::size_t r = 0; r < runs; ++r) {
+        uint32_t c = slot[r][j];
+        slot[r][j] = next;
+        next += c;
+      }
+      inOffset[j + 1] = next;
+    }
+  });
+  parallelFor(runs, threads, [&](uint64_t r) {
+    std::vector<uint32_t> &next = slot[r];
+    for (uint32_t k = pairOffset[first(r)]; k < pairOffset[first(r + 1)]; ++k)
+      inPair[next[pairJ[k]]++] = k;
+  });
 }
 
 bool VerletList::completeRestore(std::size_t n, std::size_t nBonds, std::size_t nWalls,
@@ -215,7 +265,7 @@ bool VerletList::completeRestore(std::size_t n, std::size_t nBonds, std::size_t 
     clear();
     return false;
   }
-  finishLists(n);
+  finishLists(n, 1);
   builds_ = builds;
   return true;
 }

@@ -51,7 +51,7 @@ public:
   uint64_t builds() const { return builds_; }
 
 private:
-  void finishLists(std::size_t n);
+  void finishLists(std::size_t n, int threads);
   CellGrid grid_;
   uint64_t builds_ = 0;
 };
