@@ -10,7 +10,10 @@ namespace vbox {
 /// gravity, v the latest velocity v^{n-1/2} (§6).
 inline double localDampingForce(double alpha, double force, double velocity) {
   double mag = alpha * fabs(force);
-  return velocity > 0.0 ? -mag : (velocity < 0.0 ? mag : 0.0);
+  // -sign(v) as an exact -1, 0 or +1 and a multiply, not nested branches: the sign of v
+  // flips at random between particles. (Equal to the branches for any finite force.)
+  double minusSign = static_cast<double>(velocity < 0.0) - static_cast<double>(velocity > 0.0);
+  return mag * minusSign;
 }
 
 } // namespace vbox

@@ -19,7 +19,9 @@ inline double coulombSlip(double fsOld, double fsTrial, double ks, double dUs, d
     *slipWork = 0.0;
     return fsTrial;
   }
-  double fsNew = fsTrial > 0.0 ? limit : -limit;
+  // limit >= 0 here, so fsTrial != 0: its sign is a sign-bit copy, not a branch (a sliding
+  // pack's shear forces change sign at random between contacts).
+  double fsNew = copysign(limit, fsTrial);
   double dUelastic = ks > 0.0 ? (fsOld - fsNew) / ks : dUs;
   *slipWork = -0.5 * (fsOld + fsNew) * (dUs - dUelastic);
   return fsNew;
