@@ -69,6 +69,7 @@ struct vboxc_program {
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
   uint64_t firstStep = 0;     // the step the program started from (after RES, the checkpoint's)
   uint64_t particleSteps = 0; // sum over steps run of the particles present
+  double dtMin = INFINITY, dtMax = 0, dtLast = 0; // DT at each run-loop event (SET FRAC varies it)
   std::string stopReason;
 };
 
@@ -276,6 +277,11 @@ int writeStepOutputs(vboxc_program *p) {
 /// the resume hint (kStoppedBySignal).
 int afterSteps(vboxc_program *p, uint32_t line, uint64_t taken, double fractionDone) {
   p->particleSteps += taken * vbox_particle_count(p->world);
+  if (taken > 0) {
+    p->dtLast = vbox_time_step(p->world);
+    p->dtMin = std::min(p->dtMin, p->dtLast);
+    p->dtMax = std::max(p->dtMax, p->dtLast);
+  }
   recordHistories(p);
   if (int status = writeStepOutputs(p))
     return fail(p, line, status, vbox_last_error(p->world));
@@ -465,6 +471,11 @@ int vboxc_end(vboxc_program *p, int status) {
   s.steps = vbox_step(p->world) - p->firstStep;
   s.particleSteps = p->particleSteps;
   s.simulatedTime = vbox_time(p->world);
+  if (p->dtMax > 0) {
+    s.dtMin = p->dtMin;
+    s.dtMax = p->dtMax;
+    s.dtLast = p->dtLast;
+  }
   s.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - p->start).count();
   s.threads = p->threads > 0 ? p->threads : engine(p).plan().threads > 0
                                                 ? static_cast<unsigned>(engine(p).plan().threads)

@@ -29,6 +29,9 @@ std::string formatSummary(const RunSummary &s) {
   row("particles", num("%llu", static_cast<unsigned long long>(s.particles)) +
                        (s.removedParticles ? num("   (%llu left the box)", static_cast<unsigned long long>(s.removedParticles)) : ""));
   row("steps", num("%llu", static_cast<unsigned long long>(s.steps)) + num("   (simulated %g s)", s.simulatedTime));
+  if (s.dtMax > 0)
+    row("time step", s.dtMin == s.dtMax ? num("%g s", s.dtLast)
+                                        : num("last %g s", s.dtLast) + num(", min %g", s.dtMin) + num(", max %g", s.dtMax));
   row("wall time", StepBar::formatDuration(s.wallSeconds) + num("   (%.3f s, ", s.wallSeconds) +
                        num("%u thread", s.threads) + (s.threads == 1 ? ")" : "s)"));
   row("particle-steps/s", num("%.3g", s.particleStepsPerSecond()));
@@ -45,6 +48,9 @@ std::string summaryJson(const RunSummary &s) {
   j["steps"] = s.steps;
   j["particle_steps"] = s.particleSteps ? s.particleSteps : s.particles * s.steps;
   j["simulated_time_s"] = s.simulatedTime;
+  j["time_step_min_s"] = s.dtMin;
+  j["time_step_max_s"] = s.dtMax;
+  j["time_step_last_s"] = s.dtLast;
   j["wall_time_s"] = s.wallSeconds;
   j["threads"] = s.threads;
   j["particle_steps_per_s"] = s.particleStepsPerSecond();

@@ -14,6 +14,8 @@ struct RunSummary {
   std::uint64_t steps = 0;          ///< time steps run (this process; after RES counted from the checkpoint)
   std::uint64_t particleSteps = 0;  ///< sum over steps of the particles present (0: particles * steps)
   double simulatedTime = 0;         ///< s
+  double dtMin = 0, dtMax = 0, dtLast = 0; ///< s, DT used (SET FRAC varies it; 0: no step ran); the
+                                           ///< "time step" line, summary.json time_step_{min,max,last}_s
   double wallSeconds = 0;           ///< elapsed real time of the run
   unsigned threads = 1;
   std::uint64_t intactBonds = 0, brokenBonds = 0;

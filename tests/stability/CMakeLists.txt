@@ -23,7 +23,7 @@ if(TARGET vboxc)
   add_test(NAME stability_suite_compiled
     COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/runners/run_compiled_suite.py
       --vboxc $<TARGET_FILE:vboxc> --work ${CMAKE_CURRENT_BINARY_DIR}/suite_runs)
-  set_tests_properties(stability_suite_compiled PROPERTIES TIMEOUT 600)
+  set_tests_properties(stability_suite_compiled PROPERTIES TIMEOUT 900)
   # vboxc --study dt --levels 2 on a tiny scene (docs/accuracy.md): the table holds real numbers.
   add_test(NAME study_dt_tiny
     COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/runners/check_study.py

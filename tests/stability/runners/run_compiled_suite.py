@@ -6,13 +6,20 @@ scene that is not refused is compiled and run (`vboxc --run`): it must end norma
 or, for a warned scene only, be stopped by the instability guard (exit 3 and its message).
 No file a run writes may hold NaN or Inf. Prints one table row per script.
 
+Then every scene that runs is run again with each `SET DT x` replaced by `SET FRAC 0.4`
+(a copy under --work; the script stays as it is): the automatic time step must keep it
+stable (exit 0, |energy residual| below --frac-residual-limit, no NaN or Inf written), and
+the program must report the time steps it used (time_step_min_s/max_s/last_s of summary.json
+and the summary's `time step` line). A scene SET FRAC 0.4 does not keep stable is listed in
+FRAC_GUARD_EXPECTED with the measured reason: the guard must stop it with its message.
+
 Known disagreements (a checker or compiler gap another area owns) are listed, with the
 reason, in known_disagreements.txt, like lit's XFAIL: such a script is still run and its row
 says FAIL; the test fails if any other script disagrees. A listed script that now agrees is
 reported as XPASS (delete its line) without failing, so that the owner's fix merges cleanly.
 Nothing is skipped silently.
 
-usage: run_compiled_suite.py --vboxc build/bin/vboxc --work DIR [--only NAME ...]
+usage: run_compiled_suite.py --vboxc build/bin/vboxc --work DIR [--only NAME ...] [--no-frac]
 """
 import argparse
 import json
@@ -32,6 +39,20 @@ CHECK_ONLY = {"million.py": "10^6 particles is benchmark size (bench/engine); ch
 # moving wall's advance per step against the smallest radius (classifyWallSpeed).
 STABILITY_ERRORS = ("err_time_step_unstable", "err_wall_too_fast")
 STABILITY_WARNINGS = ("warn_time_step_large", "warn_wall_fast")
+FRAC = 0.4
+SET_DT = re.compile(r"^(\s*SET\b.*?\b)DT\s+[-+0-9.eE]+", re.IGNORECASE | re.MULTILINE)
+# Scenes SET FRAC 0.4 does not keep stable, with the measured reason (docs/stability.md §4):
+# the guard must stop them with its message (never silently); one that runs stable is
+# reported as XPASS without failing, so a fix elsewhere merges cleanly (then delete its line).
+FRAC_GUARD_EXPECTED = {
+    "fast_wall.py": "a 2000 m/s wall: Johnson's Hertz overlap of a 60 m sphere hit at that speed is "
+                    "179 m = 3.0 R; fixed DT 0.01 to 0.002 for the push: the guard stops it; 0.001 and "
+                    "0.0005: it runs with residual 0.87 (particles pass the one-sided wall): no DT resolves it",
+    "fast_wall_warned.py": "the running estimate does not see the 200 m/s wall: at the FRAC step (0.014 to "
+                           "0.02 s, 0.07 R of wall travel per step) impacts reach R/2 closing faster than "
+                           "R/20 per step, the guard's stop rule; with DT 0.005 for the push it runs "
+                           "(residual 1.3e-4)",
+}
 GUARD_EXIT = 3
 GUARD_TEXT = "instability at step"
 NON_FINITE = re.compile(rb"(?<![A-Za-z])[-+]?(nan|inf|infinity)(?![A-Za-z])", re.IGNORECASE)
@@ -83,13 +104,10 @@ def non_finite_files(out_dir):
 
 
 def run_residual(out_dir, stdout):
-    """The run's energy residual: data/summary.json when the program writes it, else the
-    largest |value| of the script's `HIST ID 1 INTERVAL 100 RESIDUAL` (hist_1.csv: every
-    suite script records it), else an `energy residual` line; None when there is none."""
-    path = os.path.join(out_dir, "summary.json")
-    if os.path.exists(path):
-        with open(path) as f:
-            return float(json.load(f)["energy_residual"])
+    """The run's energy residual: the largest |value| of the script's `HIST ID 1 INTERVAL 100
+    RESIDUAL` (hist_1.csv: every suite script records it, so a residual that grew and fell
+    back still counts), else energy_residual of summary.json (the end of the run), else the
+    summary's `energy residual` line; None when there is none."""
     hist = os.path.join(out_dir, "hist_1.csv")
     if os.path.exists(hist):
         with open(hist) as f:
@@ -97,6 +115,10 @@ def run_residual(out_dir, stdout):
         values = [float(r[1]) for r in rows if len(r) == 2]
         if values:
             return max(values, key=lambda v: abs(v) if math.isfinite(v) else math.inf)
+    path = os.path.join(out_dir, "summary.json")
+    if os.path.exists(path):
+        with open(path) as f:
+            return float(json.load(f)["energy_residual"])
     m = re.search(r"energy residual\s+([-+0-9.eE]+|nan|inf)", stdout)
     return float(m.group(1)) if m else None
 
@@ -121,6 +143,88 @@ def run_scene(vboxc, script, out_dir, timeout):
     return done, time.monotonic() - start
 
 
+def frac_copy(script, frac_dir):
+    """A copy of the script in frac_dir with every `SET ... DT x` made `SET ... FRAC 0.4`; its
+    relative inputs resolve through a link to the suite's inputs/ (LOAD reads inputs/...)."""
+    with open(script) as f:
+        text, count = SET_DT.subn(lambda m: f"{m.group(1)}FRAC {FRAC}", f.read())
+    if count == 0:
+        return None
+    os.makedirs(frac_dir, exist_ok=True)
+    link = os.path.join(frac_dir, "inputs")
+    if not os.path.islink(link):
+        os.symlink(os.path.join(SUITE_DIR, "inputs"), link)
+    path = os.path.join(frac_dir, os.path.basename(script))
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
+def reported_time_steps(out_dir, stdout):
+    """(min, max, last) DT of summary.json, or a problem text when the program did not report
+    them, or the summary's `time step` line is missing."""
+    path = os.path.join(out_dir, "summary.json")
+    if not os.path.exists(path):
+        return "no summary.json"
+    with open(path) as f:
+        summary = json.load(f)
+    keys = ("time_step_min_s", "time_step_max_s", "time_step_last_s")
+    if any(k not in summary for k in keys):
+        return "summary.json has no time_step_min_s/max_s/last_s"
+    lo, hi, last = (float(summary[k]) for k in keys)
+    if not (all(math.isfinite(v) for v in (lo, hi, last)) and 0 < lo <= last <= hi):
+        return f"reported time steps not 0 < min {lo:g} <= last {last:g} <= max {hi:g}"
+    if not re.search(r"^\s*time step\s", stdout, re.MULTILINE):
+        return "the summary block has no 'time step' line"
+    return lo, hi, last
+
+
+def run_frac(vboxc, name, work, timeout, residual_limit):
+    """The scene at SET FRAC 0.4: (row text, problems)."""
+    script = frac_copy(os.path.join(SUITE_DIR, name), os.path.join(work, "frac"))
+    if script is None:
+        return "no SET DT to replace", ["no SET DT in the script"]
+    out_dir = os.path.join(work, "frac", name[:-3])
+    os.makedirs(out_dir, exist_ok=True)
+    start = time.monotonic()
+    try:
+        done = subprocess.run([vboxc, "--run", script, "--", "-j", "1", "--out", out_dir],
+                              cwd=os.path.dirname(script), capture_output=True, text=True,
+                              timeout=timeout)
+    except subprocess.TimeoutExpired:
+        return "timed out", [f"FRAC run exceeded {timeout:.0f} s"]
+    seconds = time.monotonic() - start
+    text = done.stdout + done.stderr
+    problems = []
+    residual = run_residual(out_dir, done.stdout)
+    steps = reported_time_steps(out_dir, done.stdout)
+    if isinstance(steps, str):
+        problems.append(steps)
+        dt_text = "DT not reported"
+    else:
+        dt_text = "DT min {:.3g}, max {:.3g}, last {:.3g} s".format(*steps)
+    energy = "no residual" if residual is None else f"residual {residual:.2g}"
+    if name in FRAC_GUARD_EXPECTED and done.returncode != 0:
+        if done.returncode != GUARD_EXIT or GUARD_TEXT not in text:
+            problems.append(f"expected the guard to stop it ({FRAC_GUARD_EXPECTED[name]}), "
+                            f"got exit {done.returncode}")
+        note = f"guard stopped it (exit 3, its message), {dt_text}"
+    elif done.returncode != 0:
+        tail = " | ".join(text.strip().splitlines()[-3:])
+        problems.append(f"FRAC {FRAC} run exit {done.returncode}: {tail[:300]}")
+        note = f"exit {done.returncode}, {dt_text}"
+    else:
+        note = f"ran in {seconds:.1f} s, {energy}, {dt_text}"
+        if not (residual is not None and math.isfinite(residual) and abs(residual) < residual_limit):
+            problems.append(f"FRAC {FRAC} run without bounded energy: {energy}")
+        elif name in FRAC_GUARD_EXPECTED:
+            note += " (XPASS: stable, delete its FRAC_GUARD_EXPECTED line)"
+    bad = non_finite_files(out_dir)
+    if bad:
+        problems.append("FRAC run wrote NaN/Inf to " + ", ".join(bad))
+    return note, problems
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--vboxc", required=True)
@@ -129,10 +233,15 @@ def main():
     ap.add_argument("--timeout", type=float, default=150)
     ap.add_argument("--residual-limit", type=float, default=0.1,
                     help="largest |energy residual| of a stable run")
+    # At FRAC 0.4 the step is 0.4/sqrt(2) = 0.28 of the guaranteed step of an undamped pack, where
+    # the worst measured residual (damp0_fric0: nothing dissipates) is 0.019 and a run that has
+    # lost stability sits near 1 (docs/accuracy.md §2-3): 0.05 is 2.5x the one and 20x below the other.
+    ap.add_argument("--frac-residual-limit", type=float, default=0.05,
+                    help="largest |energy residual| of a SET FRAC 0.4 run")
+    ap.add_argument("--no-frac", action="store_true", help="skip the SET FRAC 0.4 runs")
     args = ap.parse_args()
     vboxc = os.path.abspath(args.vboxc)
-    scripts = sorted(f for f in os.listdir(SUITE_DIR) if f.endswith(".py")
-                     )
+    scripts = sorted(f for f in os.listdir(SUITE_DIR) if f.endswith(".py"))
     if args.only:
         scripts = [s for s in scripts if s in args.only or s[:-3] in args.only]
     known = known_disagreements()
@@ -205,7 +314,29 @@ def main():
         print("XPASS, now agreeing (delete from known_disagreements.txt): " + ", ".join(fixed))
     if unexpected:
         print("unexpected (not as known_disagreements.txt says): " + ", ".join(unexpected))
-    return 1 if unexpected else 0
+    frac_failures = []
+    if not args.no_frac:
+        frac_scenes = [n for n in scripts if n not in CHECK_ONLY]
+        guard_stops = 0
+        print(f"\n| script | SET FRAC {FRAC} (every SET DT replaced) | observation |")
+        print("|---|---|---|")
+        for name in frac_scenes:
+            note, problems = run_frac(vboxc, name, os.path.abspath(args.work), args.timeout,
+                                      args.frac_residual_limit)
+            if problems:
+                frac_failures.append(name)
+            stopped = not problems and "guard stopped it" in note
+            if stopped:
+                guard_stops += 1
+            status = ("FAIL: " + "; ".join(problems) if problems
+                      else "not stable, as listed: " + FRAC_GUARD_EXPECTED[name] if stopped else "stable")
+            print(f"| {name} | {note} | {status} |", flush=True)
+        stable = len(frac_scenes) - len(frac_failures) - guard_stops
+        print(f"\n{stable} of {len(frac_scenes)} scenes stable at SET FRAC {FRAC}; "
+              f"{guard_stops} stopped by the guard with its message (FRAC_GUARD_EXPECTED)")
+        if frac_failures:
+            print(f"not as expected at SET FRAC {FRAC}: " + ", ".join(frac_failures))
+    return 1 if unexpected or frac_failures else 0
 
 
 if __name__ == "__main__":

@@ -3,6 +3,7 @@
 // checker's prediction: every DT predicted stable runs with a small energy residual, every
 // refused DT is stopped by the instability guard, and SET FRAC 0.4 keeps each scene stable.
 // The push deposition (push_disk_on*.py, push_disk_off.py) is built with GEN's placement.
+// For the stiff scenes the largest stable DT is bisected and compared with the estimate.
 #include "generate/GenPlacement.h"
 #include "stability/CriticalTimeStep.h"
 #include "vboxrt.h"
@@ -11,7 +12,10 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <functional>
+#include <vector>
 #include <sstream>
 #include <string>
 
@@ -167,6 +171,85 @@ TEST(EngineSuite, SetFracPointFourIsStableEverywhere) {
   }
 }
 
+/// The a-priori estimate of a lattice scene: its materials, walls and the LOAD file's pack
+/// statistics (coordination 6, the lattice's overlap), as the checker builds it.
+SceneEstimate estimate(const LatticeScene& s) {
+  SceneInput in;
+  MaterialKind k;
+  k.model = s.hertz ? ContactModel::Hertz : ContactModel::Linear;
+  k.density = 2500.0;
+  k.kn = k.ks = s.kn;
+  k.shear = 2.9e9;
+  k.poiss = 0.2;
+  std::ifstream file(kInputs + s.file);
+  std::vector<double> x, y, r;
+  std::string line;
+  while (std::getline(file, line)) {
+    std::istringstream fields(line);
+    double a, b, c;
+    if (fields >> a >> b >> c)
+      x.push_back(a), y.push_back(b), r.push_back(c);
+  }
+  k.radius = r.front();
+  in.kinds.push_back(k);
+  if (s.lightGroup) {
+    k.density = 0.25;
+    in.kinds.push_back(k);
+  }
+  in.walls.assign(4, WallKind{s.kn, s.kn, 0.0});
+  in.mass = s.disk ? MassConvention::Disk : MassConvention::Sphere;
+  applyPackStatistics(in, packStatistics(x.data(), y.data(), r.data(), x.size()));
+  return estimateScene(in);
+}
+
+/// The largest DT for which `stable` holds, bisected geometrically to a ratio of 1.03 between
+/// `stableAt` (must be stable) and `unstableAt` (must not be).
+double largestStableStep(const std::function<bool(double)>& stable, double stableAt, double unstableAt) {
+  EXPECT_TRUE(stable(stableAt)) << "DT " << stableAt;
+  EXPECT_FALSE(stable(unstableAt)) << "DT " << unstableAt;
+  double lo = stableAt, hi = unstableAt;
+  while (hi / lo > 1.03) {
+    double mid = std::sqrt(lo * hi);
+    (stable(mid) ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+/// Two readings of "stable" over the scene's 2000 steps: not diverged (the run ends, the
+/// guard did not stop it: the LAMMPS calibration's criterion) and accurate (it also keeps
+/// |energy residual| < 0.05, expectStable's test).
+bool ranToTheEnd(const RunResult& r) { return r.status == VBOX_OK; }
+bool stableRun(const RunResult& r) { return r.status == VBOX_OK && std::fabs(r.relativeResidual) < 0.05; }
+
+/// The claim for the stiff cases: the largest stable DT lies within a factor of 2 of
+/// the checker's estimate. The divergence limit is bracketed by the guaranteed step (must run)
+/// and twice the critical step (must diverge), so it is at least the guaranteed step and
+/// within 2x of the critical one; the accuracy limit (residual) must be within 2x of it too.
+/// Prints the table of docs/stability.md §4.
+TEST(EngineSuite, BisectedLimitIsWithinTwoOfTheEstimate) {
+  struct Named {
+    const char* scripts;
+    LatticeScene scene;
+  };
+  std::printf("| scene | guaranteed s | critical s | largest DT run to the end | /guaranteed | /critical "
+              "| largest DT with residual < 0.05 | /critical |\n");
+  for (const Named& n : {Named{"linear_stiff_*.py", linearStiff()}, Named{"linear_mass_ratio*.py", massRatio()},
+                         Named{"hertz_tiny.py", hertzTiny()}, Named{"hertz_huge.py", hertzHuge()},
+                         Named{"heavy_overlap.py", heavyOverlap()}}) {
+    SceneEstimate e = estimate(n.scene);
+    double limit = largestStableStep([&](double dt) { return ranToTheEnd(run(n.scene, dt)); },
+                                     e.safeStep, 2.0 * e.critical);
+    double accurate = largestStableStep([&](double dt) { return stableRun(run(n.scene, dt)); },
+                                        0.25 * e.critical, 2.0 * e.critical);
+    std::printf("| %s | %.4g | %.4g | %.4g | %.2f | %.2f | %.4g | %.2f |\n", n.scripts, e.safeStep, e.critical,
+                limit, limit / e.safeStep, limit / e.critical, accurate, accurate / e.critical);
+    EXPECT_GE(limit, e.safeStep) << n.scripts;
+    EXPECT_LE(limit, 2.0 * e.critical) << n.scripts;
+    EXPECT_GE(accurate, 0.5 * e.critical) << n.scripts;
+    EXPECT_LE(accurate, limit) << n.scripts;
+  }
+}
+
 /// The deposition of push_disk_on.py / push_disk_off.py: GEN 60/80 m Hertz particles in
 /// 4 km x 10 km between the manual's three walls, DAMP 0.4, gravity.
 RunResult pushDeposition(bool disk, double dt, uint64_t steps) {
@@ -211,6 +294,33 @@ TEST(EngineSuite, PushDepositionDiscAgainstSphereMasses) {
   RunResult spheres = pushDeposition(false, 0.05, 5000);
   EXPECT_EQ(spheres.status, VBOX_OK) << spheres.message;
   EXPECT_LT(std::fabs(spheres.relativeResidual), 0.05);
+}
+
+/// push_disk_on.py's deposition (disc masses, the headline case): the 60/80 m Hertz
+/// discs on a 10 km pile, DAMP 0.4, as the checker describes them.
+TEST(EngineSuite, BisectedLimitOfTheDiscMassDeposition) {
+  SceneInput in;
+  for (double radius : {60.0, 80.0}) {
+    MaterialKind k;
+    k.model = ContactModel::Hertz;
+    k.density = 2500.0;
+    k.shear = 2.9e9;
+    k.poiss = 0.2;
+    k.damp = 0.4;
+    k.radius = radius;
+    in.kinds.push_back(k);
+  }
+  in.walls.assign(3, WallKind{});
+  in.load.gravity = 9.8;
+  in.load.pileHeight = 9990.0;
+  SceneEstimate e = estimateScene(in);
+  double limit = largestStableStep([](double dt) { return ranToTheEnd(pushDeposition(true, dt, 2000)); },
+                                   e.safeStep, 2.0 * e.critical);
+  std::printf("| push_disk_on.py deposition (2000 steps) | %.4g | %.4g | %.4g | %.2f | %.2f |\n", e.safeStep,
+              e.critical, limit, limit / e.safeStep, limit / e.critical);
+  EXPECT_GE(limit, e.safeStep);
+  EXPECT_GE(limit, 0.5 * e.critical);
+  EXPECT_LE(limit, 2.0 * e.critical);
 }
 
 } // namespace
