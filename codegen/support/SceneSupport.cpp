@@ -73,6 +73,7 @@ struct vboxc_program {
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
   uint64_t firstStep = 0;     // the step the program started from (after RES, the checkpoint's)
   uint64_t particleSteps = 0; // sum over steps run of the particles present
+  double dtMin = INFINITY, dtMax = 0, dtLast = 0; // DT over the steps run (SET FRAC varies it)
   std::string stopReason;
 };
 
@@ -340,6 +341,9 @@ int writeDistanceOutputs(RunInProgress &run) {
 bool observeStep(RunInProgress &run) {
   vboxc_program *p = run.p;
   p->particleSteps += vbox_particle_count(p->world);
+  p->dtLast = vbox_time_step(p->world);
+  p->dtMin = std::min(p->dtMin, p->dtLast);
+  p->dtMax = std::max(p->dtMax, p->dtLast);
   if (run.distanceOutputs && (run.status = writeDistanceOutputs(run)) != 0)
     return true;
   const uint64_t step = vbox_step(p->world);
@@ -551,6 +555,11 @@ int vboxc_end(vboxc_program *p, int status) {
   s.steps = vbox_step(p->world) - p->firstStep;
   s.particleSteps = p->particleSteps;
   s.simulatedTime = vbox_time(p->world);
+  if (p->dtMax > 0) {
+    s.dtMin = p->dtMin;
+    s.dtMax = p->dtMax;
+    s.dtLast = p->dtLast;
+  }
   s.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - p->start).count();
   s.threads = p->threads > 0 ? p->threads : engine(p).plan().threads > 0
                                                 ? static_cast<unsigned>(engine(p).plan().threads)
