@@ -372,6 +372,8 @@ void Checker::checkRunPhase(const Command &run) {
     if (stale != populationIndex_.end() && stale->second == i) populationIndex_.erase(stale);
     pop.reportedMissing = true;
     indexPopulation(i);
+    // Parts a RANGE split from one population share its command: one error for them.
+    if (!missingReported_.insert({pop.origin, missing}).second) continue;
     diags_.report(pop.origin->nameRange.begin, diag::err_material_missing) << missing << pop.origin->nameRange;
     diags_.report(run.nameRange.begin, diag::note_run_starts_here) << run.nameRange;
   }

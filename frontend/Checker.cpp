@@ -130,7 +130,7 @@ void Checker::checkCommand(const Command &c) {
     if (e.selection) checkRange(*e.selection);
     break;
   }
-  case CommandKind::Save: break;
+  case CommandKind::Save: groupsGoToCheckpoint(); break;
   case CommandKind::Set: checkSet(static_cast<const SetCmd &>(c)); break;
   case CommandKind::Prop: checkProp(static_cast<const PropCmd &>(c)); break;
   case CommandKind::Bond: {
@@ -611,6 +611,13 @@ void Checker::checkSet(const SetCmd &c) {
     outputInterval(o.v, o.key);
     if (o.v && o.v->value > 0) pendingOutputs_.push_back({o.key, o.v->value, o.v->range});
   }
+  if (c.save) savesCheckpoints_ = c.save->value > 0;
+}
+
+void Checker::groupsGoToCheckpoint() {
+  // Groups are only ever added: each is marked once (linear in the script's size).
+  for (; groupsInCheckpoint_ < groupOrder_.size(); ++groupsInCheckpoint_)
+    groups_[groupOrder_[groupsInCheckpoint_]].inCheckpoint = true;
 }
 
 void Checker::checkProp(const PropCmd &c) {
@@ -669,6 +676,9 @@ void Checker::checkRunCommon(const Command &c) {
     reportedNoDt_ = true;
   }
   pendingOutputs_.clear();
+  bool impleSaves = c.kind == CommandKind::Imple && static_cast<const ImpleCmd &>(c).save &&
+                    static_cast<const ImpleCmd &>(c).save->value > 0;
+  if (savesCheckpoints_ || impleSaves) groupsGoToCheckpoint();
   checkRunPhase(c);
 }
 
@@ -731,7 +741,7 @@ void Checker::finish() {
   if (!allGroupsUsed_)
     for (const std::string &key : groupOrder_) {
       const GroupState &g = groups_[key];
-      if (!g.used && !g.fromFile)
+      if (!g.used && !g.fromFile && !g.inCheckpoint)
         diags_.report(g.range.begin, diag::warn_group_unused) << g.spelling << g.range;
     }
 }

@@ -146,10 +146,16 @@ private:
     SourceRange range;
     bool used = false;
     bool fromFile = false;
+    /// Written into a checkpoint (SAVE, SET SAVE, IMPLE SAVE): the script that resumes from
+    /// it selects by it (push.py's ball_rand after RES), so it is not unused.
+    bool inCheckpoint = false;
   };
   std::unordered_map<std::string, GroupState> groups_;
   std::vector<std::string> groupOrder_;
   bool allGroupsUsed_ = false; // EXP ... GROUP writes every group
+  bool savesCheckpoints_ = false; // SET SAVE interval > 0: runs write checkpoints
+  size_t groupsInCheckpoint_ = 0; // groupOrder_[0, this) are in a checkpoint
+  void groupsGoToCheckpoint();
   std::unordered_map<int64_t, const HistCmd *> hists_;
   /// Every population ever made, indices stable; merged ones are marked, not erased.
   std::vector<Population> populations_;
@@ -167,6 +173,7 @@ private:
   /// Splits so far; beyond the cap a RANGE widens a population's values instead (still
   /// conservative), which keeps the checker linear in the script's size.
   size_t splitParts_ = 0;
+  std::set<std::pair<const Command *, std::string>> missingReported_; // err_material_missing given
   static constexpr size_t kMaxSplitParts = 16;
   void joinPopulation(size_t into, size_t from);
   double pileTop_ = -std::numeric_limits<double>::infinity();
