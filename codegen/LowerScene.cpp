@@ -382,10 +382,6 @@ private:
     builder_.CreateBr(exit_);
   }
 
-  void ignored(const char *what) {
-    warning(loc_, std::string(what) + " is not produced by compiled programs yet; ignored");
-  }
-
   void lower(const std::monostate &) {}
   void lower(const ir::StartSceneOp &) {}
   void lower(const ir::RestoreOp &o) {
@@ -555,15 +551,25 @@ private:
                           f(std::hypot(o.xmove, o.ymove))});
   }
   void lower(const ir::SaveOp &o) { op("vboxc_save", {builder_.CreateGlobalStringPtr(o.path, "path")}); }
-  void lower(const ir::HistoryOp &o) {
-    if (ir::isWallQuantity(o.quantity)) {
-      ignored("HIST of a wall's force or displacement");
-      return;
+  static int historyQuantity(ir::HistQuantity q) {
+    switch (q) {
+    case ir::HistQuantity::Step: return VBOXC_HIST_STEP;
+    case ir::HistQuantity::Time: return VBOXC_HIST_TIME;
+    case ir::HistQuantity::Kinetic: return VBOXC_HIST_KINETIC;
+    case ir::HistQuantity::Bonds: return VBOXC_HIST_BONDS;
+    case ir::HistQuantity::Residual: return VBOXC_HIST_RESIDUAL;
+    case ir::HistQuantity::WallXForce: return VBOXC_HIST_WALL_XFORCE;
+    case ir::HistQuantity::WallYForce: return VBOXC_HIST_WALL_YFORCE;
+    case ir::HistQuantity::WallXDisp: return VBOXC_HIST_WALL_XDISP;
+    case ir::HistQuantity::WallYDisp: return VBOXC_HIST_WALL_YDISP;
     }
-    op("vboxc_history", {n(o.id), llvm::ConstantInt::get(builder_.getInt64Ty(), o.interval),
-                         n(static_cast<int>(o.quantity))});
+    return VBOXC_HIST_QUANTITIES;
   }
-  void lower(const ir::PlotOp &) { ignored("PLOT"); }
+  void lower(const ir::HistoryOp &o) {
+    op("vboxc_history", {n(o.id), llvm::ConstantInt::get(builder_.getInt64Ty(), o.interval),
+                         n(historyQuantity(o.quantity)), n(ir::isWallQuantity(o.quantity) ? o.wall : 0)});
+  }
+  void lower(const ir::PlotOp &o) { op("vboxc_plot", {n(o.yId), n(o.xId)}); }
   void lower(const ir::StopOp &) {}
 
   const ir::Scene &scene_;

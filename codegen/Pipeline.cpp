@@ -9,6 +9,8 @@
 #include "codegen/LowerScene.h"
 #include "codegen/ObjectEmitter.h"
 #include "generate/SceneCommands.h"
+#include "draw/HistoryPlot.h"
+#include "io/History.h"
 #include "io/RunOutputs.h"
 #include "ir/Passes.h"
 #include "progress/RunSummary.h"
@@ -30,6 +32,9 @@ namespace {
     reinterpret_cast<const void *>(&vbox_create),
     reinterpret_cast<const void *>(&vbox_save_checkpoint),
     reinterpret_cast<const void *>(&vbox::io::RunOutputs::print),
+    reinterpret_cast<const void *>(&vbox::io::RunOutputs::ps),
+    reinterpret_cast<const void *>(&vbox::io::historyCsv),
+    reinterpret_cast<const void *>(&vbox::draw::drawHistoryPlot),
     reinterpret_cast<const void *>(&vbox::runGen),
     reinterpret_cast<const void *>(&vbox::validateInterval),
     reinterpret_cast<const void *>(&vbox::progress::formatSummary),

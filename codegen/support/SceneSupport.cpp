@@ -6,7 +6,9 @@
 // area's (io/RunOutputs, checkpoints through vboxrt_outputs.h).
 #include "SceneSupport.h"
 
+#include "draw/HistoryPlot.h"
 #include "generate/SceneCommands.h"
+#include "io/History.h"
 #include "io/RunOutputs.h"
 #include "progress/RunSummary.h"
 #include "progress/StepBar.h"
@@ -24,14 +26,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 #include <vector>
-
-/// One HIST: what it records and the rows so far.
-struct History {
-  int32_t id = 0;
-  uint64_t interval = 1;
-  int32_t quantity = 0;
-  std::vector<std::pair<uint64_t, double>> rows; // step, value
-};
 
 /// An output every `steps` time steps (SET PRINT/VTK/PS/SAV) or every `distance` metres of
 /// wall travel (IMPLE's PRINT/VTK/PS/SAVE); writer NULL: off.
@@ -61,7 +55,10 @@ struct vboxc_program {
   std::vector<int32_t> worldGroup;   // the world's index of each (they differ after RES)
   vbox::Random random{vbox::Random::kDefaultSeed}; // GEN's generator, saved in every SAV
   double box[4] = {0, 0, 0, 0};                    // left, right, bottom, top
-  std::vector<History> histories;
+  vbox::io::HistoryRecorder histories;
+  std::vector<std::pair<int32_t, int32_t>> plots; // PLOT y-id x-id, drawn at the end
+  /// Draws the plots; set by the first PLOT, so a program without one links no plotting code.
+  bool (*drawPlots)(vboxc_program *) = nullptr;
   StepOutput stepOutputs[VBOXC_OUTPUT_KINDS];
   DistanceOutput distanceOutputs[VBOXC_OUTPUT_KINDS]; // for the next IMPLE only
   uint64_t stepBarEvery = 1000;
@@ -222,25 +219,6 @@ bool parseThreads(const char *text, long &threads) {
   return errno == 0 && end && *end == '\0' && threads >= 1 && threads <= 4096;
 }
 
-/// Records every HIST due at the current step.
-void recordHistories(vboxc_program *p) {
-  const uint64_t step = vbox_step(p->world);
-  for (History &h : p->histories) {
-    if (step % h.interval != 0 || (!h.rows.empty() && h.rows.back().first == step))
-      continue;
-    double value = 0;
-    vbox_energy energy{};
-    switch (h.quantity) {
-    case 0: value = static_cast<double>(step); break;
-    case 1: value = vbox_time(p->world); break;
-    case 2: vbox_energy_get(p->world, &energy); value = energy.kinetic; break;
-    case 3: value = static_cast<double>(vbox_bond_count_intact(p->world)); break;
-    default: vbox_energy_get(p->world, &energy); value = energy.relativeResidual; break;
-    }
-    h.rows.emplace_back(step, value);
-  }
-}
-
 /// Steps from `step` to the next multiple of `every` (every > 0).
 uint64_t toMultiple(uint64_t step, uint64_t every) { return every - step % every; }
 
@@ -250,8 +228,7 @@ uint64_t toMultiple(uint64_t step, uint64_t every) { return every - step % every
 uint64_t stepsToNextEvent(vboxc_program *p) {
   const uint64_t step = vbox_step(p->world);
   uint64_t next = toMultiple(step, kPollSteps);
-  for (const History &h : p->histories)
-    next = std::min(next, toMultiple(step, h.interval));
+  next = std::min(next, p->histories.stepsToNextRecord(step));
   for (const StepOutput &o : p->stepOutputs)
     if (o.writer)
       next = std::min(next, toMultiple(step, o.steps));
@@ -276,7 +253,7 @@ int writeStepOutputs(vboxc_program *p) {
 /// the resume hint (kStoppedBySignal).
 int afterSteps(vboxc_program *p, uint32_t line, uint64_t taken, double fractionDone) {
   p->particleSteps += taken * vbox_particle_count(p->world);
-  recordHistories(p);
+  p->histories.record(engine(p));
   if (int status = writeStepOutputs(p))
     return fail(p, line, status, vbox_last_error(p->world));
   const uint64_t step = vbox_step(p->world);
@@ -295,26 +272,29 @@ int afterSteps(vboxc_program *p, uint32_t line, uint64_t taken, double fractionD
   return 0;
 }
 
-/// Writes DIR/hist_<id>.csv for every HIST; false (after a message) when one fails.
-bool writeHistories(vboxc_program *p) {
-  static const char *names[] = {"step", "time", "kinetic", "bonds", "residual"};
+/// Reports a failed write; false then.
+bool reported(vboxc_program *p, const vbox::io::IoStatus &s) {
+  if (!s.ok())
+    std::fprintf(stderr, "%s: error: %s\n", p->script.c_str(), s.message().c_str());
+  return s.ok();
+}
+
+/// DIR/plot_<y>_<x>.png of every PLOT; false (after a message) when one fails.
+bool drawPlotFiles(vboxc_program *p) {
   bool ok = true;
-  for (const History &h : p->histories) {
-    std::string text = std::string("step,") + names[h.quantity] + "\n";
-    char row[64];
-    for (const auto &[step, value] : h.rows) {
-      std::snprintf(row, sizeof row, "%llu,%.17g\n", static_cast<unsigned long long>(step), value);
-      text += row;
-    }
-    mkdir(p->outDir.c_str(), 0777);
-    const std::string path = p->outDir + "/hist_" + std::to_string(h.id) + ".csv";
-    std::FILE *out = std::fopen(path.c_str(), "w");
-    const bool written = out && std::fwrite(text.data(), 1, text.size(), out) == text.size();
-    if (!out || std::fclose(out) != 0 || !written) {
-      std::fprintf(stderr, "%s: error: cannot write '%s'\n", p->script.c_str(), path.c_str());
-      ok = false;
-    }
+  for (const auto &[yId, xId] : p->plots) {
+    const vbox::io::History *y = p->histories.find(yId), *x = p->histories.find(xId);
+    ok &= reported(p, vbox::draw::drawHistoryPlot(*y, *x, vbox::draw::historyPlotFileName(p->outDir, yId, xId)));
   }
+  return ok;
+}
+
+/// Writes DIR/hist_<id>.csv for every HIST, then the PLOT pictures; false (after a message)
+/// when one fails.
+bool writeHistories(vboxc_program *p) {
+  bool ok = reported(p, p->histories.write(p->outDir));
+  if (p->drawPlots)
+    ok &= p->drawPlots(p);
   return ok;
 }
 
@@ -676,9 +656,26 @@ int vboxc_load(vboxc_program *p, uint32_t line, const char *path, double scale, 
   return checked(p, line, vbox::runLoad(engine(p), path, request, made));
 }
 
-int vboxc_history(vboxc_program *p, uint32_t, int32_t id, uint64_t interval, int32_t quantity) {
-  p->histories.push_back(History{id, interval, quantity, {}});
-  recordHistories(p);
+int vboxc_history(vboxc_program *p, uint32_t line, int32_t id, uint64_t interval, int32_t quantity, int32_t wall) {
+  static_assert(VBOXC_HIST_STEP == static_cast<int>(vbox::io::HistoryQuantity::Step) &&
+                    VBOXC_HIST_RESIDUAL == static_cast<int>(vbox::io::HistoryQuantity::Residual) &&
+                    VBOXC_HIST_WALL_XFORCE == static_cast<int>(vbox::io::HistoryQuantity::WallXForce) &&
+                    VBOXC_HIST_WALL_YDISP == static_cast<int>(vbox::io::HistoryQuantity::WallYDisp) &&
+                    VBOXC_HIST_QUANTITIES == vbox::io::kHistoryQuantities,
+                "the C ABI's HIST quantities are io::HistoryQuantity's values");
+  if (quantity < 0 || quantity >= VBOXC_HIST_QUANTITIES)
+    return fail(p, line, VBOX_ERR_INPUT, "HIST of an unknown quantity");
+  const std::string error =
+      p->histories.add(engine(p), id, interval, static_cast<vbox::io::HistoryQuantity>(quantity), wall);
+  return error.empty() ? 0 : fail(p, line, VBOX_ERR_INPUT, error.c_str());
+}
+
+int vboxc_plot(vboxc_program *p, uint32_t line, int32_t yId, int32_t xId) {
+  for (int32_t id : {yId, xId})
+    if (!p->histories.find(id))
+      return fail(p, line, VBOX_ERR_INPUT, ("PLOT: no HIST with ID " + std::to_string(id) + " before it").c_str());
+  p->plots.emplace_back(yId, xId);
+  p->drawPlots = drawPlotFiles;
   return 0;
 }
 

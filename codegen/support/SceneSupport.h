@@ -104,9 +104,15 @@ int vboxc_load(vboxc_program *p, uint32_t line, const char *path, double scale, 
 int vboxc_export(vboxc_program *p, uint32_t line, const vboxc_term *terms, int32_t count,
                  const char *path, int32_t withGroup);
 
-/* HIST ID id INTERVAL n quantity: 0 step, 1 time, 2 kinetic energy, 3 intact bonds,
- * 4 relative energy residual; recorded during runs, written to DIR/hist_<id>.csv at the end. */
-int vboxc_history(vboxc_program *p, uint32_t line, int32_t id, uint64_t interval, int32_t quantity);
+/* HIST quantities (io::HistoryQuantity's values): the wall ones are of the wall `wall`. */
+enum { VBOXC_HIST_STEP = 0, VBOXC_HIST_TIME = 1, VBOXC_HIST_KINETIC = 2, VBOXC_HIST_BONDS = 3,
+       VBOXC_HIST_RESIDUAL = 4, VBOXC_HIST_WALL_XFORCE = 5, VBOXC_HIST_WALL_YFORCE = 6,
+       VBOXC_HIST_WALL_XDISP = 7, VBOXC_HIST_WALL_YDISP = 8, VBOXC_HIST_QUANTITIES = 9 };
+/* HIST ID id INTERVAL n quantity [WALL wall]: recorded during runs at the steps that are
+ * multiples of n, written to DIR/hist_<id>.csv at the end (docs/formats.md). */
+int vboxc_history(vboxc_program *p, uint32_t line, int32_t id, uint64_t interval, int32_t quantity, int32_t wall);
+/* PLOT yId xId: at the end, DIR/plot_<yId>_<xId>.png of history yId against history xId. */
+int vboxc_plot(vboxc_program *p, uint32_t line, int32_t yId, int32_t xId);
 
 /* SET STEPBAR n: a progress line every n steps (default 1000; none with --quiet). */
 int vboxc_stepbar(vboxc_program *p, uint32_t line, uint64_t steps);

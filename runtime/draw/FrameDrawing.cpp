@@ -2,6 +2,7 @@
 // PNG and JPEG show the same picture.
 #include "draw/FrameDrawing.h"
 
+#include "draw/CairoSupport.h"
 #include "draw/TopSurface.h"
 #include "io/AtomicFile.h"
 
@@ -23,41 +24,10 @@ constexpr const char *kFontFamily = "DejaVu Sans";
 
 void setColour(cairo_t *cr, const Rgb &c) { cairo_set_source_rgb(cr, c.r, c.g, c.b); }
 
-/// A round number of metres (1, 2 or 5 times a power of ten) no longer than `limit`.
-double niceLength(double limit) {
-  double p = std::pow(10.0, std::floor(std::log10(limit)));
-  for (double m : {5.0, 2.0, 1.0})
-    if (m * p <= limit)
-      return m * p;
-  return p;
-}
-
 std::string kmLabel(double metres) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", metres / 1000.0);
   return std::string(std::string_view(buf) == "-0" ? "0" : buf);
-}
-
-void showText(cairo_t *cr, double x, double y, const std::string &text, double alignX, double alignY) {
-  cairo_text_extents_t ext;
-  cairo_text_extents(cr, text.c_str(), &ext);
-  cairo_move_to(cr, x - alignX * ext.width - ext.x_bearing, y - alignY * ext.height - ext.y_bearing);
-  cairo_show_text(cr, text.c_str());
-}
-
-/// Tick positions: multiples of `step` within [lo, hi] (with a little slack for rounding).
-std::vector<double> ticks(double lo, double hi, double step) {
-  std::vector<double> t;
-  if (step <= 0)
-    return t;
-  double eps = 1e-9 * (hi - lo);
-  for (long long k = static_cast<long long>(std::ceil((lo - eps) / step));; ++k) {
-    double v = static_cast<double>(k) * step;
-    if (v > hi + eps || t.size() > 10000)
-      break;
-    t.push_back(v);
-  }
-  return t;
 }
 
 void paintParticles(cairo_t *cr, const io::Frame &frame, const PlotOptions &o, const PlotLayout &L) {
@@ -223,11 +193,6 @@ void paint(cairo_t *cr, const io::Frame &frame, const PlotOptions &o, const Plot
   cairo_restore(cr);
   paintAxes(cr, o, L);
   paintScaleBar(cr, o, L);
-}
-
-cairo_status_t appendToString(void *closure, const unsigned char *data, unsigned int length) {
-  static_cast<std::string *>(closure)->append(reinterpret_cast<const char *>(data), length);
-  return CAIRO_STATUS_SUCCESS;
 }
 
 /// cairo stamps PostScript with the wall-clock time; a fixed stamp keeps pictures reproducible.

@@ -726,8 +726,8 @@ Status World::restore(WorldState s) {
   for (double r : p_.radius)
     rMax = std::max(rMax, r);
   skin_ = plan_.skinFactor * rMax;
-  listDirty_ = !haveLists;
-  edited_ = false;
+  listDirty_ = !haveLists || s.listsDirty;
+  edited_ = s.edited;
   previousKinetic_ = ledger_.kinetic;
   kineticGrowthSteps_ = 0;
   good_.reset();

@@ -64,6 +64,8 @@ struct WorldState {
   double time = 0.0;
   uint64_t removed = 0;
   EnergyLedger ledger;
+  bool listsDirty = false; ///< the lists were due for a rebuild at the next step
+  bool edited = false;     ///< a command changed the state since the last step (ledger rebase)
 };
 
 class World {
@@ -135,6 +137,10 @@ public:
   /// Record a failure message from outside the engine (the C ABI's argument checks).
   void reportFailure(std::string message) { error_ = std::move(message); }
   bool usedSpecialisedKernels() const { return usedSpecialised_; }
+  /// Whether the next step rebuilds the lists, and whether a command changed the state since
+  /// the last step (both saved by SAV, so a resumed run takes the same next step).
+  bool listsDirty() const { return listDirty_; }
+  bool editedSinceStep() const { return edited_; }
 
   ParticleStore &particles() { return p_; }
   const ParticleStore &particles() const { return p_; }

@@ -1,11 +1,13 @@
-# vboxrt_io: atomic files, all_*.dat, VTK (.vtu/.pvd), the SAV checkpoint, stop signals.
+# vboxrt_io: atomic files, all_*.dat, VTK (.vtu/.pvd), the SAV checkpoint, stop signals, HIST.
 add_library(vboxrt_io OBJECT
   AtomicFile.cpp
   DatFile.cpp
   Frame.cpp
+  History.cpp
   VtkWriter.cpp
   IoStatus.cpp
   RunOutputs.cpp
+  RunPictures.cpp
   SavReader.cpp
   SavWriter.cpp
   StopSignal.cpp

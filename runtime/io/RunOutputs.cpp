@@ -1,7 +1,6 @@
 // RunOutputs: each output command of a run as one call (RunOutputs.h).
 #include "io/RunOutputs.h"
 
-#include "draw/FrameDrawing.h"
 #include "io/AtomicFile.h"
 #include "io/DatFile.h"
 #include "io/WorldCheckpoint.h"
@@ -40,26 +39,6 @@ IoStatus RunOutputs::vtk(const World &world) {
     return s;
   WorldFrame view(world, wallColours_);
   return pvd_.addFrame(view.frame());
-}
-
-IoStatus RunOutputs::ps(const World &world) {
-  if (IoStatus s = ensureDir(); !s.ok())
-    return s;
-  WorldFrame view(world, wallColours_);
-  draw::PlotOptions o;
-  if (world.hasBox()) {
-    const double *box = world.box();
-    o.xmin = box[0];
-    o.ymin = box[1];
-    o.xmax = box[2];
-    o.ymax = box[3];
-  }
-  char caption[96];
-  std::snprintf(caption, sizeof caption, "step %llu   t = %g s", static_cast<unsigned long long>(world.step()),
-                world.time());
-  o.caption = caption;
-  return draw::drawFrameToFile(view.frame(), o, draw::ImageFormat::Ps,
-                               steppedFileName(outDir_, "all_", world.step(), ".ps"));
 }
 
 IoStatus RunOutputs::save(const World &world, const std::array<std::uint64_t, 4> &rngState, const std::string &path,

@@ -19,11 +19,17 @@
 //           (ColumnType), rows x element bytes
 //   strings are u32 length + bytes.
 //
-// Compatibility: a reader accepts every version <= kSavFormatVersion; a newer file is refused
-// with both versions named. Unknown sections are skipped (so adding one keeps the version);
-// changing the meaning of an existing one bumps it. Tables are looked up by name and columns by
-// name and type, so adding a column keeps old files readable (the reader reports a missing
-// column by name). Writing is atomic (AtomicFile): a killed run leaves the previous checkpoint.
+// Compatibility: decodeCheckpoint accepts every version <= kSavFormatVersion (so `vboxc --check`
+// still reads an older file's particles); a newer file is refused with both versions named.
+// Resuming (restoreWorldState, WorldCheckpoint.h) needs the state of kSavFormatVersion and
+// refuses an older file with what it lacks. Version history: 1 first format; 2 adds the walls'
+// nodes at the last list build and their displacement by velocity, the ledger's gravitational
+// energy at its start, and whether the lists were due for a rebuild and the state edited since
+// the last step (without them a resumed run could rebuild its lists one step later).
+// Unknown sections are skipped (so adding one keeps the version); changing the meaning of an
+// existing one, or adding state a resume needs, bumps it. Tables are looked up by name and
+// columns by name and type (the reader reports a missing column by name). Writing is atomic
+// (AtomicFile): a killed run leaves the previous checkpoint.
 #pragma once
 
 #include "io/IoStatus.h"
@@ -41,7 +47,7 @@ namespace vbox::io {
 
 inline constexpr char kSavMagic[8] = {'V', 'B', 'O', 'X', 'S', 'A', 'V', '\x1a'};
 inline constexpr char kSavTrailerMagic[8] = {'V', 'B', 'O', 'X', 'E', 'N', 'D', '\0'};
-inline constexpr std::uint32_t kSavFormatVersion = 1;
+inline constexpr std::uint32_t kSavFormatVersion = 2;
 inline constexpr std::uint32_t kSavHeaderSize = 32;
 
 enum class ColumnType : std::uint8_t { F64 = 1, U64 = 2, I64 = 3, U32 = 4, I32 = 5, U8 = 6 };
@@ -124,6 +130,7 @@ struct SavValue {
 
 /// Everything a checkpoint holds, in memory.
 struct Checkpoint {
+  std::uint32_t version = kSavFormatVersion; ///< the file's format version (decoding sets it)
   std::uint64_t features = 0; ///< the writer's feature bits (Scene IR feature set)
   std::uint64_t step = 0;
   double time = 0; ///< s

@@ -74,6 +74,7 @@ IoStatus decodeCheckpoint(std::string_view bytes, const std::string &path, Check
                                        std::to_string(kSavFormatVersion) + "); use a newer vboxc");
   if (headerSize != kSavHeaderSize)
     return IoStatus::failure(path, "corrupted header (header size " + std::to_string(headerSize) + ")");
+  out.version = version;
   out.features = features;
 
   // Walk the sections first: a cut-short file is "truncated", not "corrupted".

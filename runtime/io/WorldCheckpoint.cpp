@@ -1,5 +1,7 @@
-// captureWorld / restoreParticleStore: the World <-> checkpoint mapping (WorldCheckpoint.h).
+// captureWorld / restoreWorldState: the World <-> checkpoint mapping (WorldCheckpoint.h).
 #include "io/WorldCheckpoint.h"
+
+#include "contact/ElasticBond.h"
 
 namespace vbox::io {
 
@@ -70,7 +72,12 @@ Checkpoint captureWorld(const World &world, const std::array<std::uint64_t, 4> &
     w.add(name, column<double>(seg.size(), [&](size_t k) { return seg[k].*member; }));
   w.add("partner1", column<std::int32_t>(seg.size(), [&](size_t k) { return seg[k].partner1; }));
   w.add("partner2", column<std::int32_t>(seg.size(), [&](size_t k) { return seg[k].partner2; }));
-  w.add("travelled", column<double>(seg.size(), [&](size_t k) { return walls.travelled(static_cast<std::int32_t>(k)); }));
+  const std::pair<const char *, double (Walls::*)(std::int32_t) const> wallMotion[] = {
+      {"travelled", &Walls::travelled}, {"moved_x", &Walls::movedX}, {"moved_y", &Walls::movedY}};
+  for (const auto &[name, get] : wallMotion)
+    w.add(name, column<double>(seg.size(), [&](size_t k) { return (walls.*get)(static_cast<std::int32_t>(k)); }));
+  w.add("built_x1", walls.builtX1());
+  w.add("built_y1", walls.builtY1());
   c.tables.push_back(std::move(w));
 
   const std::vector<BondState> &bonds = world.bonds();
@@ -138,6 +145,8 @@ Checkpoint captureWorld(const World &world, const std::array<std::uint64_t, 4> &
               {"removed", static_cast<double>(world.removedCount())},
               {"next_id", static_cast<double>(p.nextId())},
               {"list_builds", static_cast<double>(list.builds())},
+              {"lists_dirty", world.listsDirty() ? 1.0 : 0.0},
+              {"edited", world.editedSinceStep() ? 1.0 : 0.0},
               {"ledger_kinetic", e.kinetic},
               {"ledger_gravity", e.gravity},
               {"ledger_contact_strain", e.contactStrain},
@@ -149,6 +158,7 @@ Checkpoint captureWorld(const World &world, const std::array<std::uint64_t, 4> &
               {"ledger_prescribed_work", e.prescribedWork},
               {"ledger_command_work", e.commandWork},
               {"ledger_initial", e.initial},
+              {"ledger_gravity_start", e.gravityStart},
               {"ledger_started", e.started ? 1.0 : 0.0}};
   return c;
 }
@@ -174,6 +184,172 @@ IoStatus restoreParticleStore(const Checkpoint &c, const std::string &path, Part
     if (g < -1 || g >= static_cast<std::int32_t>(c.groupNames.size()))
       return IoStatus::failure(path, "corrupted: a particle's group " + std::to_string(g) + " is not in the group table");
   store = std::move(p);
+  return IoStatus::success();
+}
+
+namespace {
+
+/// The walls of a checkpoint.
+IoStatus restoreWalls(const Checkpoint &c, const std::string &path, Walls &walls) {
+  const SavTable *t = c.table(kSavWalls);
+  if (!t)
+    return IoStatus::failure(path, "the checkpoint has no wall table");
+  std::vector<std::int32_t> ids, partner1, partner2;
+  std::vector<double> x1, y1, x2, y2, ex, ey, len, vx, vy, kn, ks, fric, travelled, movedX, movedY, builtX1, builtY1;
+  const std::pair<const char *, std::vector<double> *> doubles[] = {
+      {"x1", &x1},         {"y1", &y1},       {"x2", &x2},           {"y2", &y2},          {"ex", &ex},
+      {"ey", &ey},         {"len", &len},     {"vx", &vx},           {"vy", &vy},          {"kn", &kn},
+      {"ks", &ks},         {"fric", &fric},   {"travelled", &travelled}, {"moved_x", &movedX}, {"moved_y", &movedY},
+      {"built_x1", &builtX1}, {"built_y1", &builtY1}};
+  for (const auto &[name, out] : doubles)
+    if (IoStatus s = t->get(name, *out, path); !s.ok())
+      return s;
+  for (const auto &[name, out] : {std::pair{"id", &ids}, std::pair{"partner1", &partner1}, std::pair{"partner2", &partner2}})
+    if (IoStatus s = t->get(name, *out, path); !s.ok())
+      return s;
+  std::vector<WallSegment> segments(ids.size());
+  for (std::size_t k = 0; k < segments.size(); ++k)
+    segments[k] = WallSegment{x1[k], y1[k], x2[k], y2[k], ex[k], ey[k], len[k], vx[k], vy[k],
+                              kn[k], ks[k], fric[k], partner1[k], partner2[k]};
+  if (!walls.restore(std::move(segments), std::move(ids), std::move(travelled), std::move(builtX1),
+                     std::move(builtY1), std::move(movedX), std::move(movedY)))
+    return IoStatus::failure(path, "corrupted: the wall table's columns differ in length");
+  return IoStatus::success();
+}
+
+/// The bonds of a checkpoint, with the values the engine derives at creation recomputed by its
+/// own formulas (contact/ElasticBond.h).
+IoStatus restoreBonds(const Checkpoint &c, const std::string &path, std::vector<BondState> &bonds) {
+  const SavTable *t = c.table(kSavBonds);
+  if (!t)
+    return IoStatus::failure(path, "the checkpoint has no bond table");
+  bonds.assign(t->rows(), BondState{});
+  const std::pair<const char *, std::uint32_t vbox_bond::*> ints[] = {
+      {"a", &vbox_bond::a}, {"b", &vbox_bond::b}, {"kind", &vbox_bond::kind}, {"broken", &vbox_bond::broken}};
+  std::vector<std::uint32_t> u;
+  for (const auto &[name, member] : ints) {
+    if (IoStatus s = t->get(name, u, path); !s.ok())
+      return s;
+    for (std::size_t k = 0; k < bonds.size(); ++k)
+      bonds[k].*member = u[k];
+  }
+  const std::pair<const char *, double vbox_bond::*> doubles[] = {
+      {"fnc", &vbox_bond::fnc}, {"fsc", &vbox_bond::fsc}, {"knA", &vbox_bond::knA}, {"ksA", &vbox_bond::ksA},
+      {"knI", &vbox_bond::knI}, {"area", &vbox_bond::area}, {"inertia", &vbox_bond::inertia},
+      {"rbar", &vbox_bond::rbar}, {"sigc", &vbox_bond::sigc}, {"tauc", &vbox_bond::tauc},
+      {"fn", &vbox_bond::fn}, {"fs", &vbox_bond::fs}, {"m", &vbox_bond::m}};
+  std::vector<double> d;
+  for (const auto &[name, member] : doubles) {
+    if (IoStatus s = t->get(name, d, path); !s.ok())
+      return s;
+    for (std::size_t k = 0; k < bonds.size(); ++k)
+      bonds[k].*member = d[k];
+  }
+  for (BondState &b : bonds) {
+    if (b.kind != VBOX_BOND_ELASTIC)
+      continue;
+    b.cn = b.knA > 0.0 ? 1.0 / b.knA : 0.0;
+    b.cs = b.ksA > 0.0 ? 1.0 / b.ksA : 0.0;
+    b.cb = b.knI > 0.0 ? 1.0 / b.knI : 0.0;
+    elasticBondStrengths(&b, b.sigc, b.tauc);
+  }
+  return IoStatus::success();
+}
+
+/// The neighbour lists with their shear history (pairs i < j in row order, ball-wall entries),
+/// and the positions at the last build; absent tables leave the lists empty (rebuilt).
+IoStatus restoreLists(const Checkpoint &c, const std::string &path, std::size_t n, VerletList &l) {
+  const SavTable *pairs = c.table(kSavPairs);
+  const SavTable *walls = c.table(kSavWallContacts);
+  const SavTable *particles = c.table(kSavParticles);
+  if (!pairs || !walls || !particles || !particles->has("x0"))
+    return IoStatus::success();
+  std::vector<std::uint32_t> rowOf, ballOf;
+  IoStatus s = pairs->get("i", rowOf, path);
+  if (s.ok()) s = pairs->get("j", l.pairJ, path);
+  if (s.ok()) s = pairs->get("bond", l.pairBond, path);
+  if (s.ok()) s = pairs->get("fs", l.pairFs, path);
+  if (s.ok()) s = walls->get("i", ballOf, path);
+  if (s.ok()) s = walls->get("wall", l.wallIndex, path);
+  if (s.ok()) s = walls->get("fs", l.wallFs, path);
+  if (s.ok()) s = particles->get("x0", l.x0, path);
+  if (s.ok()) s = particles->get("y0", l.y0, path);
+  if (!s.ok())
+    return s;
+  // The last step's forces (what HIST of a wall's force reads at the restored step).
+  for (auto [name, v] : {std::pair{"fx", &l.pairFx}, std::pair{"fy", &l.pairFy}, std::pair{"ma", &l.pairMa},
+                         std::pair{"mb", &l.pairMb}})
+    if (pairs->has(name) && !(s = pairs->get(name, *v, path)).ok())
+      return s;
+  for (auto [name, v] : {std::pair{"fx", &l.wallFx}, std::pair{"fy", &l.wallFy}, std::pair{"m", &l.wallM}})
+    if (walls->has(name) && !(s = walls->get(name, *v, path)).ok())
+      return s;
+  // Rows back to CSR offsets: the rows were written in row order.
+  auto offsets = [n](const std::vector<std::uint32_t> &rows, std::vector<std::uint32_t> &out) {
+    out.assign(n + 1, 0);
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      if (rows[k] >= n || (k > 0 && rows[k] < rows[k - 1]))
+        return false;
+      ++out[rows[k] + 1];
+    }
+    for (std::size_t i = 0; i < n; ++i)
+      out[i + 1] += out[i];
+    return true;
+  };
+  if (!offsets(rowOf, l.pairOffset) || !offsets(ballOf, l.wallOffset))
+    return IoStatus::failure(path, "corrupted: the neighbour rows are not in particle order");
+  return IoStatus::success();
+}
+
+} // namespace
+
+IoStatus restoreWorldState(const Checkpoint &c, const std::string &path, WorldState &state) {
+  if (c.version < kSavFormatVersion)
+    return IoStatus::failure(path, "checkpoint format version " + std::to_string(c.version) +
+                                       " (an earlier vboxc) lacks state an exact resume needs (the walls' "
+                                       "nodes at the last list build, the list rebuild flag); this program "
+                                       "resumes version " + std::to_string(kSavFormatVersion) +
+                                       " only: run the scene that wrote it again with this vboxc");
+  if (IoStatus s = restoreParticleStore(c, path, state.particles); !s.ok())
+    return s;
+  double v = 0;
+  if (IoStatus s = c.value("next_id", v, path); !s.ok())
+    return s;
+  state.particles.setNextId(static_cast<std::uint64_t>(v));
+  if (IoStatus s = restoreWalls(c, path, state.walls); !s.ok())
+    return s;
+  if (IoStatus s = restoreBonds(c, path, state.bonds); !s.ok())
+    return s;
+  if (IoStatus s = restoreLists(c, path, state.particles.size(), state.lists); !s.ok())
+    return s;
+  double disk = 0, mode = 0, slab = 0, hasBox = 0, removed = 0, builds = 0, dirty = 0, edited = 0, started = 0;
+  EnergyLedger &e = state.ledger;
+  const std::pair<const char *, double *> values[] = {
+      {"dt", &state.params.dt}, {"gx", &state.params.gx}, {"gy", &state.params.gy},
+      {"frac", &state.params.frac}, {"disk", &disk}, {"hertz_wall_mode", &mode}, {"bond_slab", &slab},
+      {"has_box", &hasBox}, {"box_xmin", &state.box[0]}, {"box_ymin", &state.box[1]},
+      {"box_xmax", &state.box[2]}, {"box_ymax", &state.box[3]}, {"removed", &removed},
+      {"list_builds", &builds}, {"lists_dirty", &dirty}, {"edited", &edited},
+      {"ledger_kinetic", &e.kinetic}, {"ledger_gravity", &e.gravity},
+      {"ledger_contact_strain", &e.contactStrain}, {"ledger_bond_strain", &e.bondStrain},
+      {"ledger_slip", &e.slip}, {"ledger_damping", &e.damping}, {"ledger_bond_break", &e.bondBreak},
+      {"ledger_wall_work", &e.wallWork}, {"ledger_prescribed_work", &e.prescribedWork},
+      {"ledger_command_work", &e.commandWork}, {"ledger_initial", &e.initial},
+      {"ledger_gravity_start", &e.gravityStart}, {"ledger_started", &started}};
+  for (const auto &[name, out] : values)
+    if (IoStatus s = c.value(name, *out, path); !s.ok())
+      return s;
+  state.params.disk = disk != 0;
+  state.params.hertzWallMode = static_cast<unsigned>(mode);
+  state.params.bondSlab = static_cast<int>(slab);
+  state.hasBox = hasBox != 0;
+  state.removed = static_cast<std::uint64_t>(removed);
+  state.listBuilds = static_cast<std::uint64_t>(builds);
+  state.listsDirty = dirty != 0;
+  state.edited = edited != 0;
+  e.started = started != 0;
+  state.step = c.step;
+  state.time = c.time;
   return IoStatus::success();
 }
 

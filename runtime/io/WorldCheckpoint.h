@@ -19,12 +19,20 @@ inline constexpr const char *kSavPairs = "pairs";              ///< neighbour-li
 inline constexpr const char *kSavWallContacts = "wall_contacts"; ///< ball-wall entries with shear history
 
 /// The checkpoint of `world` now: particles (every ParticleStore array and the positions at the
-/// last list build), walls (nodes, velocity, material, partners, travelled distance), bonds (every
-/// vbox_bond field), the neighbour list (pairs i < j with bond index, shear force and last forces;
-/// ball-wall entries with theirs), and the values step, time, dt, gravity, frac, disk, Hertz wall
-/// mode, bond section, box, removed count, next id, list builds and the energy ledger's sums.
-/// `rngState` is the model's random generator (generate/Random.h).
+/// last list build), walls (nodes, velocity, material, partners, travelled distance, displacement
+/// by velocity, nodes at the last list build), bonds (every vbox_bond field), the neighbour list
+/// (pairs i < j with bond index, shear force and last forces; ball-wall entries with theirs), and
+/// the values step, time, dt, gravity, frac, disk, Hertz wall mode, bond section, box, removed
+/// count, next id, list builds, lists due for a rebuild, state edited since the last step and
+/// the energy ledger's sums and starting values. `rngState` is the model's random generator
+/// (generate/Random.h).
 Checkpoint captureWorld(const World &world, const std::array<std::uint64_t, 4> &rngState);
+
+/// RES: the World::restore state of a checkpoint, the inverse of captureWorld (bond values the
+/// engine derives at creation recomputed by its own formulas, contact/ElasticBond.h). A file of
+/// an older format version, which lacks state an exact resume needs, and missing or mistyped
+/// tables, columns and values are errors naming the file.
+IoStatus restoreWorldState(const Checkpoint &checkpoint, const std::string &path, WorldState &state);
 
 /// Fills `store` from the checkpoint's particle table and group names: every array, in the saved
 /// order, groups re-created with the same indices. Errors name the file and the missing or

@@ -215,7 +215,15 @@ bool VerletList::completeRestore(std::size_t n, std::size_t nBonds, std::size_t 
     clear();
     return false;
   }
+  // The last step's forces, when saved, survive (HIST of a wall's force at the restored step).
+  std::vector<double> *forces[] = {&pairFx, &pairFy, &pairMa, &pairMb, &wallFx, &wallFy, &wallM};
+  std::vector<double> saved[7];
+  for (int k = 0; k < 7; ++k)
+    saved[k] = std::move(*forces[k]);
   finishLists(n);
+  for (int k = 0; k < 7; ++k)
+    if (saved[k].size() == forces[k]->size())
+      *forces[k] = std::move(saved[k]);
   builds_ = builds;
   return true;
 }

@@ -42,9 +42,10 @@ public:
   void clear();
 
   /// After a SAV restore filled pairOffset, pairJ, pairFs, pairBond, wallOffset, wallIndex,
-  /// wallFs, x0 and y0 as saved: check them against n particles, nBonds bonds and nWalls walls,
-  /// rebuild the transpose and the force arrays, and set the build count. False (lists
-  /// cleared) if anything is inconsistent.
+  /// wallFs, x0 and y0 as saved (and optionally the last forces pairFx ... wallM): check them
+  /// against n particles, nBonds bonds and nWalls walls, rebuild the transpose and the force
+  /// arrays not given, and set the build count. False (lists cleared) if anything is
+  /// inconsistent.
   bool completeRestore(std::size_t n, std::size_t nBonds, std::size_t nWalls, uint64_t builds);
 
   std::size_t pairCount() const { return pairJ.size(); }

@@ -28,6 +28,8 @@ bool Walls::create(int32_t id, double x1, double y1, double x2, double y2, doubl
   segs_.push_back(w);
   ids_.push_back(id);
   travelled_.push_back(0.0);
+  movedX_.push_back(0.0);
+  movedY_.push_back(0.0);
   builtX1_.push_back(x1);
   builtY1_.push_back(y1);
   linkPartners();
@@ -51,6 +53,8 @@ void Walls::advance(double dt) {
     w.x2 += w.vx * dt;
     w.y2 += w.vy * dt;
     travelled_[i] += std::sqrt(w.vx * w.vx + w.vy * w.vy) * dt;
+    movedX_[i] += w.vx * dt;
+    movedY_[i] += w.vy * dt;
   }
 }
 
@@ -93,15 +97,19 @@ void Walls::markBuilt() {
 
 bool Walls::restore(std::vector<WallSegment> segments, std::vector<int32_t> ids,
                     std::vector<double> travelled, std::vector<double> builtX1,
-                    std::vector<double> builtY1) {
+                    std::vector<double> builtY1, std::vector<double> movedX,
+                    std::vector<double> movedY) {
   std::size_t n = segments.size();
-  if (ids.size() != n || travelled.size() != n || builtX1.size() != n || builtY1.size() != n)
+  if (ids.size() != n || travelled.size() != n || builtX1.size() != n || builtY1.size() != n ||
+      movedX.size() != n || movedY.size() != n)
     return false;
   segs_ = std::move(segments);
   ids_ = std::move(ids);
   travelled_ = std::move(travelled);
   builtX1_ = std::move(builtX1);
   builtY1_ = std::move(builtY1);
+  movedX_ = std::move(movedX);
+  movedY_ = std::move(movedY);
   return true;
 }
 

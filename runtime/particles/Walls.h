@@ -27,6 +27,10 @@ public:
   void advance(double dt);
   /// Distance wall `index` has travelled since creation, m.
   double travelled(int32_t index) const { return travelled_[index]; }
+  /// Displacement of wall `index` by its velocity since creation (sum of v dt), m; WALL NODES
+  /// edits do not count (HIST ... XDISP, YDISP).
+  double movedX(int32_t index) const { return movedX_[index]; }
+  double movedY(int32_t index) const { return movedY_[index]; }
   /// Recompute the shared-node partners used by end contacts.
   void linkPartners();
   /// Largest node displacement since `markBuilt()`.
@@ -39,13 +43,14 @@ public:
   /// sizes differ.
   bool restore(std::vector<WallSegment> segments, std::vector<int32_t> ids,
                std::vector<double> travelled, std::vector<double> builtX1,
-               std::vector<double> builtY1);
+               std::vector<double> builtY1, std::vector<double> movedX,
+               std::vector<double> movedY);
 
 private:
   static void derive(WallSegment &w);
   std::vector<WallSegment> segs_;
   std::vector<int32_t> ids_;
-  std::vector<double> travelled_;
+  std::vector<double> travelled_, movedX_, movedY_;
   std::vector<double> builtX1_, builtY1_;
 };
 

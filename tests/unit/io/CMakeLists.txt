@@ -4,6 +4,7 @@ add_executable(vboxrt_io_tests
   DatFileTest.cpp
   VtkWriterTest.cpp
   FrameDrawingTest.cpp
+  HistoryTest.cpp
   ProgressTest.cpp
   PushSceneTest.cpp
   RunOutputsTest.cpp

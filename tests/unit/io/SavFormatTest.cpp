@@ -124,9 +124,9 @@ TEST(SavFormat, ForeignAndNewerFilesAreRefused) {
             "original VBOX cannot be read)");
   EXPECT_NE(decodeError("").find("not a vboxc checkpoint"), std::string::npos);
   std::string bytes = encodeCheckpoint(sample());
-  bytes[8] = 2; // format version 2
+  bytes[8] = 3; // format version 3
   EXPECT_EQ(decodeError(bytes),
-            "'run.sav': checkpoint format version 2 is newer than this program reads (version 1); use a newer vboxc");
+            "'run.sav': checkpoint format version 3 is newer than this program reads (version 2); use a newer vboxc");
   Checkpoint c;
   EXPECT_EQ(readCheckpoint("/nonexistent/0000000001.sav", c).message(),
             "cannot open '/nonexistent/0000000001.sav': No such file or directory");

@@ -1,8 +1,10 @@
 // Tests of runtime/io/WorldCheckpoint: a running World's arrays, history and values survive
 // SAV bytes exactly, and the same state gives the same bytes.
+#include "io/History.h"
 #include "io/WorldCheckpoint.h"
 
 #include <gtest/gtest.h>
+#include <xxhash.h>
 
 #include <cstring>
 
@@ -104,4 +106,82 @@ TEST(WorldCheckpoint, MissingColumnIsNamed) {
   c.tables[0] = io::SavTable(io::kSavParticles, 0);
   ParticleStore p;
   EXPECT_EQ(io::restoreParticleStore(c, "old.sav", p).message(), "'old.sav': table 'particles' has no column 'id'");
+}
+
+namespace {
+
+/// smallPile() with a side wall pushing the pile, cycled until the lists are due for a rebuild
+/// at the next step (the state a SAV between two steps most easily gets wrong). Particles are
+/// re-sorted at every build, so a rebuild one step late changes the summation order.
+World pushedPileDueForRebuild() {
+  World w = smallPile();
+  ExecutionPlan plan = w.plan();
+  plan.resortEvery = 1;
+  w.setPlan(plan);
+  EXPECT_EQ(w.createWall(1, 0, 200, 0, 0, 1e9, 1e9, 0.3), Status::Ok);
+  EXPECT_EQ(w.setWallVelocity(1, 20.0, 0.0), Status::Ok);
+  int k = 0;
+  do
+    EXPECT_EQ(w.cycle(1), Status::Ok) << w.lastError();
+  while (!w.listsDirty() && ++k < 5000);
+  EXPECT_TRUE(w.listsDirty());
+  return w;
+}
+
+/// The checkpoint of `w` through its bytes, restored into a fresh world with the same plan.
+World resumed(const World &w) {
+  io::Checkpoint d;
+  io::IoStatus s = io::decodeCheckpoint(io::encodeCheckpoint(io::captureWorld(w, {})), "mid.sav", d);
+  EXPECT_TRUE(s.ok()) << s.message();
+  WorldState state;
+  s = io::restoreWorldState(d, "mid.sav", state);
+  EXPECT_TRUE(s.ok()) << s.message();
+  World r;
+  r.setPlan(w.plan());
+  EXPECT_EQ(r.restore(std::move(state)), Status::Ok) << r.lastError();
+  return r;
+}
+
+} // namespace
+
+TEST(WorldCheckpoint, ResumeThroughTheBytesContinuesBitForBit) {
+  World w = pushedPileDueForRebuild();
+  World r = resumed(w);
+  EXPECT_TRUE(r.listsDirty());
+  EXPECT_EQ(r.walls().builtX1(), w.walls().builtX1());
+  EXPECT_EQ(r.walls().movedX(1), w.walls().movedX(1));
+  EXPECT_GT(r.walls().movedX(1), 0.0);
+  EXPECT_EQ(r.ledger().gravityStart, w.ledger().gravityStart);
+  EXPECT_EQ(io::wallForce(r, 0), io::wallForce(w, 0)) << "the last step's forces are kept";
+  EXPECT_LT(io::wallForce(r, 0)[1], 0.0);
+  for (World *x : {&w, &r})
+    ASSERT_EQ(x->cycle(300), Status::Ok) << x->lastError();
+  EXPECT_TRUE(sameBytes(r.particles().x, w.particles().x));
+  EXPECT_TRUE(sameBytes(r.particles().y, w.particles().y));
+  EXPECT_TRUE(sameBytes(r.particles().spin, w.particles().spin));
+  EXPECT_TRUE(sameBytes(r.neighbours().pairFs, w.neighbours().pairFs));
+  EXPECT_EQ(r.neighbours().builds(), w.neighbours().builds());
+  EXPECT_EQ(r.walls().movedX(1), w.walls().movedX(1));
+  EXPECT_EQ(r.walls().travelled(1), w.walls().travelled(1));
+  EXPECT_EQ(r.ledger().residual(), w.ledger().residual());
+  EXPECT_EQ(r.ledger().relativeResidual(), w.ledger().relativeResidual());
+}
+
+TEST(WorldCheckpoint, OlderFormatIsReadButNotResumed) {
+  // A version-1 file: the bytes of today's writer with the version field set to 1 and the
+  // checksum made valid again, as an earlier vboxc would have written them.
+  std::string bytes = io::encodeCheckpoint(io::captureWorld(smallPile(), {}));
+  const std::uint32_t one = 1;
+  std::memcpy(bytes.data() + 8, &one, 4);
+  const std::uint64_t sum = XXH3_64bits(bytes.data(), bytes.size() - 16);
+  std::memcpy(bytes.data() + bytes.size() - 8, &sum, 8);
+  io::Checkpoint d;
+  io::IoStatus s = io::decodeCheckpoint(bytes, "old.sav", d);
+  ASSERT_TRUE(s.ok()) << s.message();
+  EXPECT_EQ(d.version, 1u);
+  WorldState state;
+  EXPECT_EQ(io::restoreWorldState(d, "old.sav", state).message(),
+            "'old.sav': checkpoint format version 1 (an earlier vboxc) lacks state an exact resume needs "
+            "(the walls' nodes at the last list build, the list rebuild flag); this program resumes "
+            "version 2 only: run the scene that wrote it again with this vboxc");
 }
