@@ -365,6 +365,11 @@ void useKernels(vboxc_program *p, uint32_t line, const vboxc_kernel_plan *plan) 
   vbox_set_step_kernels(p->world, ~plan->offFeatures, plan->forces, plan->integrate);
 }
 
+/// The engine's one-time warning (a physically deep contact), on stderr with the script name.
+void printEngineWarning(void *user, const char *message) {
+  std::fprintf(stderr, "%s: warning: %s\n", static_cast<vboxc_program *>(user)->script.c_str(), message);
+}
+
 /// The engine's instability hook: the last good state (restored by the guard) as a checkpoint.
 void saveBeforeInstability(void *user, vbox_world *) {
   auto *p = static_cast<vboxc_program *>(user);
@@ -448,6 +453,7 @@ vboxc_program *vboxc_begin(int argc, char **argv, const char *script, const char
     }
   }
   vbox_set_instability_hook(p->world, saveBeforeInstability, p);
+  vbox_set_warning_hook(p->world, printEngineWarning, p);
   p->bar = std::make_unique<vbox::progress::StepBar>(vbox::progress::stepBarModeFor(STDERR_FILENO, p->quiet));
   vbox_stop_handlers_install();
   return p;
@@ -475,6 +481,12 @@ int vboxc_end(vboxc_program *p, int status) {
   vbox_energy energy{};
   vbox_energy_get(p->world, &energy);
   s.energyResidual = std::fabs(energy.relativeResidual);
+  vbox_deep_overlaps deep{};
+  vbox_deep_overlaps_get(p->world, &deep);
+  s.deepContacts = deep.contacts;
+  s.deepestOverlap = deep.deepestRatio;
+  s.deepestStep = deep.deepestStep;
+  s.deepestId = deep.deepestId;
   s.exitCode = status;
   s.stopReason = !p->stopReason.empty() ? p->stopReason
                  : status == VBOX_ERR_INSTABILITY ? "instability"

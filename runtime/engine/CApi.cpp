@@ -235,6 +235,15 @@ void vbox_energy_get(const vbox_world *w, vbox_energy *out) {
   out->relativeResidual = l.relativeResidual();
 }
 
+void vbox_deep_overlaps_get(const vbox_world *w, vbox_deep_overlaps *out) {
+  const vbox::DeepOverlapReport &r = w->world.deepOverlaps();
+  out->contacts = r.contacts;
+  out->deepestRatio = r.deepestRatio;
+  out->deepestStep = r.deepestStep;
+  out->deepestId = r.deepestId;
+  out->largestStepRatio = r.largestStepRatio;
+}
+
 void vbox_particles_view(const vbox_world *w, vbox_particle_view *out) {
   const vbox::ParticleStore &p = w->world.particles();
   out->n = p.size();
@@ -278,6 +287,14 @@ void vbox_set_instability_hook(vbox_world *w, vbox_world_hook hook, void *user) 
     return;
   }
   w->world.setInstabilityHook([w, hook, user](vbox::World &) { hook(user, w); });
+}
+
+void vbox_set_warning_hook(vbox_world *w, vbox_message_hook hook, void *user) {
+  if (!hook) {
+    w->world.setWarningHook(nullptr);
+    return;
+  }
+  w->world.setWarningHook([hook, user](const std::string &message) { hook(user, message.c_str()); });
 }
 
 } // extern "C"

@@ -28,6 +28,9 @@ struct World::GoodState {
 namespace {
 constexpr uint64_t kGoodStateEvery = 1000; // steps between last-good-state copies
 constexpr uint64_t kKineticGrowthSteps = 20;
+// Steps the deep-contact tracking goes on after the last fast-closing deep contact, so that
+// the deepest overlap of an impact (reached when it stops closing) is seen.
+constexpr uint64_t kDeepTrackingSteps = 50;
 
 bool finite(double v) { return std::isfinite(v); }
 
@@ -244,28 +247,36 @@ Status World::setTimeFraction(double frac) {
   return Status::Ok;
 }
 
-double World::criticalTimeStep() {
-  if (listDirty_)
-    rebuildLists();
+void World::contactSprings(std::size_t i, std::size_t j, double u, bool sticks, double *kn,
+                           double *ks) const {
+  if (p_.model[i] == VBOX_MODEL_HERTZ) {
+    double rTilde = 2.0 * p_.radius[i] * p_.radius[j] / (p_.radius[i] + p_.radius[j]);
+    double g = 0.5 * (p_.shear[i] + p_.shear[j]), nu = 0.5 * (p_.poiss[i] + p_.poiss[j]);
+    stability::HertzContact c{stability::hertzNormalCoefficient(rTilde, g, nu), rTilde, g, nu};
+    *kn = stability::hertzTangentNormalStiffness(c, u);
+    *ks = sticks ? stability::hertzShearStiffness(c, c.hn * u * std::sqrt(u)) : 0.0;
+  } else {
+    *kn = stability::seriesStiffness(p_.kn[i], p_.kn[j]);
+    *ks = sticks ? stability::seriesStiffness(p_.ks[i], p_.ks[j]) : 0.0;
+  }
+}
+
+double World::wallOverlap(std::size_t i, const WallSegment &w, double *nx, double *ny) const {
+  double rx = p_.x[i] - w.x1, ry = p_.y[i] - w.y1;
+  if (-rx * w.ey + ry * w.ex <= 0.0)
+    return 0.0; // the passive side: the wall never pushes from there
+  double tau = std::clamp(rx * w.ex + ry * w.ey, 0.0, w.len);
+  double dx = rx - tau * w.ex, dy = ry - tau * w.ey;
+  double d = std::sqrt(dx * dx + dy * dy);
+  *nx = d > 0.0 ? dx / d : -w.ey;
+  *ny = d > 0.0 ? dy / d : w.ex;
+  return p_.radius[i] - d;
+}
+
+std::vector<stability::StiffnessSum> World::stiffnessSums() const {
   const std::size_t n = p_.size();
   std::vector<stability::StiffnessSum> sum(n);
   std::vector<uint8_t> touched(n, 0);
-  auto hertzContact = [&](double rTilde, double g, double nu) {
-    return stability::HertzContact{stability::hertzNormalCoefficient(rTilde, g, nu), rTilde, g, nu};
-  };
-  // Normal tangent stiffness and shear stiffness of a contact at overlap u.
-  auto springs = [&](std::size_t i, std::size_t j, double u, double *kn, double *ks) {
-    if (p_.model[i] == VBOX_MODEL_HERTZ) {
-      stability::HertzContact c = hertzContact(2.0 * p_.radius[i] * p_.radius[j] / (p_.radius[i] + p_.radius[j]),
-                                               0.5 * (p_.shear[i] + p_.shear[j]),
-                                               0.5 * (p_.poiss[i] + p_.poiss[j]));
-      *kn = stability::hertzTangentNormalStiffness(c, u);
-      *ks = stability::hertzShearStiffness(c, c.hn * u * std::sqrt(u));
-    } else {
-      *kn = stability::seriesStiffness(p_.kn[i], p_.kn[j]);
-      *ks = stability::seriesStiffness(p_.ks[i], p_.ks[j]);
-    }
-  };
   for (std::size_t i = 0; i < n; ++i)
     for (uint32_t k = list_.pairOffset[i]; k < list_.pairOffset[i + 1]; ++k) {
       uint32_t j = list_.pairJ[k];
@@ -275,9 +286,11 @@ double World::criticalTimeStep() {
       const BondState *bond = b >= 0 && !bonds_[b].broken ? &bonds_[b] : nullptr;
       if (u <= 0.0 && !bond)
         continue;
+      bool contactBonded = bond && bond->kind == VBOX_BOND_CONTACT;
       double kn = 0.0, ks = 0.0;
-      if (u > 0.0 || (bond && bond->kind == VBOX_BOND_CONTACT))
-        springs(i, j, std::fabs(u), &kn, &ks);
+      if (u > 0.0 || contactBonded)
+        contactSprings(i, j, std::fabs(u), contactBonded || std::min(p_.fric[i], p_.fric[j]) > 0.0,
+                       &kn, &ks);
       double bend = 0.0;
       if (bond && bond->kind == VBOX_BOND_ELASTIC) {
         kn += bond->knA;
@@ -292,41 +305,65 @@ double World::criticalTimeStep() {
   for (std::size_t i = 0; i < n; ++i)
     for (uint32_t e = list_.wallOffset[i]; e < list_.wallOffset[i + 1]; ++e) {
       const WallSegment &w = segs[list_.wallIndex[e]];
-      double rx = p_.x[i] - w.x1, ry = p_.y[i] - w.y1;
-      double tau = std::clamp(rx * w.ex + ry * w.ey, 0.0, w.len);
-      double dx = rx - tau * w.ex, dy = ry - tau * w.ey;
-      double u = p_.radius[i] - std::sqrt(dx * dx + dy * dy);
+      double nx, ny;
+      double u = wallOverlap(i, w, &nx, &ny);
       if (u <= 0.0)
         continue;
+      bool sticks = std::min(p_.fric[i], w.fric) > 0.0;
       double kn, ks;
       if (p_.model[i] == VBOX_MODEL_HERTZ) {
         stability::HertzContact c = stability::hertzBallWall(
             p_.radius[i], p_.shear[i], p_.poiss[i],
             static_cast<stability::HertzWallMode>(params_.hertzWallMode));
         kn = stability::hertzTangentNormalStiffness(c, u);
-        ks = stability::hertzShearStiffness(c, c.hn * u * std::sqrt(u));
+        ks = sticks ? stability::hertzShearStiffness(c, c.hn * u * std::sqrt(u)) : 0.0;
       } else {
         kn = stability::seriesStiffness(p_.kn[i], w.kn);
-        ks = stability::seriesStiffness(p_.ks[i], w.ks);
+        ks = sticks ? stability::seriesStiffness(p_.ks[i], w.ks) : 0.0;
       }
       stability::addContactStiffness(sum[i], kn, ks, p_.radius[i] - 0.5 * u);
       touched[i] = 1;
     }
   double g = std::sqrt(params_.gx * params_.gx + params_.gy * params_.gy);
-  double best = INFINITY;
   for (std::size_t i = 0; i < n; ++i) {
-    if (!touched[i]) {
-      double u = 0.01 * p_.radius[i], kn, ks;
-      if (p_.model[i] == VBOX_MODEL_HERTZ && g > 0.0) {
-        stability::HertzContact c = hertzContact(p_.radius[i], p_.shear[i], p_.poiss[i]);
-        u = stability::hertzOverlapAtForce(c, p_.mass[i] * g);
-      }
-      springs(i, i, u, &kn, &ks);
-      stability::addContactStiffness(sum[i], kn, ks, p_.radius[i]);
+    if (touched[i])
+      continue;
+    double u = 0.01 * p_.radius[i], kn, ks;
+    if (p_.model[i] == VBOX_MODEL_HERTZ && g > 0.0) {
+      double r = p_.radius[i];
+      stability::HertzContact c{stability::hertzNormalCoefficient(r, p_.shear[i], p_.poiss[i]), r,
+                                p_.shear[i], p_.poiss[i]};
+      u = stability::hertzOverlapAtForce(c, p_.mass[i] * g);
     }
-    best = std::min(best, stability::particleCriticalStep(p_.mass[i], p_.inertia[i], sum[i]));
+    contactSprings(i, i, u, p_.fric[i] > 0.0, &kn, &ks);
+    stability::addContactStiffness(sum[i], kn, ks, p_.radius[i]);
   }
+  return sum;
+}
+
+double World::criticalTimeStep() {
+  if (listDirty_)
+    rebuildLists();
+  std::vector<stability::StiffnessSum> sum = stiffnessSums();
+  double best = INFINITY;
+  for (std::size_t i = 0; i < sum.size(); ++i)
+    best = std::min(best, stability::particleCriticalStep(p_.mass[i], p_.inertia[i], sum[i]));
   return best;
+}
+
+double World::guaranteedStep(std::size_t i, const stability::StiffnessSum &sum) const {
+  return stability::kGuaranteedFactor * stability::localDampingFactor(p_.damp[i]) *
+         stability::particleCriticalStep(p_.mass[i], p_.inertia[i], sum);
+}
+
+StepLimits World::stepLimits() {
+  if (listDirty_)
+    rebuildLists();
+  std::vector<stability::StiffnessSum> sum = stiffnessSums();
+  double best = INFINITY;
+  for (std::size_t i = 0; i < sum.size(); ++i)
+    best = std::min(best, guaranteedStep(i, sum[i]));
+  return {best * stability::kPackFactor / stability::kGuaranteedFactor, best};
 }
 
 Status World::setGravity(double gx, double gy) {
@@ -730,6 +767,7 @@ Status World::restore(WorldState s) {
   edited_ = false;
   previousKinetic_ = ledger_.kinetic;
   kineticGrowthSteps_ = 0;
+  deepTracking_ = 0;
   good_.reset();
   return Status::Ok;
 }
@@ -763,15 +801,83 @@ void World::restoreGood() {
   listDirty_ = true;
 }
 
-Status World::guardFailure(int64_t code, int64_t particle) {
+Status World::guardFailure(int64_t code, int64_t particle, const DeepContact &contact,
+                           uint64_t badStep) {
   std::size_t i = static_cast<std::size_t>(std::max<int64_t>(0, particle));
   ParticleStore bad = p_;
-  uint64_t badStep = step_;
   restoreGood();
-  error_ = instabilityMessage(bad, badStep, code, i, params_.dt, criticalTimeStep());
+  error_ = instabilityMessage(bad, badStep, code, i, params_.dt, contact, stepLimits());
   if (hook_)
     hook_(*this);
   return Status::Instability;
+}
+
+Status World::trackDeepContacts(bool triggered) {
+  const std::size_t n = p_.size();
+  if (triggered)
+    deepTracking_ = kDeepTrackingSteps;
+  if (deepTracking_ == 0)
+    return Status::Ok;
+  --deepTracking_;
+  // Every contact past R/2: stopped when numerical (judgeDeepContact), else counted. One pass
+  // over all contacts, only on tracking steps.
+  struct Deep {
+    uint32_t i;
+    int64_t j; // partner index, or -1 - wall index
+    DeepContact c;
+    uint64_t smallId;
+  };
+  std::vector<Deep> deep;
+  const double dt = params_.dt;
+  for (uint32_t i = 0; i < n; ++i)
+    for (uint32_t k = list_.pairOffset[i]; k < list_.pairOffset[i + 1]; ++k) {
+      uint32_t j = list_.pairJ[k];
+      double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i];
+      double d = std::sqrt(dx * dx + dy * dy);
+      double rMin = std::min(p_.radius[i], p_.radius[j]);
+      double u = p_.radius[i] + p_.radius[j] - d;
+      if (!(u > kDeepOverlapRatio * rMin))
+        continue;
+      double vn = d > 0.0 ? ((p_.vx[j] - p_.vx[i]) * dx + (p_.vy[j] - p_.vy[i]) * dy) / d : 0.0;
+      deep.push_back({i, j, {u / rMin, -vn * dt / rMin, dt, 0.0},
+                      p_.id[p_.radius[i] <= p_.radius[j] ? i : j]});
+    }
+  const std::vector<WallSegment> &segs = walls_.segments();
+  for (uint32_t i = 0; i < n; ++i)
+    for (uint32_t e = list_.wallOffset[i]; e < list_.wallOffset[i + 1]; ++e) {
+      const WallSegment &w = segs[list_.wallIndex[e]];
+      double nx, ny;
+      double u = wallOverlap(i, w, &nx, &ny);
+      if (!(u > kDeepOverlapRatio * p_.radius[i]))
+        continue;
+      // n points from the wall to the ball: closing is the ball moving against it.
+      double vn = (p_.vx[i] - w.vx) * nx + (p_.vy[i] - w.vy) * ny;
+      deep.push_back({i, -1 - static_cast<int64_t>(list_.wallIndex[e]),
+                      {u / p_.radius[i], -vn * dt / p_.radius[i], dt, 0.0}, p_.id[i]});
+    }
+  if (deep.empty())
+    return Status::Ok;
+  std::vector<stability::StiffnessSum> sum = stiffnessSums();
+  for (Deep &k : deep) {
+    double limit = guaranteedStep(k.i, sum[k.i]);
+    if (k.j >= 0)
+      limit = std::min(limit, guaranteedStep(static_cast<std::size_t>(k.j), sum[k.j]));
+    k.c.localLimit = limit;
+    DeepVerdict verdict = judgeDeepContact(k.c);
+    if (verdict == DeepVerdict::CentresCrossing)
+      return guardFailure(kGuardOverlapCrossing, k.i, k.c, step_ + 1);
+    if (verdict == DeepVerdict::StepTooLarge)
+      return guardFailure(kGuardOverlapStep, k.i, k.c, step_ + 1);
+    if (verdict == DeepVerdict::Physical && k.c.closingRatio > kFastClosingRatio)
+      deepTracking_ = kDeepTrackingSteps;
+  }
+  for (const Deep &k : deep) {
+    uint64_t other = k.j >= 0 ? p_.id[k.j] : DeepOverlapLog::kWallKey - static_cast<uint64_t>(-1 - k.j);
+    deepLog_.observeDepth(k.c.overlapRatio, step_, k.smallId);
+    if (deepLog_.recordPhysical(p_.id[k.i], other, dt / k.c.localLimit) && warningHook_)
+      warningHook_(deepOverlapWarning(step_, k.smallId, k.c));
+  }
+  return Status::Ok;
 }
 
 Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
@@ -835,6 +941,16 @@ Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
                 [&](uint64_t c) { k(&cfg, &v, c * chunk, std::min<uint64_t>(n, (c + 1) * chunk)); });
   };
   run(forces);
+  // The force phase's overlap trigger: the deep contacts are judged on the state it saw
+  // (x^n, v^{n-1/2}), and the status is cleared so the integration can flag a non-finite value.
+  bool deepTriggered = false;
+  for (uint64_t c = 0; c < nChunks; ++c)
+    if (chunkStatus_[2 * c] == VBOX_GUARD_OVERLAP) {
+      deepTriggered = true;
+      chunkStatus_[2 * c] = VBOX_GUARD_OK;
+    }
+  if (Status s = trackDeepContacts(deepTriggered); s != Status::Ok)
+    return s;
   run(integrate);
   walls_.advance(params_.dt);
   ++step_;
@@ -842,7 +958,7 @@ Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
 
   for (uint64_t c = 0; c < nChunks; ++c)
     if (chunkStatus_[2 * c] != VBOX_GUARD_OK)
-      return guardFailure(chunkStatus_[2 * c], chunkStatus_[2 * c + 1]);
+      return guardFailure(chunkStatus_[2 * c], chunkStatus_[2 * c + 1], DeepContact{}, step_);
 
   ledger_.addStep(chunkLedger_.data(), nChunks, edited_);
   edited_ = false;
@@ -860,7 +976,7 @@ Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
         }
       }
       kineticGrowthSteps_ = 0;
-      return guardFailure(kGuardKineticGrowth, static_cast<int64_t>(fastest));
+      return guardFailure(kGuardKineticGrowth, static_cast<int64_t>(fastest), DeepContact{}, step_);
     }
   } else {
     kineticGrowthSteps_ = 0;

@@ -4,9 +4,11 @@
 #define VBOX_ENGINE_WORLD_H
 
 #include "integrate/EnergyLedger.h"
+#include "integrate/InstabilityGuard.h"
 #include "neighbour/VerletList.h"
 #include "particles/ParticleStore.h"
 #include "particles/Walls.h"
+#include "stability/CriticalTimeStep.h"
 #include "vbox_kernel.h"
 
 #include <cstdint>
@@ -123,6 +125,8 @@ public:
   void setStepKernels(uint32_t supported, vbox_chunk_kernel forces, vbox_chunk_kernel integrate);
   /// Called with the last good state restored, before an instability returns (SAV hook).
   void setInstabilityHook(std::function<void(World &)> hook) { hook_ = std::move(hook); }
+  /// Called once, at the first physically deep contact (InstabilityGuard.h), with the warning.
+  void setWarningHook(std::function<void(const std::string &)> hook) { warningHook_ = std::move(hook); }
 
   // --- queries ---------------------------------------------------------------------------
   /// {top}: highest particle top y + R (0 without particles); over `sel` when non-null.
@@ -135,6 +139,8 @@ public:
   /// Record a failure message from outside the engine (the C ABI's argument checks).
   void reportFailure(std::string message) { error_ = std::move(message); }
   bool usedSpecialisedKernels() const { return usedSpecialised_; }
+  /// Contacts past R/2 closing fast that the guard judged physical, and the deepest overlap.
+  const DeepOverlapReport &deepOverlaps() const { return deepLog_.report(); }
 
   ParticleStore &particles() { return p_; }
   const ParticleStore &particles() const { return p_; }
@@ -152,6 +158,8 @@ public:
   /// contacts count one like contact at the force of their own weight (1 % of R overlap
   /// without gravity), so a loose pack still gets a finite estimate.
   double criticalTimeStep();
+  /// The limits an instability message compares DT with (InstabilityGuard.h StepLimits).
+  StepLimits stepLimits();
 
   /// The feature set of the current state (KernelConfig::features).
   uint32_t features() const;
@@ -167,7 +175,23 @@ private:
   void resortMorton();
   void removeOutsideBox();
   Status stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces, vbox_chunk_kernel integrate);
-  Status guardFailure(int64_t code, int64_t particle);
+  /// Restore the last good state and stop with the message for the failure in step `badStep`.
+  Status guardFailure(int64_t code, int64_t particle, const DeepContact &contact, uint64_t badStep);
+  /// Between the force and integration phases of a step (state x^n, v^{n-1/2}, as the
+  /// kernels saw it): judge every contact past R/2 (while `triggered` by the force kernel or
+  /// within kDeepTrackingSteps of the last fast-closing one): stop or count it.
+  Status trackDeepContacts(bool triggered);
+  /// Each particle's k_tran and k_rot from its current contacts (PHYSICS §9); particles
+  /// without contacts count one like contact at their own weight. Needs current lists.
+  std::vector<stability::StiffnessSum> stiffnessSums() const;
+  /// Normal tangent and shear stiffness of a contact of i and j (j = i: like partner) at
+  /// overlap u; a shear spring that slips at zero force (`sticks` false) adds nothing.
+  void contactSprings(std::size_t i, std::size_t j, double u, bool sticks, double *kn, double *ks) const;
+  /// Overlap of ball i with wall w from its active side (<= 0: no contact), and the unit
+  /// normal from the wall to the ball.
+  double wallOverlap(std::size_t i, const WallSegment &w, double *nx, double *ny) const;
+  /// kGuaranteedFactor x the PFC step of particle i x its DAMP factor.
+  double guaranteedStep(std::size_t i, const stability::StiffnessSum &sum) const;
   void markEdited() { edited_ = true; }
   void saveGood();
   void restoreGood();
@@ -197,6 +221,9 @@ private:
   std::vector<int64_t> chunkStatus_;
   double previousKinetic_ = 0.0;
   uint64_t kineticGrowthSteps_ = 0;
+  uint64_t deepTracking_ = 0; ///< steps of deep-contact tracking left
+  DeepOverlapLog deepLog_;
+  std::function<void(const std::string &)> warningHook_;
 
   uint32_t specialisedFeatures_ = 0;
   vbox_chunk_kernel specialisedForces_ = nullptr, specialisedIntegrate_ = nullptr;

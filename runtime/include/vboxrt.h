@@ -64,6 +64,17 @@ typedef struct vbox_energy {
   double residual, relativeResidual;
 } vbox_energy;
 
+/* Deep contacts the instability guard judged physical (docs/physics.md "Instability guard"):
+ * past half the smaller radius and closing fast, with DT below their particles' guaranteed
+ * step. contacts: distinct contacts; deepestRatio: overlap / smaller radius, at deepestStep, on
+ * particle deepestId; largestStepRatio: max DT / that guaranteed step. All 0 without any. */
+typedef struct vbox_deep_overlaps {
+  uint64_t contacts;
+  double deepestRatio;
+  uint64_t deepestStep, deepestId;
+  double largestStepRatio;
+} vbox_deep_overlaps;
+
 /* Read-only view of the particle arrays for writers (valid until the next mutating call). */
 typedef struct vbox_particle_view {
   uint64_t n;
@@ -138,6 +149,7 @@ uint64_t vbox_list_builds(const vbox_world *w);
 uint64_t vbox_step(const vbox_world *w);
 double vbox_time(const vbox_world *w);
 void vbox_energy_get(const vbox_world *w, vbox_energy *out);
+void vbox_deep_overlaps_get(const vbox_world *w, vbox_deep_overlaps *out);
 void vbox_particles_view(const vbox_world *w, vbox_particle_view *out);
 /* The config the next cycle would use (features, uniform material). */
 void vbox_kernel_config_get(const vbox_world *w, vbox_kernel_config *out);
@@ -148,6 +160,10 @@ void vbox_set_step_kernels(vbox_world *w, uint32_t supported, vbox_chunk_kernel 
 /* Called with the last good state restored before VBOX_ERR_INSTABILITY returns (SAV hook). */
 typedef void (*vbox_world_hook)(void *user, vbox_world *w);
 void vbox_set_instability_hook(vbox_world *w, vbox_world_hook hook, void *user);
+/* Called once with a warning text (no "warning:" prefix, no newline) at the first physically
+ * deep contact of the run. */
+typedef void (*vbox_message_hook)(void *user, const char *message);
+void vbox_set_warning_hook(vbox_world *w, vbox_message_hook hook, void *user);
 
 #ifdef __cplusplus
 }

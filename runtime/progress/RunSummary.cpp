@@ -35,6 +35,11 @@ std::string formatSummary(const RunSummary &s) {
   row("bonds", num("intact %llu, ", static_cast<unsigned long long>(s.intactBonds)) +
                    num("broken %llu", static_cast<unsigned long long>(s.brokenBonds)));
   row("energy residual", num("%.2e", s.energyResidual));
+  if (s.deepContacts)
+    row("deep overlaps", num("%llu contacts past R/2, ", static_cast<unsigned long long>(s.deepContacts)) +
+                             num("deepest %.2f R ", s.deepestOverlap) +
+                             num("at step %llu ", static_cast<unsigned long long>(s.deepestStep)) +
+                             num("(particle id %llu)", static_cast<unsigned long long>(s.deepestId)));
   return out;
 }
 
@@ -52,6 +57,10 @@ std::string summaryJson(const RunSummary &s) {
   j["bonds_broken"] = s.brokenBonds;
   j["removed_particles"] = s.removedParticles;
   j["energy_residual"] = s.energyResidual;
+  j["deep_contacts"] = s.deepContacts;
+  j["deepest_overlap_ratio"] = s.deepestOverlap;
+  j["deepest_overlap_step"] = s.deepestStep;
+  j["deepest_overlap_id"] = s.deepestId;
   j["exit_code"] = s.exitCode;
   j["stop_reason"] = s.stopReason;
   return j.dump(2) + "\n";

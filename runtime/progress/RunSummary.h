@@ -19,6 +19,11 @@ struct RunSummary {
   std::uint64_t intactBonds = 0, brokenBonds = 0;
   std::uint64_t removedParticles = 0; ///< left the BOX
   double energyResidual = 0;          ///< |energy ledger residual| / work put in (the error estimate)
+  /// Deep contacts the instability guard judged physical (vbox_deep_overlaps): how many, the
+  /// deepest overlap / smaller radius, its step and particle id.
+  std::uint64_t deepContacts = 0;
+  double deepestOverlap = 0;
+  std::uint64_t deepestStep = 0, deepestId = 0;
   int exitCode = 0;                   ///< TEAM.md: 0 done, 3 instability, 4 I/O; a stop by signal is 0 after its SAV
   std::string stopReason;             ///< "" when the script ran to STOP, else why it stopped
 
@@ -32,11 +37,14 @@ struct RunSummary {
 ///   particle-steps/s   6.46e+05
 ///   bonds              intact 150321, broken 2213
 ///   energy residual    3.1e-04
+///   deep overlaps      312 contacts past R/2, deepest 0.62 R at step 640 (particle id 15214)
+///                      (only when there are some)
 std::string formatSummary(const RunSummary &summary);
 
 /// The same as JSON (keys: script, particles, steps, particle_steps, simulated_time_s,
 /// wall_time_s, threads, particle_steps_per_s, bonds_intact, bonds_broken, removed_particles,
-/// energy_residual, exit_code, stop_reason), written atomically.
+/// energy_residual, deep_contacts, deepest_overlap_ratio, deepest_overlap_step,
+/// deepest_overlap_id, exit_code, stop_reason), written atomically.
 std::string summaryJson(const RunSummary &summary);
 io::IoStatus writeSummaryJson(const RunSummary &summary, const std::string &path);
 

@@ -14,6 +14,7 @@ add_executable(vboxrt_engine_tests
   EnergyTest.cpp
   FreeFallTest.cpp
   FrictionTest.cpp
+  InstabilityGuardTest.cpp
   HertzMindlinTest.cpp
   LinearSpringTest.cpp
   LocalDampingTest.cpp

@@ -104,11 +104,12 @@ TEST(LinearSpring, SetFracUsesTheCriticalStep) {
   uint64_t b = addBall(w, 0.0, 0.5, 0.5, linear(2500.0, 1e7, 1e7, 0.0, 0.7));
   ASSERT_EQ(w.setGravity(0.0, -9.8), Status::Ok);
   ASSERT_EQ(w.setTimeFraction(0.5), Status::Ok);
-  // k_tran = K_n + k_s = 5e6 + 5e6 against the wall; sqrt(m / k_tran) = 0.0140125 s.
+  // Frictionless, so the shear spring slips at zero force and adds no stiffness: k_tran = K_n
+  // = 5e6 against the wall; sqrt(m / k_tran) = 0.0198166 s.
   double m = w.particles().mass[at(w, b)];
-  EXPECT_NEAR(w.criticalTimeStep(), std::sqrt(m / 1e7), 1e-12);
+  EXPECT_NEAR(w.criticalTimeStep(), std::sqrt(m / 5e6), 1e-12);
   ASSERT_EQ(w.cycle(10000), Status::Ok) << w.lastError();
-  EXPECT_NEAR(w.params().dt, 0.5 * std::sqrt(m / 1e7), 1e-4);
+  EXPECT_NEAR(w.params().dt, 0.5 * std::sqrt(m / 5e6), 1e-4);
   EXPECT_NEAR(0.5 - w.particles().y[at(w, b)], 3.848451e-3, 3.848451e-3 * 1e-5);
 }
 

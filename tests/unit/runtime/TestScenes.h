@@ -56,6 +56,17 @@ inline Selection all(const World &w) {
   return s;
 }
 
+// Balls dropped into a walled box: floor, left and right walls.
+inline void boxOfBalls(World &w, const Material &m, int nx, int ny) {
+  ASSERT_EQ(w.createWall(0, 0.0, 0.0, 20.0, 0.0, 1e7, 1e7, m.fric), Status::Ok);
+  ASSERT_EQ(w.createWall(1, 0.0, 30.0, 0.0, 0.0, 1e7, 1e7, m.fric), Status::Ok);
+  ASSERT_EQ(w.createWall(2, 20.0, 0.0, 20.0, 30.0, 1e7, 1e7, m.fric), Status::Ok);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      addBall(w, 1.0 + 1.2 * i + 0.1 * (j % 2), 1.0 + 1.3 * j, 0.45 + 0.05 * ((i + j) % 3), m);
+  ASSERT_EQ(w.setGravity(0.0, -9.8), Status::Ok);
+}
+
 } // namespace vbox::test
 
 #endif
