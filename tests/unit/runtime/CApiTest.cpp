@@ -86,6 +86,35 @@ TEST(CApi, RunUntilWallMoved) {
   vbox_destroy(w);
 }
 
+// PHYSICS.md §5: a Hertz ball touching a linear one has no contact law (PFC 4.0 forbids
+// mixing). CYC returns the input error with a message, runs no step, and runs once the
+// models agree.
+TEST(CApi, MixedHertzAndLinearModelsAreAnError) {
+  vbox_world *w = vbox_create();
+  vbox_material m = disk2500();
+  ASSERT_EQ(vbox_set_default_material(w, &m), VBOX_OK);
+  ASSERT_EQ(vbox_set_param(w, VBOX_PARAM_DT, 1e-4), VBOX_OK);
+  ASSERT_EQ(vbox_add_particle(w, 4.6, 5.0, 0.5, -1, nullptr), VBOX_OK);
+  ASSERT_EQ(vbox_add_particle(w, 5.4, 5.0, 0.5, -1, nullptr), VBOX_OK); // overlapping 0.2
+  vbox_material hertz = m;
+  hertz.shear = 2.9e9;
+  hertz.poiss = 0.2;
+  hertz.model = VBOX_MODEL_HERTZ;
+  vbox_selection right{nullptr, 0, rightHalf, nullptr};
+  const uint32_t hertzFields = VBOX_MAT_SHEAR | VBOX_MAT_POISS | VBOX_MAT_MODEL;
+  ASSERT_EQ(vbox_set_material(w, &right, hertzFields, &hertz), VBOX_OK);
+  EXPECT_EQ(vbox_cycle(w, 10), VBOX_ERR_INPUT);
+  EXPECT_NE(std::string(vbox_last_error(w)).find("Hertz and linear particles are mixed"),
+            std::string::npos)
+      << vbox_last_error(w);
+  EXPECT_EQ(vbox_step(w), 0u);
+  vbox_selection everyone{nullptr, 0, [](void *, double, double, int32_t) { return 1; }, nullptr};
+  ASSERT_EQ(vbox_set_material(w, &everyone, hertzFields, &hertz), VBOX_OK);
+  EXPECT_EQ(vbox_cycle(w, 10), VBOX_OK) << vbox_last_error(w);
+  EXPECT_EQ(vbox_step(w), 10u);
+  vbox_destroy(w);
+}
+
 } // namespace
 
 namespace {
