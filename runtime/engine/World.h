@@ -127,6 +127,10 @@ public:
   void setInstabilityHook(std::function<void(World &)> hook) { hook_ = std::move(hook); }
   /// Called once, at the first physically deep contact (InstabilityGuard.h), with the warning.
   void setWarningHook(std::function<void(const std::string &)> hook) { warningHook_ = std::move(hook); }
+  /// Called after every step of cycle and runUntilWallMoved; true ends the run there (Ok).
+  /// Lets a caller meet its output events inside one engine call, so results never depend
+  /// on how a run is cut into calls (SET FRAC re-estimates DT at the start of each call).
+  void setStepObserver(std::function<bool()> observer) { observer_ = std::move(observer); }
 
   // --- queries ---------------------------------------------------------------------------
   /// {top}: highest particle top y + R (0 without particles); over `sel` when non-null.
@@ -229,6 +233,7 @@ private:
   vbox_chunk_kernel specialisedForces_ = nullptr, specialisedIntegrate_ = nullptr;
   bool usedSpecialised_ = false;
   std::function<void(World &)> hook_;
+  std::function<bool()> observer_;
 
   struct GoodState;
   std::shared_ptr<GoodState> good_;
