@@ -3,17 +3,18 @@
 # specialised program against --no-specialize (the runtime's generic reference kernels), as
 # alternating runs on 1 thread. Scenes: bench/compile/push_10k.py in full (the compiled twin
 # of bench/engine's vboxsim scene: settling without bonds, pushing with bonds) and every
-# example shortened: each CYC to at most CAP steps, each IMPLE to 10 m of wall travel, and
+# example shortened: each CYC to at most CAP steps, each IMPLE to TRAVEL m of wall travel, and
 # no PRINT/PS/VTK/SAV files, so the phases time the step loop rather than the writers.
 # CPU time, not the wall clock: on the shared 2-core machine the wall clock mostly measures
 # the others' load. Prints one line per phase and the total per scene.
-# Usage: specialised_speed.sh [BUILD_DIR] [REPEATS] [CAP] [SCENE...]
+# Usage: specialised_speed.sh [BUILD_DIR] [REPEATS] [CAP] [TRAVEL] [SCENE...]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 VBOXC="$(realpath "${1:-build}")/bin/vboxc"
 REPEATS="${2:-2}"
-CAP="${3:-300}"
-shift $(( $# < 3 ? $# : 3 ))
+CAP="${3:-500}"
+TRAVEL="${4:-30.0}"
+shift $(( $# < 4 ? $# : 4 ))
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 cp examples/*.dat examples/*.sav "$work/" 2>/dev/null || true
@@ -22,13 +23,15 @@ cp examples/*.dat examples/*.sav "$work/" 2>/dev/null || true
 shorten() {
   sed -E -e "s/^([Cc][Yy][Cc][[:space:]]+)([0-9]+)/echo \"\1\$(( \2 < $CAP ? \2 : $CAP ))\"/e" \
          -e '/^[Ss][Ee][Tt][[:space:]]+([Pp][Rr][Ii][Nn][Tt]|[Pp][Ss]|[Vv][Tt][Kk]|[Ss][Aa][Vv][Ee]?)[[:space:]]/d' \
-         -e 's/([Xx][Mm][Oo][Vv][Ee]|[Yy][Mm][Oo][Vv][Ee])[[:space:]]+(-?)[0-9.]+/\1 \210.0/' \
+         -e "s/([Xx][Mm][Oo][Vv][Ee]|[Yy][Mm][Oo][Vv][Ee])[[:space:]]+(-?)[0-9.]+/\\1 \\2$TRAVEL/" \
          -e 's/[[:space:]]+([Ss][Aa][Vv][Ee]|[Pp][Rr][Ii][Nn][Tt]|[Pp][Ss]|[Vv][Tt][Kk])[[:space:]]+[0-9.]+//g' "$1"
 }
 
-# "line cpu particle-steps" per phase of one run.
+# "line cpu particle-steps" per phase of one run. A shortened example may stop on the guard
+# (exit 3) where its full settling would not; both builds stop at the same step, so the
+# phases before it still compare.
 phases() {
-  "$@" -j 1 --out "$work/out" | sed -nE 's/^.*:([0-9]+): ([0-9]+) steps of ([0-9]+) particles in [0-9.]+ s \(CPU ([0-9.]+) s\).*/\1 \4 \2 \3/p' |
+  { "$@" -j 1 --out "$work/out" 2>/dev/null || true; } | sed -nE 's/^.*:([0-9]+): ([0-9]+) steps of ([0-9]+) particles in [0-9.]+ s \(CPU ([0-9.]+) s\).*/\1 \4 \2 \3/p' |
     awk '{ printf "%s %s %.0f\n", $1, $2, $3 * $4 }'
 }
 
@@ -48,8 +51,8 @@ for script in "${scenes[@]}"; do
   # Best (smallest) CPU time of each phase over the repeats.
   join <(awk '{ if (!($1 in b) || $2 < b[$1]) b[$1] = $2; n[$1] = $3 } END { for (k in b) print k, b[k], n[k] }' "$work/spec.txt" | sort) \
        <(awk '{ if (!($1 in b) || $2 < b[$1]) b[$1] = $2 } END { for (k in b) print k, b[k] }' "$work/ref.txt" | sort) |
-    sort -n | awk '{ r = $4 > 0 && $2 > 0 ? $4 / $2 : 0; s += $2; t += $4;
-                     printf "  line %-4s %7.3f / %7.3f = %5.2fx   %6.2f / %6.2f M\n", $1, $2, $4, r,
-                            $2 > 0 ? $3 / $2 / 1e6 : 0, $4 > 0 ? $3 / $4 / 1e6 : 0 }
+    sort -n | awk '{ r = ($4 > 0 && $2 > 0) ? $4 / $2 : 0; s += $2; t += $4
+                     a = ($2 > 0) ? $3 / $2 / 1e6 : 0; b = ($4 > 0) ? $3 / $4 / 1e6 : 0
+                     printf "  line %-4s %7.3f / %7.3f = %5.2fx   %6.2f / %6.2f M\n", $1, $2, $4, r, a, b }
                END { if (s > 0) printf "  total     %7.3f / %7.3f = %5.2fx\n", s, t, t / s }'
 done
