@@ -31,10 +31,9 @@ struct KernelPlan {
   vbox_material material{};
   bool gravityBound = false; // false after RES: the checkpoint's gravity is a run-time value
   double gx = 0, gy = 0;
-  bool featuresBound = false; // false after RES: the checkpoint's features are run-time bits
   bool operator<(const KernelPlan &o) const {
     auto key = [](const KernelPlan &p) {
-      return std::tuple(p.offFeatures, p.featuresBound, p.uniform, p.material.fric, p.material.damp, p.material.kn,
+      return std::tuple(p.offFeatures, p.uniform, p.material.fric, p.material.damp, p.material.kn,
                         p.material.ks, p.material.shear, p.material.poiss, p.material.model,
                         p.gravityBound, p.gx, p.gy);
     };
@@ -88,7 +87,6 @@ KernelPlan planFor(const ir::Phase &phase) {
   if (!plan.uniform)
     plan.material = {};
   plan.gravityBound = !f.restored;
-  plan.featuresBound = !f.restored;
   if (plan.gravityBound) {
     plan.gx = phase.gx;
     plan.gy = phase.gy;
@@ -316,18 +314,15 @@ private:
                                   fieldOf(config, config.model)})
         fields.push_back(std::move(field));
     }
-    // The feature word is a literal too, outside a restored state: every bit the phase may
-    // use is set, whether or not the world turns out to use it, so the kernels test no
-    // feature at run time. A set bit without its data costs only the test: a bond, wall, FIX,
-    // DAMP or second-model test on a world without them leaves every result bit unchanged
-    // (useKernels still refuses a world using a cleared bit). After RES the checkpoint's
-    // bits come from the caller, absent ones cleared.
+    // The feature word is a literal too: every bit the phase may use is set, whether or not
+    // the world turns out to use it (after RES: every bit), so the kernels test no feature at
+    // run time. A set bit without its data changes no result bit (design.md §2: a bond,
+    // wall, FIX, second-model, DAMP or zero-gravity test on a world without them); useKernels
+    // refuses a world using a cleared bit.
     constexpr std::uint32_t kAllFeatures = (VBOX_FEAT_LEDGER << 1) - 1;
     const std::vector<MaskedField> masked{
-        plan.featuresBound
-            ? MaskedField{offsetof(vbox_kernel_config, features), 4, kAllFeatures,
-                          (kAllFeatures & ~plan.offFeatures & ~VBOX_FEAT_UNIFORM_MATERIAL) | setBits}
-            : MaskedField{offsetof(vbox_kernel_config, features), 4, plan.offFeatures | setBits, setBits}};
+        {offsetof(vbox_kernel_config, features), 4, kAllFeatures,
+         (kAllFeatures & ~plan.offFeatures & ~VBOX_FEAT_UNIFORM_MATERIAL) | setBits}};
     llvm::Function *entries[2] = {nullptr, nullptr};
     const char *chunks[2] = {"vbox_kernel_contact_forces", "vbox_kernel_integrate"};
     const char *names[2] = {"vboxc_forces_", "vboxc_integrate_"};
