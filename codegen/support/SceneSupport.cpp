@@ -75,6 +75,8 @@ namespace {
 constexpr int kStoppedBySignal = 256;
 /// Steps between polls of the stop signal (and at most between two engine calls).
 constexpr uint64_t kPollSteps = 100;
+/// Wall colours a RES takes from its checkpoint at most (one per coloured wall).
+constexpr uint64_t kMaxWallColours = 4096;
 
 vbox::World &engine(vboxc_program *p) { return vbox_world_engine(p->world); }
 
@@ -102,8 +104,11 @@ int written(vboxc_program *p, const vbox::io::IoStatus &status) {
 /// SAV of the world now: at `path`, or DIR/<step>.sav when empty; `saved` gets the path.
 int saveCheckpoint(vboxc_program *p, const std::string &path, std::string *saved) {
   char written[4096];
-  const int status = vbox_save_checkpoint(p->world, p->random.state().data(), path.c_str(),
-                                          p->outDir.c_str(), written, sizeof written);
+  std::vector<vbox_wall_colour> colours;
+  for (const auto &[id, colour] : p->wallColours)
+    colours.push_back(vbox_wall_colour{id, colour});
+  const int status = vbox_save_checkpoint(p->world, p->random.state().data(), colours.data(), colours.size(),
+                                          path.c_str(), p->outDir.c_str(), written, sizeof written);
   if (saved)
     *saved = written;
   return status;
@@ -713,10 +718,14 @@ int vboxc_save(vboxc_program *p, uint32_t line, const char *path) {
 
 int vboxc_restore(vboxc_program *p, uint32_t line, const char *path, uint32_t compiledOff) {
   uint64_t rng[4] = {0, 0, 0, 0};
-  uint64_t features = 0;
-  if (int status = checked(p, line, vbox_restore(p->world, path, rng, &features)))
+  uint64_t features = 0, colourCount = 0;
+  std::vector<vbox_wall_colour> colours(kMaxWallColours);
+  if (int status = checked(p, line, vbox_restore(p->world, path, rng, &features, colours.data(), colours.size(),
+                                                 &colourCount)))
     return status;
   p->random.setState({rng[0], rng[1], rng[2], rng[3]});
+  for (uint64_t k = 0; k < colourCount; ++k)
+    vboxc_wall_colour(p, line, colours[k].id, colours[k].colour);
   vbox::World &world = engine(p);
   for (std::size_t g = 0; g < p->groups.size(); ++g)
     p->worldGroup[g] = vbox::groupFor(world, p->groups[g]);

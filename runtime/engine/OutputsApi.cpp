@@ -40,9 +40,13 @@ vbox::World &vbox_world_engine(vbox_world *w) { return w->world; }
 
 extern "C" {
 
-int vbox_save_checkpoint(vbox_world *w, const uint64_t rngState[4], const char *path, const char *dir,
-                         char *savedPath, uint64_t capacity) {
+int vbox_save_checkpoint(vbox_world *w, const uint64_t rngState[4], const vbox_wall_colour *colours,
+                         uint64_t colourCount, const char *path, const char *dir, char *savedPath,
+                         uint64_t capacity) {
   const std::array<std::uint64_t, 4> rng{rngState[0], rngState[1], rngState[2], rngState[3]};
+  vbox::io::WallColours wallColours;
+  for (uint64_t k = 0; k < colourCount; ++k)
+    wallColours.emplace_back(colours[k].id, colours[k].colour);
   std::string target = path ? path : "";
   const int status = written(w, [&] {
     if (target.empty()) {
@@ -50,7 +54,7 @@ int vbox_save_checkpoint(vbox_world *w, const uint64_t rngState[4], const char *
         return s;
       target = vbox::io::savFileName(dir, w->world.step());
     }
-    return vbox::io::writeCheckpoint(vbox::io::captureWorld(w->world, rng), target);
+    return vbox::io::writeCheckpoint(vbox::io::captureWorld(w->world, rng, wallColours), target);
   });
   if (savedPath && capacity > 0) {
     const std::size_t n = std::min<std::size_t>(target.size(), capacity - 1);
@@ -60,13 +64,20 @@ int vbox_save_checkpoint(vbox_world *w, const uint64_t rngState[4], const char *
   return status;
 }
 
-int vbox_restore(vbox_world *w, const char *path, uint64_t rngState[4], uint64_t *features) {
+int vbox_restore(vbox_world *w, const char *path, uint64_t rngState[4], uint64_t *features,
+                 vbox_wall_colour *colours, uint64_t colourCapacity, uint64_t *colourCount) {
   try {
     vbox::io::Checkpoint checkpoint;
     vbox::WorldState state;
+    vbox::io::WallColours wallColours;
     IoStatus s = vbox::io::readCheckpoint(path, checkpoint);
     if (s.ok())
       s = vbox::io::restoreWorldState(checkpoint, path, state);
+    if (s.ok())
+      s = vbox::io::restoreWallColours(checkpoint, path, wallColours);
+    if (s.ok() && wallColours.size() > colourCapacity)
+      s = IoStatus::failure(path, "holds " + std::to_string(wallColours.size()) + " wall colours, more than the " +
+                                      std::to_string(colourCapacity) + " this program keeps");
     if (!s.ok()) {
       w->world.reportFailure(s.message());
       return VBOX_ERR_IO;
@@ -77,6 +88,9 @@ int vbox_restore(vbox_world *w, const char *path, uint64_t rngState[4], uint64_t
       rngState[k] = checkpoint.rngState[k];
     if (features)
       *features = checkpoint.features;
+    for (std::size_t k = 0; k < wallColours.size(); ++k)
+      colours[k] = vbox_wall_colour{wallColours[k].first, wallColours[k].second};
+    *colourCount = wallColours.size();
     return VBOX_OK;
   } catch (const std::exception &e) {
     w->world.reportFailure(std::string("internal error while restoring: ") + e.what());

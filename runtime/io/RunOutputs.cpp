@@ -51,7 +51,7 @@ IoStatus RunOutputs::save(const World &world, const std::array<std::uint64_t, 4>
   }
   if (savedPath)
     *savedPath = target;
-  return writeCheckpoint(captureWorld(world, rngState), target);
+  return writeCheckpoint(captureWorld(world, rngState, wallColours_), target);
 }
 
 IoStatus RunOutputs::resumed(std::uint64_t step) { return pvd_.resumeFrom(step); }

@@ -3,6 +3,8 @@
 
 #include "contact/ElasticBond.h"
 
+#include <algorithm>
+
 namespace vbox::io {
 
 namespace {
@@ -36,7 +38,8 @@ template <typename T, typename Get> std::vector<T> column(size_t n, Get get) {
 
 } // namespace
 
-Checkpoint captureWorld(const World &world, const std::array<std::uint64_t, 4> &rngState) {
+Checkpoint captureWorld(const World &world, const std::array<std::uint64_t, 4> &rngState,
+                        const WallColours &wallColours) {
   Checkpoint c;
   c.features = world.features();
   c.step = world.step();
@@ -126,6 +129,19 @@ Checkpoint captureWorld(const World &world, const std::array<std::uint64_t, 4> &
         wc.add(name, *v);
     c.tables.push_back(std::move(wc));
   }
+
+  WallColours latest; // the last colour of each wall, in the order walls were first coloured
+  for (const auto &[id, colour] : wallColours) {
+    auto same = std::find_if(latest.begin(), latest.end(), [id = id](const auto &e) { return e.first == id; });
+    if (same == latest.end())
+      latest.emplace_back(id, colour);
+    else
+      same->second = colour;
+  }
+  SavTable colours(kSavWallColours, latest.size());
+  colours.add("id", column<std::int32_t>(latest.size(), [&](size_t k) { return latest[k].first; }));
+  colours.add("colour", column<std::int32_t>(latest.size(), [&](size_t k) { return latest[k].second; }));
+  c.tables.push_back(std::move(colours));
 
   const WorldParams &params = world.params();
   const EnergyLedger &e = world.ledger();
@@ -350,6 +366,21 @@ IoStatus restoreWorldState(const Checkpoint &c, const std::string &path, WorldSt
   e.started = started != 0;
   state.step = c.step;
   state.time = c.time;
+  return IoStatus::success();
+}
+
+IoStatus restoreWallColours(const Checkpoint &c, const std::string &path, WallColours &out) {
+  out.clear();
+  const SavTable *t = c.table(kSavWallColours);
+  if (!t)
+    return IoStatus::success();
+  std::vector<std::int32_t> ids, colours;
+  if (IoStatus s = t->get("id", ids, path); !s.ok())
+    return s;
+  if (IoStatus s = t->get("colour", colours, path); !s.ok())
+    return s;
+  for (std::size_t k = 0; k < ids.size(); ++k)
+    out.emplace_back(ids[k], colours[k]);
   return IoStatus::success();
 }
 

@@ -8,6 +8,8 @@
 
 #include <array>
 #include <cstdint>
+#include <utility>
+#include <vector>
 
 namespace vbox::io {
 
@@ -17,6 +19,10 @@ inline constexpr const char *kSavWalls = "walls";              ///< one row per 
 inline constexpr const char *kSavBonds = "bonds";              ///< one row per vbox_bond
 inline constexpr const char *kSavPairs = "pairs";              ///< neighbour-list rows with shear history
 inline constexpr const char *kSavWallContacts = "wall_contacts"; ///< ball-wall entries with shear history
+inline constexpr const char *kSavWallColours = "wall_colours"; ///< WALL ... COLOR of the script, by wall id
+
+/// WALL ... COLOR: (wall id, colour 0-9) in the order the script set them (the last one counts).
+using WallColours = std::vector<std::pair<std::int32_t, std::int32_t>>;
 
 /// The checkpoint of `world` now: particles (every ParticleStore array and the positions at the
 /// last list build), walls (nodes, velocity, material, partners, travelled distance, displacement
@@ -25,14 +31,19 @@ inline constexpr const char *kSavWallContacts = "wall_contacts"; ///< ball-wall 
 /// the values step, time, dt, gravity, frac, disk, Hertz wall mode, bond section, box, removed
 /// count, next id, list builds, lists due for a rebuild, state edited since the last step and
 /// the energy ledger's sums and starting values. `rngState` is the model's random generator
-/// (generate/Random.h).
-Checkpoint captureWorld(const World &world, const std::array<std::uint64_t, 4> &rngState);
+/// (generate/Random.h); `wallColours` the script's wall colours, so the resumed run's pictures
+/// and data files draw the walls as the uninterrupted run's do.
+Checkpoint captureWorld(const World &world, const std::array<std::uint64_t, 4> &rngState,
+                        const WallColours &wallColours = {});
 
 /// RES: the World::restore state of a checkpoint, the inverse of captureWorld (bond values the
 /// engine derives at creation recomputed by its own formulas, contact/ElasticBond.h). A file of
 /// an older format version, which lacks state an exact resume needs, and missing or mistyped
 /// tables, columns and values are errors naming the file.
 IoStatus restoreWorldState(const Checkpoint &checkpoint, const std::string &path, WorldState &state);
+
+/// The wall colours saved by captureWorld (none in a checkpoint without the table).
+IoStatus restoreWallColours(const Checkpoint &checkpoint, const std::string &path, WallColours &out);
 
 /// Fills `store` from the checkpoint's particle table and group names: every array, in the saved
 /// order, groups re-created with the same indices. Errors name the file and the missing or

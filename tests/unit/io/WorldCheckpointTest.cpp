@@ -185,3 +185,12 @@ TEST(WorldCheckpoint, OlderFormatIsReadButNotResumed) {
             "(the walls' nodes at the last list build, the list rebuild flag); this program resumes "
             "version 2 only: run the scene that wrote it again with this vboxc");
 }
+
+TEST(WorldCheckpoint, WallColoursKeepTheLastOfEachWall) {
+  io::Checkpoint d;
+  const std::string bytes = io::encodeCheckpoint(io::captureWorld(smallPile(), {}, {{1, 3}, {2, 5}, {1, 7}}));
+  ASSERT_TRUE(io::decodeCheckpoint(bytes, "c.sav", d).ok());
+  io::WallColours colours;
+  ASSERT_TRUE(io::restoreWallColours(d, "c.sav", colours).ok());
+  EXPECT_EQ(colours, (io::WallColours{{1, 7}, {2, 5}}));
+}
