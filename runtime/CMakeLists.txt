@@ -75,6 +75,7 @@ foreach(src IN LISTS VBOXRT_KERNEL_SOURCES)
             "${CMAKE_CURRENT_SOURCE_DIR}/${src}" -o "${bc}"
     DEPENDS "${src}" contact/HertzMindlin.h contact/LinearSpring.h contact/ShearSpring.h
             contact/LocalDamping.h contact/ContactBond.h contact/ElasticBond.h
+            kernels/BranchFree.h
             include/vbox_kernel.h
     COMMENT "Kernel bitcode ${name}.bc (clang-19)"
     VERBATIM)

@@ -828,6 +828,8 @@ Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
   v.wallM = list_.wallM.data();
   v.chunkLedger = chunkLedger_.data();
   v.chunkStatus = chunkStatus_.data();
+  v.pairI = list_.pairI.data();
+  v.inOwner = list_.inOwner.data();
 
   const uint64_t chunk = plan_.chunkSize;
   auto run = [&](vbox_chunk_kernel k) {

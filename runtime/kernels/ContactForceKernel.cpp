@@ -10,6 +10,7 @@
 #include "contact/HertzMindlin.h"
 #include "contact/LinearSpring.h"
 #include "contact/ShearSpring.h"
+#include "kernels/BranchFree.h"
 #include "vbox_kernel.h"
 
 #include <math.h>
@@ -65,9 +66,11 @@ inline bool runawayOverlap(double overlap, double closing, double rMin) {
   return overlap > 0.5 * rMin && closing > 0.05 * rMin;
 }
 
+// The lowest particle index wins (pairs before walls for the same particle): the report
+// names the same particle whatever order the kernel visits the contacts in.
 inline void flagStatus(KernelView *v, uint64_t chunk, int64_t code, uint64_t particle) {
   int64_t *s = v->chunkStatus + 2 * chunk;
-  if (s[0] == VBOX_GUARD_OK) {
+  if (s[0] == VBOX_GUARD_OK || (s[0] == code && (int64_t)particle < s[1])) {
     s[0] = code;
     s[1] = (int64_t)particle;
   }
@@ -287,27 +290,42 @@ extern "C" void vbox_kernel_contact_forces(const vbox_kernel_config *config,
   double *ledger = v->chunkLedger + chunk * VBOX_LEDGER_SLOTS;
   const UniformHertz uh = uniformHertz(cfg);
   Sums sums;
+  // Every pair of the chunk in one flat loop (pair k belongs to row pairI[k]): a loop per
+  // row of 1-6 pairs would end at unpredictable places.
+  const uint32_t kBegin = v->pairOffset[begin], kEnd = v->pairOffset[end];
+  for (uint32_t k = kBegin; k < kEnd; ++k)
+    pairForce(cfg, v, uh, chunk, v->pairI[k], k, sums);
+  // Each particle's own side, in a fixed order: its row as body A, then its walls; the
+  // integrate kernel adds the incoming pairs (body B) after it. The row sums are one
+  // segmented sum over the flat range, restarted from 0 after each row's last pair without
+  // a branch (rows without pairs keep the 0 written first).
   for (uint64_t i = begin; i < end; ++i) {
-    // Particle i's own side, summed here in a fixed order (its row, then its walls) into
-    // fx/fy/moment; the integrate kernel adds the incoming pairs (body B) after it.
-    double fx = 0.0, fy = 0.0, m = 0.0;
-    for (uint32_t k = v->pairOffset[i], kEnd = v->pairOffset[i + 1]; k < kEnd; ++k) {
-      pairForce(cfg, v, uh, chunk, i, k, sums);
-      fx -= v->pairFx[k];
-      fy -= v->pairFy[k];
-      m += v->pairMa[k];
-    }
-    if (cfg->features & VBOX_FEAT_WALLS)
-      for (uint32_t e = v->wallOffset[i], eEnd = v->wallOffset[i + 1]; e < eEnd; ++e) {
-        wallForce(cfg, v, uh, chunk, i, e, sums);
-        fx += v->wallFx[e];
-        fy += v->wallFy[e];
-        m += v->wallM[e];
-      }
+    v->fx[i] = 0.0;
+    v->fy[i] = 0.0;
+    v->moment[i] = 0.0;
+  }
+  double fx = 0.0, fy = 0.0, m = 0.0;
+  for (uint32_t k = kBegin; k < kEnd; ++k) {
+    uint32_t i = v->pairI[k];
+    fx -= v->pairFx[k];
+    fy -= v->pairFy[k];
+    m += v->pairMa[k];
     v->fx[i] = fx;
     v->fy[i] = fy;
     v->moment[i] = m;
+    bool rowGoesOn = k + 1 != v->pairOffset[i + 1];
+    fx = selectBits(rowGoesOn, fx, 0.0);
+    fy = selectBits(rowGoesOn, fy, 0.0);
+    m = selectBits(rowGoesOn, m, 0.0);
   }
+  if (cfg->features & VBOX_FEAT_WALLS)
+    for (uint64_t i = begin; i < end; ++i)
+      for (uint32_t e = v->wallOffset[i], eEnd = v->wallOffset[i + 1]; e < eEnd; ++e) {
+        wallForce(cfg, v, uh, chunk, i, e, sums);
+        v->fx[i] += v->wallFx[e];
+        v->fy[i] += v->wallFy[e];
+        v->moment[i] += v->wallM[e];
+      }
   ledger[VBOX_LEDGER_CONTACT_STRAIN] += sums.contactStrain;
   ledger[VBOX_LEDGER_BOND_STRAIN] += sums.bondStrain;
   ledger[VBOX_LEDGER_SLIP] += sums.slip;

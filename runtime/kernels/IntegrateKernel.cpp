@@ -3,6 +3,7 @@
 // local damping and the leapfrog update of PHYSICS.md §2.1 steps 3-5, §2.3, §6.
 // Same kernel rules as ContactForceKernel.cpp.
 #include "contact/LocalDamping.h"
+#include "kernels/BranchFree.h"
 #include "vbox_kernel.h"
 
 #include <math.h>
@@ -54,14 +55,22 @@ extern "C" void vbox_kernel_integrate(const vbox_kernel_config *config, vbox_ker
   bool uniform = (cfg->features & VBOX_FEAT_UNIFORM_MATERIAL) != 0;
   double maxDisp2 = ledger[VBOX_LEDGER_MAX_DISP2];
   Sums sums;
+  // The incoming pairs onto each particle's own-side sum, in pair order: one segmented sum
+  // over the chunk's flat incoming range (entry q belongs to particle inOwner[q]), which
+  // starts from the particle's own sum at its first entry without a branch.
+  double gx = 0.0, gy = 0.0, gm = 0.0;
+  for (uint32_t q = v->inOffset[begin], qEnd = v->inOffset[end]; q < qEnd; ++q) {
+    uint32_t j = v->inOwner[q], k = v->inPair[q];
+    bool first = q == v->inOffset[j];
+    gx = selectBits(first, v->fx[j], gx) + v->pairFx[k];
+    gy = selectBits(first, v->fy[j], gy) + v->pairFy[k];
+    gm = selectBits(first, v->moment[j], gm) + v->pairMb[k];
+    v->fx[j] = gx;
+    v->fy[j] = gy;
+    v->moment[j] = gm;
+  }
   for (uint64_t i = begin; i < end; ++i) {
     double fx = v->fx[i], fy = v->fy[i], m = v->moment[i];
-    for (uint32_t q = v->inOffset[i], qEnd = v->inOffset[i + 1]; q < qEnd; ++q) {
-      uint32_t k = v->inPair[q];
-      fx += v->pairFx[k];
-      fy += v->pairFy[k];
-      m += v->pairMb[k];
-    }
     double mass = v->mass[i];
     if (cfg->features & VBOX_FEAT_GRAVITY) {
       fx += mass * cfg->gx;

@@ -184,7 +184,8 @@ void VerletList::build(const ParticleStore &p, const Walls &walls,
 // in parallel: the rows are cut into `runs` contiguous runs; each run counts its partners
 // privately, a scan over j turns the counts into each run's first slot per j, and each run
 // scatters its pairs in order. The slots come out in ascending k for any number of runs, so
-// the transpose does not depend on the thread count.
+// the transpose does not depend on the thread count. The owners pairI and inOwner follow
+// from the offsets.
 void VerletList::finishLists(std::size_t n, int threads) {
   const std::size_t nPairs = pairJ.size(), nWall = wallIndex.size();
   for (std::vector<double> *a : {&pairFx, &pairFy, &pairMa, &pairMb})
@@ -192,6 +193,8 @@ void VerletList::finishLists(std::size_t n, int threads) {
   for (std::vector<double> *a : {&wallFx, &wallFy, &wallM})
     a->resize(nWall);
   inPair.resize(nPairs);
+  inOwner.resize(nPairs);
+  pairI.resize(nPairs);
   inOffset.resize(n + 1);
   inOffset[0] = 0;
   const std::size_t runs = std::clamp<std::size_t>(
@@ -209,6 +212,9 @@ void VerletList::finishLists(std::size_t n, int threads) {
     std::fill(wallFx.begin() + wallOffset[b], wallFx.begin() + wallOffset[e], 0.0);
     std::fill(wallFy.begin() + wallOffset[b], wallFy.begin() + wallOffset[e], 0.0);
     std::fill(wallM.begin() + wallOffset[b], wallM.begin() + wallOffset[e], 0.0);
+    for (std::size_t i = b; i < e; ++i)
+      std::fill(pairI.begin() + pairOffset[i], pairI.begin() + pairOffset[i + 1],
+                static_cast<uint32_t>(i));
     std::vector<uint32_t> &count = slot[r];
     count.assign(n, 0);
     for (uint32_t k = pairOffset[b]; k < pairOffset[e]; ++k)
@@ -234,6 +240,11 @@ void VerletList::finishLists(std::size_t n, int threads) {
       }
       inOffset[j + 1] = next;
     }
+  });
+  parallelFor(runs, threads, [&](uint64_t q) {
+    for (std::size_t j = first(q); j < first(q + 1); ++j)
+      std::fill(inOwner.begin() + inOffset[j], inOwner.begin() + inOffset[j + 1],
+                static_cast<uint32_t>(j));
   });
   parallelFor(runs, threads, [&](uint64_t r) {
     std::vector<uint32_t> &next = slot[r];

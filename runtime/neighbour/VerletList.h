@@ -22,6 +22,9 @@ class Walls;
 class VerletList {
 public:
   std::vector<uint32_t> pairOffset, pairJ, inOffset, inPair;
+  /// Owners of the entries (row i of pair k, particle j of incoming entry q), for the
+  /// kernels' flat loops; derived from the offsets like the transpose.
+  std::vector<uint32_t> pairI, inOwner;
   std::vector<double> pairFs, pairFx, pairFy, pairMa, pairMb;
   std::vector<int32_t> pairBond;
   std::vector<uint32_t> wallOffset, wallIndex;
