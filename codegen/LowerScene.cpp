@@ -31,10 +31,9 @@ struct KernelPlan {
   vbox_material material{};
   bool gravityBound = false; // false after RES: the checkpoint's gravity is a run-time value
   double gx = 0, gy = 0;
-  bool featuresBound = false; // false after RES: the checkpoint's features are run-time bits
   bool operator<(const KernelPlan &o) const {
     auto key = [](const KernelPlan &p) {
-      return std::tuple(p.offFeatures, p.featuresBound, p.uniform, p.material.fric, p.material.damp, p.material.kn,
+      return std::tuple(p.offFeatures, p.uniform, p.material.fric, p.material.damp, p.material.kn,
                         p.material.ks, p.material.shear, p.material.poiss, p.material.model,
                         p.gravityBound, p.gx, p.gy);
     };
@@ -88,7 +87,6 @@ KernelPlan planFor(const ir::Phase &phase) {
   if (!plan.uniform)
     plan.material = {};
   plan.gravityBound = !f.restored;
-  plan.featuresBound = !f.restored;
   if (plan.gravityBound) {
     plan.gx = phase.gx;
     plan.gy = phase.gy;
@@ -316,18 +314,15 @@ private:
                                   fieldOf(config, config.model)})
         fields.push_back(std::move(field));
     }
-    // The feature word is a literal too, outside a restored state: every bit the phase may
-    // use is set, whether or not the world turns out to use it, so the kernels test no
-    // feature at run time. A set bit without its data costs only the test: a bond, wall, FIX,
-    // DAMP or second-model test on a world without them leaves every result bit unchanged
-    // (useKernels still refuses a world using a cleared bit). After RES the checkpoint's
-    // bits come from the caller, absent ones cleared.
+    // The feature word is a literal too: every bit the phase may use is set, whether or not
+    // the world turns out to use it (after RES: every bit), so the kernels test no feature at
+    // run time. A set bit without its data changes no result bit (design.md §2: a bond,
+    // wall, FIX, second-model, DAMP or zero-gravity test on a world without them); useKernels
+    // refuses a world using a cleared bit.
     constexpr std::uint32_t kAllFeatures = (VBOX_FEAT_LEDGER << 1) - 1;
     const std::vector<MaskedField> masked{
-        plan.featuresBound
-            ? MaskedField{offsetof(vbox_kernel_config, features), 4, kAllFeatures,
-                          (kAllFeatures & ~plan.offFeatures & ~VBOX_FEAT_UNIFORM_MATERIAL) | setBits}
-            : MaskedField{offsetof(vbox_kernel_config, features), 4, plan.offFeatures | setBits, setBits}};
+        {offsetof(vbox_kernel_config, features), 4, kAllFeatures,
+         (kAllFeatures & ~plan.offFeatures & ~VBOX_FEAT_UNIFORM_MATERIAL) | setBits}};
     llvm::Function *entries[2] = {nullptr, nullptr};
     const char *chunks[2] = {"vbox_kernel_contact_forces", "vbox_kernel_integrate"};
     const char *names[2] = {"vboxc_forces_", "vboxc_integrate_"};
@@ -392,10 +387,6 @@ private:
     }
     exitStatus_->addIncoming(n(0), builder_.GetInsertBlock());
     builder_.CreateBr(exit_);
-  }
-
-  void ignored(const char *what) {
-    warning(loc_, std::string(what) + " is not produced by compiled programs yet; ignored");
   }
 
   void lower(const std::monostate &) {}
@@ -567,15 +558,25 @@ private:
                           f(std::hypot(o.xmove, o.ymove))});
   }
   void lower(const ir::SaveOp &o) { op("vboxc_save", {builder_.CreateGlobalStringPtr(o.path, "path")}); }
-  void lower(const ir::HistoryOp &o) {
-    if (ir::isWallQuantity(o.quantity)) {
-      ignored("HIST of a wall's force or displacement");
-      return;
+  static int historyQuantity(ir::HistQuantity q) {
+    switch (q) {
+    case ir::HistQuantity::Step: return VBOXC_HIST_STEP;
+    case ir::HistQuantity::Time: return VBOXC_HIST_TIME;
+    case ir::HistQuantity::Kinetic: return VBOXC_HIST_KINETIC;
+    case ir::HistQuantity::Bonds: return VBOXC_HIST_BONDS;
+    case ir::HistQuantity::Residual: return VBOXC_HIST_RESIDUAL;
+    case ir::HistQuantity::WallXForce: return VBOXC_HIST_WALL_XFORCE;
+    case ir::HistQuantity::WallYForce: return VBOXC_HIST_WALL_YFORCE;
+    case ir::HistQuantity::WallXDisp: return VBOXC_HIST_WALL_XDISP;
+    case ir::HistQuantity::WallYDisp: return VBOXC_HIST_WALL_YDISP;
     }
-    op("vboxc_history", {n(o.id), llvm::ConstantInt::get(builder_.getInt64Ty(), o.interval),
-                         n(static_cast<int>(o.quantity))});
+    return VBOXC_HIST_QUANTITIES;
   }
-  void lower(const ir::PlotOp &) { ignored("PLOT"); }
+  void lower(const ir::HistoryOp &o) {
+    op("vboxc_history", {n(o.id), llvm::ConstantInt::get(builder_.getInt64Ty(), o.interval),
+                         n(historyQuantity(o.quantity)), n(ir::isWallQuantity(o.quantity) ? o.wall : 0)});
+  }
+  void lower(const ir::PlotOp &o) { op("vboxc_plot", {n(o.yId), n(o.xId)}); }
   void lower(const ir::StopOp &) {}
 
   const ir::Scene &scene_;

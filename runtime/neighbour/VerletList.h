@@ -22,6 +22,9 @@ class Walls;
 class VerletList {
 public:
   std::vector<uint32_t> pairOffset, pairJ, inOffset, inPair;
+  /// Owners of the entries (row i of pair k, particle j of incoming entry q), for the
+  /// kernels' flat loops; derived from the offsets like the transpose.
+  std::vector<uint32_t> pairI, inOwner;
   std::vector<double> pairFs, pairFx, pairFy, pairMa, pairMb;
   std::vector<int32_t> pairBond;
   std::vector<uint32_t> wallOffset, wallIndex;
@@ -42,9 +45,10 @@ public:
   void clear();
 
   /// After a SAV restore filled pairOffset, pairJ, pairFs, pairBond, wallOffset, wallIndex,
-  /// wallFs, x0 and y0 as saved: check them against n particles, nBonds bonds and nWalls walls,
-  /// rebuild the transpose and the force arrays, and set the build count. False (lists
-  /// cleared) if anything is inconsistent.
+  /// wallFs, x0 and y0 as saved (and optionally the last forces pairFx ... wallM): check them
+  /// against n particles, nBonds bonds and nWalls walls, rebuild the transpose and the force
+  /// arrays not given, and set the build count. False (lists cleared) if anything is
+  /// inconsistent.
   bool completeRestore(std::size_t n, std::size_t nBonds, std::size_t nWalls, uint64_t builds);
 
   std::size_t pairCount() const { return pairJ.size(); }
