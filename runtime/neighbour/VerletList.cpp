@@ -80,7 +80,6 @@ void VerletList::build(const ParticleStore &p, const Walls &walls,
     out.fs.reserve(8 * (end - begin));
     out.bond.reserve(8 * (end - begin));
     std::vector<std::pair<uint32_t, int32_t>> cand;
-    std::vector<uint32_t> near;
     const double *px = p.x.data(), *py = p.y.data(), *pr = p.radius.data();
     for (std::size_t i = begin; i < end; ++i) {
       cand.clear();
@@ -92,16 +91,15 @@ void VerletList::build(const ParticleStore &p, const Walls &walls,
         // Branch-free append (write always, advance for a neighbour): the test is a coin
         // flip for the branch predictor.
         const uint32_t *it = grid_.begin(gx0, gy), *e = grid_.end(gx1, gy);
-        near.resize(static_cast<std::size_t>(e - it));
-        std::size_t found = 0;
+        std::size_t found = cand.size();
+        cand.resize(found + static_cast<std::size_t>(e - it));
         for (; it != e; ++it) {
           uint32_t j = *it;
           double dx = px[j] - xi, dy = py[j] - yi, cut = ri + pr[j] + skin;
-          near[found] = j;
+          cand[found] = {j, -1};
           found += (j > i) & (dx * dx + dy * dy < cut * cut);
         }
-        for (std::size_t q = 0; q < found; ++q)
-          cand.emplace_back(near[q], -1);
+        cand.resize(found);
       }
       for (uint32_t q = bondStart[i]; q < bondStart[i + 1]; ++q)
         cand.emplace_back(bonds[bondOf[q]].b, static_cast<int32_t>(bondOf[q]));
