@@ -6,7 +6,8 @@
 # example shortened: each CYC to at most CAP steps, each IMPLE to TRAVEL m of wall travel, and
 # no PRINT/PS/VTK/SAV files, so the phases time the step loop rather than the writers.
 # CPU time, not the wall clock: on the shared 2-core machine the wall clock mostly measures
-# the others' load. Prints one line per phase and the total per scene.
+# the others' load. Prints one line per phase and the total per scene. A quicker scene of the
+# same kind is bench/compile/push_like.py (1,603 particles): pass it as SCENE.
 # Usage: specialised_speed.sh [BUILD_DIR] [REPEATS] [CAP] [TRAVEL] [SCENE...]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
