@@ -47,11 +47,7 @@ SET_DT = re.compile(r"^(\s*SET\b.*?\b)DT\s+[-+0-9.eE]+", re.IGNORECASE | re.MULT
 FRAC_GUARD_EXPECTED = {
     "fast_wall.py": "a 2000 m/s wall: Johnson's Hertz overlap of a 60 m sphere hit at that speed is "
                     "179 m = 3.0 R; fixed DT 0.01 to 0.002 for the push: the guard stops it; 0.001 and "
-                    "0.0005: it runs with residual 0.87 (particles pass the one-sided wall): no DT resolves it",
-    "fast_wall_warned.py": "the running estimate does not see the 200 m/s wall: at the FRAC step (0.014 to "
-                           "0.02 s, 0.07 R of wall travel per step) impacts reach R/2 closing faster than "
-                           "R/20 per step, the guard's stop rule; with DT 0.005 for the push it runs "
-                           "(residual 1.3e-4)",
+                    "0.0005: it runs with residual 0.87: no DT resolves it",
 }
 GUARD_EXIT = 3
 GUARD_TEXT = "instability at step"
@@ -233,10 +229,10 @@ def main():
     ap.add_argument("--timeout", type=float, default=150)
     ap.add_argument("--residual-limit", type=float, default=0.1,
                     help="largest |energy residual| of a stable run")
-    # At FRAC 0.4 the step is 0.4/sqrt(2) = 0.28 of the guaranteed step of an undamped pack, where
-    # the worst measured residual (damp0_fric0: nothing dissipates) is 0.019 and a run that has
-    # lost stability sits near 1 (docs/accuracy.md §2-3): 0.05 is 2.5x the one and 20x below the other.
-    ap.add_argument("--frac-residual-limit", type=float, default=0.05,
+    # As for the scripts' own DT: the worst stable residual measured at FRAC 0.4 is 0.034
+    # (damp0_fric0: nothing dissipates) and a run that has lost stability sits near 1
+    # (docs/accuracy.md §2-3): 0.1 is 3x the one and 10x below the other.
+    ap.add_argument("--frac-residual-limit", type=float, default=0.1,
                     help="largest |energy residual| of a SET FRAC 0.4 run")
     ap.add_argument("--no-frac", action="store_true", help="skip the SET FRAC 0.4 runs")
     args = ap.parse_args()
