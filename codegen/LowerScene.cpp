@@ -127,9 +127,6 @@ private:
   void error(ir::Location loc, std::string message) {
     issues_.push_back({Issue::Error, loc, std::move(message)});
   }
-  void warning(ir::Location loc, std::string message) {
-    issues_.push_back({Issue::Warning, loc, std::move(message)});
-  }
 
   // ---- types and constants
 
