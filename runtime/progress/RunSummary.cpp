@@ -8,6 +8,11 @@
 #include <nlohmann/json.hpp>
 
 namespace vbox::progress {
+namespace {
+/// Stable runs of the stability suite stay at or below 0.034 and runs that lost stability
+/// sit near 1 (docs/stability.md §4), so a residual above 0.1 says the result is wrong.
+constexpr double kUntrustedResidual = 0.1;
+} // namespace
 
 double RunSummary::particleStepsPerSecond() const {
   double work = particleSteps ? static_cast<double>(particleSteps) : static_cast<double>(particles) * steps;
@@ -37,7 +42,12 @@ std::string formatSummary(const RunSummary &s) {
   row("particle-steps/s", num("%.3g", s.particleStepsPerSecond()));
   row("bonds", num("intact %llu, ", static_cast<unsigned long long>(s.intactBonds)) +
                    num("broken %llu", static_cast<unsigned long long>(s.brokenBonds)));
-  row("energy residual", num("%.2e", s.energyResidual));
+  row("energy residual", num("%.2e", s.energyResidual) +
+                             (s.energyResidual > kUntrustedResidual
+                                  ? num("   (above %g: energy does not balance, the run is not trustworthy; "
+                                        "lower DT, docs/accuracy.md)",
+                                        kUntrustedResidual)
+                                  : ""));
   if (s.deepContacts)
     row("deep overlaps", num("%llu contacts past R/2, ", static_cast<unsigned long long>(s.deepContacts)) +
                              num("deepest %.2f R ", s.deepestOverlap) +

@@ -104,3 +104,12 @@ TEST(RunSummary, StoppedRunSaysWhy) {
   EXPECT_EQ(formatSummary(s).rfind("run stopped: SIGTERM; resume with RES data/0000012000.sav\n", 0), 0u);
   EXPECT_FALSE(writeSummaryJson(s, "/nonexistent/summary.json").ok());
 }
+
+TEST(RunSummary, ResidualAboveATenthIsFlaggedAsUntrustworthy) {
+  RunSummary s;
+  s.energyResidual = 0.87; // the 2000 m/s wall of tests/stability/fast_wall.py at DT 1e-3
+  EXPECT_NE(formatSummary(s).find("energy residual    8.70e-01   (above 0.1: energy does not balance"),
+            std::string::npos);
+  s.energyResidual = 0.034; // the largest residual of a stable suite run
+  EXPECT_EQ(formatSummary(s).find("not trustworthy"), std::string::npos);
+}
