@@ -15,3 +15,9 @@ config.substitutions.append(("%vboxc", os.path.join(config.vboxc_tools_dir, "vbo
 config.substitutions.append(("%FileCheck", config.vboxc_filecheck))
 config.substitutions.append(("%examples", os.path.join(config.vboxc_source_dir, "examples")))
 config.substitutions.append(("%inputs", os.path.join(os.path.dirname(__file__), "Inputs")))
+
+# Tests share the cores with each other (lit and ctest run in parallel), so OpenMP threads
+# that spin at barriers steal the time of the thread they wait for: push_ci on 2 threads took
+# 24.5 s passive against over 150 s active at load 10 (docs/performance.md). Results do not
+# depend on it.
+config.environment["OMP_WAIT_POLICY"] = os.environ.get("OMP_WAIT_POLICY", "PASSIVE")
