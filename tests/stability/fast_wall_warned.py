@@ -7,9 +7,9 @@
 #   so DT 0.05 itself passes.
 # Observed: LAMMPS, a 60 m sphere hitting another at 200 m/s, undamped: gains energy above
 #   0.216..0.221 s; at 2 m/s above 0.498..0.509 s (both above the predicted critical steps).
-#   Our engine stops this run 5 steps into the push ("overlap exceeds half the smaller
-#   radius"): a 200 m/s Hertz impact on a 60 m sphere overlaps 28 m = 0.47 R even when
-#   resolved exactly (Johnson), so the guard's R/2 is reached; a warned scene may stop.
+#   Our engine runs it to the end (residual 4.3e-3): a 200 m/s Hertz impact on a 60 m sphere
+#   overlaps 28 m = 0.47 R even when resolved exactly (Johnson), and the guard counts such
+#   physically deep contacts and warns instead of stopping (docs/physics.md).
 START
 SET disk off
 BOX left 0.0 right 2100.0 bottom 0.0 height 1500.0 kn=0e10 ks=0e10 fric 0.00
