@@ -1,6 +1,8 @@
 // ErrorPlot: log-log axes, decade ticks, points joined per series, labels (ErrorPlot.h).
 #include "ErrorPlot.h"
 
+#include "draw/CairoSupport.h"
+
 #include <cairo.h>
 
 #include <algorithm>
@@ -28,13 +30,6 @@ LogRange decades(double lo, double hi) {
   if (r.hi <= r.lo)
     r.hi = r.lo + 1;
   return r;
-}
-
-void text(cairo_t *cr, double x, double y, const std::string &s, double alignX, double alignY) {
-  cairo_text_extents_t e;
-  cairo_text_extents(cr, s.c_str(), &e);
-  cairo_move_to(cr, x - alignX * e.width - e.x_bearing, y - alignY * e.height - e.y_bearing);
-  cairo_show_text(cr, s.c_str());
 }
 
 std::string decadeLabel(double exponent) {
@@ -95,7 +90,7 @@ bool writeErrorPlot(const std::string &path, const std::string &title, const std
     cairo_line_to(cr, x, y1);
     cairo_stroke(cr);
     cairo_set_source_rgb(cr, 0, 0, 0);
-    text(cr, x, y0 + 8, decadeLabel(e), 0.5, 0);
+    vbox::draw::showText(cr, x, y0 + 8, decadeLabel(e), 0.5, 0);
   }
   for (double e = ys.lo; e <= ys.hi; ++e) {
     const double y = y0 + (e - ys.lo) / (ys.hi - ys.lo) * (y1 - y0);
@@ -104,19 +99,19 @@ bool writeErrorPlot(const std::string &path, const std::string &title, const std
     cairo_line_to(cr, x1, y);
     cairo_stroke(cr);
     cairo_set_source_rgb(cr, 0, 0, 0);
-    text(cr, x0 - 8, y, decadeLabel(e), 1, 0.5);
+    vbox::draw::showText(cr, x0 - 8, y, decadeLabel(e), 1, 0.5);
   }
   cairo_set_source_rgb(cr, 0, 0, 0);
   cairo_set_line_width(cr, 1.5);
   cairo_rectangle(cr, x0, y1, x1 - x0, y0 - y1);
   cairo_stroke(cr);
   cairo_set_font_size(cr, 15);
-  text(cr, (x0 + x1) / 2, kHeight - 25, "run time (s, log scale)", 0.5, 0.5);
-  text(cr, kWidth / 2.0, 22, title, 0.5, 0.5);
+  vbox::draw::showText(cr, (x0 + x1) / 2, kHeight - 25, "run time (s, log scale)", 0.5, 0.5);
+  vbox::draw::showText(cr, kWidth / 2.0, 22, title, 0.5, 0.5);
   cairo_save(cr);
   cairo_translate(cr, 25, (y0 + y1) / 2);
   cairo_rotate(cr, -M_PI / 2);
-  text(cr, 0, 0, yLabel + " (log scale)", 0.5, 0.5);
+  vbox::draw::showText(cr, 0, 0, yLabel + " (log scale)", 0.5, 0.5);
   cairo_restore(cr);
 
   // Series: points, joined, labelled; legend at the top right.
@@ -140,13 +135,13 @@ bool writeErrorPlot(const std::string &path, const std::string &title, const std
       const double x = xs.map(p.runSeconds, x0, x1), y = ys.map(p.error, y0, y1);
       cairo_arc(cr, x, y, 5, 0, 2 * M_PI);
       cairo_fill(cr);
-      text(cr, x + 8, y - 8, p.label, 0, 0.5);
+      vbox::draw::showText(cr, x + 8, y - 8, p.label, 0, 0.5);
     }
     const double ly = y1 + 18 + 20.0 * static_cast<double>(s);
     cairo_arc(cr, x1 - 200, ly, 5, 0, 2 * M_PI);
     cairo_fill(cr);
     cairo_set_source_rgb(cr, 0, 0, 0);
-    text(cr, x1 - 188, ly, series[s].name, 0, 0.5);
+    vbox::draw::showText(cr, x1 - 188, ly, series[s].name, 0, 0.5);
   }
   cairo_destroy(cr);
   const cairo_status_t status = cairo_surface_write_to_png(surface, path.c_str());
