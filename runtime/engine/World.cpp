@@ -351,6 +351,16 @@ double World::criticalTimeStep() {
   return best;
 }
 
+double World::movingWallTimeStep() const {
+  double minRadius = INFINITY;
+  for (double r : p_.radius)
+    minRadius = std::min(minRadius, r);
+  double best = INFINITY;
+  for (const WallSegment &w : walls_.segments())
+    best = std::min(best, stability::wallSpeedTimeStep(std::hypot(w.vx, w.vy), minRadius));
+  return best;
+}
+
 double World::guaranteedStep(std::size_t i, const stability::StiffnessSum &sum) const {
   return stability::kGuaranteedFactor * stability::localDampingFactor(p_.damp[i]) *
          stability::particleCriticalStep(p_.mass[i], p_.inertia[i], sum);
@@ -1010,7 +1020,7 @@ Status World::runUntil(uint64_t maxSteps, const std::function<bool()> &done) {
       double crit = criticalTimeStep();
       if (!(crit < INFINITY))
         return fail(Status::InvalidInput, "SET FRAC: no stiffness to estimate a time step from");
-      params_.dt = cfg.dt = params_.frac * crit;
+      params_.dt = cfg.dt = std::min(params_.frac * crit, movingWallTimeStep());
     }
     if (Status s = stepOnce(cfg, forces, integrate); s != Status::Ok)
       return s;

@@ -168,6 +168,10 @@ public:
   /// contacts count one like contact at the force of their own weight (1 % of R overlap
   /// without gravity), so a loose pack still gets a finite estimate.
   double criticalTimeStep();
+  /// The largest DT at which no moving wall advances more than a tenth of the smallest
+  /// radius per step (the checker's warning, stability::classifyWallSpeed); +inf without
+  /// moving walls or particles. SET FRAC takes the smaller of this and f times the estimate.
+  double movingWallTimeStep() const;
   /// The limits an instability message compares DT with (InstabilityGuard.h StepLimits).
   StepLimits stepLimits();
 

@@ -369,9 +369,13 @@ Verdict classifyWallSpeed(double speed, double dt, double minRadius) {
   double travel = std::fabs(speed) * dt;
   if (travel >= minRadius)
     return Verdict::Refused;
-  if (travel > 0.1 * minRadius)
+  if (travel > kWallTravelWarnFraction * minRadius)
     return Verdict::Warned;
   return Verdict::Stable;
+}
+
+double wallSpeedTimeStep(double speed, double minRadius) {
+  return speed != 0.0 ? kWallTravelWarnFraction * minRadius / std::fabs(speed) : INFINITY;
 }
 
 Verdict classifyTimeStep(double dt, const SceneEstimate& estimate) {

@@ -223,6 +223,12 @@ enum class Verdict { Stable, Warned, Refused };
 /// through a one-sided wall (PHYSICS §3.2). Warned above a tenth of it: each step then adds
 /// more than 0.1 R of overlap at once. The stiffening itself is in SceneLoad::impactSpeed.
 Verdict classifyWallSpeed(double speed, double dt, double minRadius);
+/// The warned threshold of classifyWallSpeed: a wall advancing this fraction of the smallest
+/// radius per step. `SET FRAC` keeps its time step at or below it.
+inline constexpr double kWallTravelWarnFraction = 0.1;
+/// The largest DT at which a wall moving at `speed` stays within kWallTravelWarnFraction of
+/// `minRadius` per step; +inf for a wall at rest.
+double wallSpeedTimeStep(double speed, double minRadius);
 
 /// Refused above `critical`, warned above `safeStep`, else stable.
 Verdict classifyTimeStep(double dt, const SceneEstimate& estimate);

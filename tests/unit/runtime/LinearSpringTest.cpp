@@ -113,5 +113,20 @@ TEST(LinearSpring, SetFracUsesTheCriticalStep) {
   EXPECT_NEAR(0.5 - w.particles().y[at(w, b)], 3.848451e-3, 3.848451e-3 * 1e-5);
 }
 
+TEST(LinearSpring, SetFracKeepsAFastWallWithinATenthOfTheSmallestRadiusPerStep) {
+  World w;
+  ASSERT_EQ(w.createWall(0, -10.0, 0.0, 10.0, 0.0, 1e7, 1e7, 0.0), Status::Ok);
+  // A pusher far to the left, moving right at 100 m/s: without the cap SET FRAC 0.5 would take
+  // 0.0099 s, in which it advances 0.99 m, twice the ball's radius.
+  ASSERT_EQ(w.createWall(1, -1000.0, 10.0, -1000.0, 0.0, 1e7, 1e7, 0.0), Status::Ok);
+  ASSERT_EQ(w.setWallVelocity(1, 100.0, 0.0), Status::Ok);
+  addBall(w, 0.0, 0.5, 0.5, linear(2500.0, 1e7, 1e7, 0.0, 0.7));
+  ASSERT_EQ(w.setGravity(0.0, -9.8), Status::Ok);
+  ASSERT_EQ(w.setTimeFraction(0.5), Status::Ok);
+  EXPECT_DOUBLE_EQ(w.movingWallTimeStep(), 0.1 * 0.5 / 100.0);
+  ASSERT_EQ(w.cycle(10), Status::Ok) << w.lastError();
+  EXPECT_DOUBLE_EQ(w.params().dt, 5e-4);
+}
+
 } // namespace
 } // namespace vbox::test
