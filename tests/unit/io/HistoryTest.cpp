@@ -3,6 +3,7 @@
 // record steps, and the plot's points and picture.
 #include "draw/HistoryPlot.h"
 #include "io/History.h"
+#include "../runtime/TestScenes.h"
 
 #include <gtest/gtest.h>
 
@@ -18,14 +19,7 @@ namespace {
 /// A row of discs resting on a frictionless floor (wall 0) between two side walls, settled.
 World settledRow() {
   World w;
-  Material m;
-  m.density = 2500;
-  m.kn = 1e9;
-  m.ks = 5e8;
-  m.fric = 0.3;
-  m.damp = 0.5;
-  m.model = VBOX_MODEL_LINEAR;
-  w.setDefaultMaterial(m);
+  w.setDefaultMaterial(test::linear(2500, 1e9, 5e8, 0.3, 0.5));
   EXPECT_EQ(w.setBox(0, 0, 1000, 1000), Status::Ok);
   EXPECT_EQ(w.createWall(0, 0, 10, 1000, 10, 1e9, 5e8, 0.0), Status::Ok);
   EXPECT_EQ(w.createWall(1, 10, 1000, 10, 10, 1e9, 5e8, 0.0), Status::Ok);

@@ -2,6 +2,7 @@
 // engine's state (WorldFrame) to pixels: each stratum's colour dominates its own band, in
 // push.py's order, before and after the wall moved, and the wall is drawn where it stands.
 #include "PushScene.h"
+#include "../runtime/TestScenes.h"
 
 #include <gtest/gtest.h>
 
@@ -80,9 +81,7 @@ TEST(PushScene, StrataColoursAppearInTheirBandsBeforeAndAfterThePush) {
   s.push = 200;
   s.outputEvery = 200;
   World w;
-  ExecutionPlan plan;
-  plan.threads = 1; // a unit test on a shared machine: no spinning threads
-  w.setPlan(plan);
+  test::runOnOneThread(w);
   io::PvdCollection noFiles("");
   ASSERT_TRUE(test::settlePushScene(w, s, noFiles));
   EXPECT_GT(w.particles().size(), 1500u);

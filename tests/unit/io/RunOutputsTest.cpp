@@ -3,6 +3,7 @@
 
 #include "io/DatFile.h"
 #include "io/SavFormat.h"
+#include "../runtime/TestScenes.h"
 
 #include <gtest/gtest.h>
 
@@ -13,15 +14,8 @@ using namespace vbox;
 
 TEST(RunOutputs, EachCallWritesItsFile) {
   World w;
-  ExecutionPlan plan;
-  plan.threads = 1;
-  w.setPlan(plan);
-  Material m;
-  m.density = 2500;
-  m.kn = 1e8;
-  m.ks = 1e8;
-  m.model = VBOX_MODEL_LINEAR;
-  w.setDefaultMaterial(m);
+  test::runOnOneThread(w);
+  w.setDefaultMaterial(test::linear(2500, 1e8, 1e8));
   ASSERT_EQ(w.setBox(0, 0, 100, 50), Status::Ok);
   ASSERT_EQ(w.createWall(1, 0, 1, 100, 1, 1e8, 1e8, 0), Status::Ok);
   std::uint64_t id = 0;

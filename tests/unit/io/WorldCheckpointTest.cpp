@@ -2,6 +2,7 @@
 // SAV bytes exactly, and the same state gives the same bytes.
 #include "io/History.h"
 #include "io/WorldCheckpoint.h"
+#include "../runtime/TestScenes.h"
 
 #include <gtest/gtest.h>
 #include <xxhash.h>
@@ -16,17 +17,8 @@ namespace {
 /// shear history, bonds carry force, and the ledger has sums.
 World smallPile() {
   World w;
-  ExecutionPlan plan;
-  plan.threads = 1;
-  w.setPlan(plan);
-  Material m;
-  m.density = 2500;
-  m.kn = 1e9;
-  m.ks = 1e9;
-  m.fric = 0.3;
-  m.damp = 0.2;
-  m.model = VBOX_MODEL_LINEAR;
-  w.setDefaultMaterial(m);
+  test::runOnOneThread(w);
+  w.setDefaultMaterial(test::linear(2500, 1e9, 1e9, 0.3, 0.2));
   EXPECT_EQ(w.setBox(-10, -10, 210, 210), Status::Ok);
   EXPECT_EQ(w.createWall(0, 0, 0, 200, 0, 1e9, 1e9, 0.3), Status::Ok);
   std::int32_t g = w.particles().groupIndex("layer");

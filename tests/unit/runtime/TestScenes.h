@@ -32,6 +32,13 @@ inline Material hertz(double density, double shear, double poiss, double fric = 
   return m;
 }
 
+/// One thread: exact-value tests on a shared machine, with no spinning threads.
+inline void runOnOneThread(World &w) {
+  ExecutionPlan plan;
+  plan.threads = 1;
+  w.setPlan(plan);
+}
+
 /// Add a ball with material m; returns its stable id.
 inline uint64_t addBall(World &w, double x, double y, double r, const Material &m) {
   w.setDefaultMaterial(m);
