@@ -9,9 +9,13 @@ namespace vbox {
 /// F_s <- F_s - k_s dU_s, without a slip limit (bonded contacts).
 inline double shearIncrement(double fsOld, double ks, double dUs) { return fsOld - ks * dUs; }
 
+/// Work the particles do on a shear spring over one step, by the trapezoid rule (§10):
+/// -(F_s,old + F_s,new)/2 times the shear displacement dUs.
+inline double shearWork(double fsOld, double fsNew, double dUs) { return -0.5 * (fsOld + fsNew) * dUs; }
+
 /// Coulomb limit |F_s| <= mu F_n (§4): the trial force is clipped to mu F_n sign(F_s).
-/// *slipWork receives the energy dissipated by the slip part of dUs (§10):
-/// -(F_s,old + F_s,new)/2 times the slip displacement dUs - dU_elastic.
+/// *slipWork receives the energy dissipated by the slip part of dUs (§10): the shear work
+/// over the slip displacement dUs - dU_elastic.
 inline double coulombSlip(double fsOld, double fsTrial, double ks, double dUs, double mu,
                           double fn, double *slipWork) {
   double limit = mu * fn;
@@ -23,7 +27,7 @@ inline double coulombSlip(double fsOld, double fsTrial, double ks, double dUs, d
   // pack's shear forces change sign at random between contacts).
   double fsNew = copysign(limit, fsTrial);
   double dUelastic = ks > 0.0 ? (fsOld - fsNew) / ks : dUs;
-  *slipWork = -0.5 * (fsOld + fsNew) * (dUs - dUelastic);
+  *slipWork = shearWork(fsOld, fsNew, dUs - dUelastic);
   return fsNew;
 }
 

@@ -154,14 +154,17 @@ inline void pairForce(const KernelConfig *cfg, KernelView *v, const UniformHertz
       fs = coulombSlip(v->pairFs[k], fsTrial, ks, dUs, mu, fn, &slip);
     }
     if (cfg->features & VBOX_FEAT_LEDGER) {
-      if (hertz)
+      if (hertz) {
+        // Mindlin's k_s follows F_n^(1/3), so its shear spring has no strain energy to book:
+        // its work goes to slip (docs/physics.md, energy ledger).
         strain = 0.4 * fn * U;
-      else {
+        slip = shearWork(v->pairFs[k], fs, dUs);
+      } else {
         double kn = seriesStiffness(mA.kn, mB.kn);
         strain = kn > 0.0 ? 0.5 * fn * fn / kn : 0.0;
+        if (ks > 0.0)
+          strain += 0.5 * fs * fs / ks;
       }
-      if (ks > 0.0)
-        strain += 0.5 * fs * fs / ks;
     }
   }
   v->pairFs[k] = fs;
@@ -245,7 +248,8 @@ inline void wallForce(const KernelConfig *cfg, KernelView *v, const UniformHertz
   double mu = smaller(m.fric, w->fric);
   ContactStiffness c;
   double strain;
-  if (useHertz(cfg, m.model, m.model)) {
+  bool hertz = useHertz(cfg, m.model, m.model);
+  if (hertz) {
     double rTilde, uEff;
     hertzWallGeometry(cfg->hertzWallMode, r, delta, &rTilde, &uEff);
     HertzCoefficients h = (cfg->features & VBOX_FEAT_UNIFORM_MATERIAL)
@@ -258,16 +262,17 @@ inline void wallForce(const KernelConfig *cfg, KernelView *v, const UniformHertz
     c = linearSpring(kn, seriesStiffness(m.ks, w->ks), delta);
     strain = kn > 0.0 ? 0.5 * c.fn * c.fn / kn : 0.0;
   }
-  double slip = 0.0;
-  double fs = coulombSlip(v->wallFs[e], shearIncrement(v->wallFs[e], c.ks, dUs), c.ks, dUs,
-                          mu, c.fn, &slip);
+  double slip = 0.0, fsOld = v->wallFs[e];
+  double fs = coulombSlip(fsOld, shearIncrement(fsOld, c.ks, dUs), c.ks, dUs, mu, c.fn, &slip);
   v->wallFs[e] = fs;
   double fx = c.fn * nx + fs * sx, fy = c.fn * ny + fs * sy;
   v->wallFx[e] = fx;
   v->wallFy[e] = fy;
   v->wallM[e] = -lever * fs;
   if (cfg->features & VBOX_FEAT_LEDGER) {
-    if (c.ks > 0.0)
+    if (hertz) // as for ball-ball contacts
+      slip = shearWork(fsOld, fs, dUs);
+    else if (c.ks > 0.0)
       strain += 0.5 * fs * fs / c.ks;
     sums.contactStrain += strain;
     sums.slip += slip;
