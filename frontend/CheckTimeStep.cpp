@@ -356,6 +356,7 @@ void Checker::checkRunPhase(const Command &run) {
       gravity_ == lastGravity_ && fastestSpeed_ == lastSpeed_) {
     phase.estimate = lastPhase_->estimate;
     phase.verdict = lastPhase_->verdict;
+    phase.wallSpeeds = lastPhase_->wallSpeeds;
     facts_.phases.push_back(phase);
     return;
   }
@@ -447,7 +448,7 @@ void Checker::checkRunPhase(const Command &run) {
       diags_.report(run.nameRange.begin, diag::note_run_starts_here) << run.nameRange;
     }
   }
-  if (phase.dt) checkWallSpeeds(run, *phase.dt);
+  if (phase.dt) checkWallSpeeds(run, *phase.dt, phase);
   lastPhase_ = phase;
   lastWallsVersion_ = wallsVersion_;
   lastGravity_ = gravity_;
@@ -456,8 +457,8 @@ void Checker::checkRunPhase(const Command &run) {
 }
 
 /// A wall that advances a large part of the smallest radius per step (classifyWallSpeed):
-/// each wall is reported once for a given speed, DT and radius.
-void Checker::checkWallSpeeds(const Command &run, double dt) {
+/// each wall is reported once for a given speed, DT and radius, and recorded in every phase.
+void Checker::checkWallSpeeds(const Command &run, double dt, RunPhaseFacts &phase) {
   double minRadius = std::numeric_limits<double>::infinity();
   for (size_t i : compactLive(livePopulations_))
     for (double r : populations_[i].radii) minRadius = std::min(minRadius, r);
@@ -466,6 +467,7 @@ void Checker::checkWallSpeeds(const Command &run, double dt) {
     double speed = std::hypot(w.xv, w.yv);
     if (!w.velocityKnown || !w.velocitySetBy || speed == 0) continue;
     stability::Verdict verdict = stability::classifyWallSpeed(speed, dt, minRadius);
+    phase.wallSpeeds.push_back({id, speed * dt, minRadius, verdict});
     auto key = std::tuple(speed, dt, minRadius);
     if (verdict == stability::Verdict::Stable || w.reportedSpeed == key) continue;
     w.reportedSpeed = key;

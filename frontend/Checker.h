@@ -51,15 +51,25 @@ struct RestoreFacts {
   std::uint64_t step = 0;     // the step it was written at
 };
 
+/// A moving wall at a run's DT (stability::classifyWallSpeed).
+struct WallSpeedFacts {
+  std::int64_t wall = 0;
+  double travelPerStep = 0; // m: speed · DT
+  double minRadius = 0;     // m: the smallest radius of the particles present
+  stability::Verdict verdict = stability::Verdict::Stable;
+};
+
 /// One CYC or IMPLE and the time step it runs with.
 struct RunPhaseFacts {
   const Command *command = nullptr;   // CycCmd or ImpleCmd
-  std::optional<double> dt;           // s; empty: automatic (SET FRAC) or from the checkpoint
+  std::optional<double> dt;           // s; SET DT or the checkpoint's; empty: SET FRAC or none
   std::optional<double> frac;         // SET FRAC in force
   bool diskMasses = true;             // SET DISK in force (on: m = ρπr²)
-  /// The a-priori estimate, when the phase's materials are all known (not after RES).
+  /// The estimate, when the phase's materials are all known: the a-priori one, and with
+  /// particles whose places are known (RES, LOAD) the stricter of it and their pack's.
   std::optional<stability::SceneEstimate> estimate;
   std::optional<stability::Verdict> verdict;
+  std::vector<WallSpeedFacts> wallSpeeds; // walls with a known velocity, at dt
 };
 
 struct ProgramFacts {

@@ -1,5 +1,5 @@
 // Analyses: what the Scene IR passes find out about a program, per run phase and overall
-// (ARCHITECTURE.md §1): the feature set, the material table and the stability estimate.
+// (ARCHITECTURE.md §1): the feature set, the material table and the checker's stability estimate.
 // Codegen turns these into the kernels' constant config; --emit-scene prints them.
 #pragma once
 
@@ -60,48 +60,40 @@ struct MaterialTable {
   std::string str() const;
 };
 
-/// A distinct material present at a phase, with the smallest radius carrying it: the
-/// input of the stability estimate. `known` is false when any value is decided only at run
-/// time (LOAD radii, a restored checkpoint).
-struct MaterialKind {
-  bool known = false;
-  ContactModel model = ContactModel::Linear;
-  double density = 0, kn = 0, ks = 0, shear = 0, poiss = 0, fric = 0;
-  double minRadius = 0; // m
-  bool parallelBond = false, contactBond = false;
-  double ebmod = 0, gbmod = 0; // Pa, for the bond springs
-};
-
 /// The time step a phase runs with: SET DT, or SET FRAC f times the running estimate.
 struct TimeStep {
   enum Kind { Unset, Fixed, Frac } kind = Unset;
   double value = 0; // s (Fixed) or f (Frac)
 };
 
+/// A moving wall at the checked time step (stability::classifyWallSpeed): how far it
+/// advances per step against the smallest radius present.
+struct WallSpeedCheck {
+  int wall = 0;
+  double travelPerStep = 0; // m
+  double minRadius = 0;     // m
+  enum Verdict { Stable, Warned, Refused } verdict = Stable;
+};
+
+/// The checker's time-step check of one run (frontend/CheckTimeStep.cpp), the one stability
+/// estimate of the program: the a-priori estimate of runtime/stability, with particles whose
+/// places are known (RES, LOAD) the stricter of it and their pack's real contacts.
 struct StabilitySummary {
   bool estimated = false;
   double critical = 0; // s, estimated divergence limit
   double safeStep = 0; // s
+  std::optional<double> dt; // s, the step checked: SET DT or the checkpoint's
   enum Verdict { Stable, Warned, Refused, Unknown } verdict = Unknown;
   std::string reason; // what limits it, or why no estimate exists
-};
-
-/// A wall's contact parameters at a phase (the stability estimate pairs them with kinds).
-struct WallMaterial {
-  double kn = 0, ks = 0, fric = 0;
+  std::vector<WallSpeedCheck> walls;
 };
 
 struct Phase {
   std::size_t op = 0; // index of the run op in Scene::ops
   TimeStep dt;
   double gx = 0, gy = 0; // gravity, m/s²
-  double gravity = 0;     // |g|, m/s²
-  std::vector<WallMaterial> walls;
   FeatureSet features;
   MaterialTable materials;
-  std::vector<MaterialKind> kinds;
-  double pileHeight = 0; // m of generated particles (compile-time extent), 0 if unknown
-  double maxSpeed = 0;   // m/s: fastest wall or prescribed velocity
   StabilitySummary stability;
 };
 

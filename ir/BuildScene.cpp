@@ -296,7 +296,10 @@ private:
   void addFix(const FixCmd &c) { add(FixOp{axes(c.x, c.y, c.spin), selector(c.selection)}); }
   void addFree(const FreeCmd &c) { add(FreeOp{axes(c.x, c.y, c.spin), selector(c.selection)}); }
   void addIni(const IniCmd &c) { add(SetVelocityOp{num(c.xv), num(c.yv), num(c.spin), selector(c.selection)}); }
-  void addCyc(const CycCmd &c) { add(RunOp{c.steps->value}); }
+  void addCyc(const CycCmd &c) {
+    addCheckedTimeStep(c);
+    add(RunOp{c.steps->value});
+  }
   void addHist(const HistCmd &c) {
     HistoryOp op;
     op.id = static_cast<int>(c.id->value);
@@ -319,6 +322,7 @@ private:
     add(PlotOp{static_cast<int>(c.yId->value), static_cast<int>(c.xId->value)});
   }
   void addImple(const ImpleCmd &c) {
+    addCheckedTimeStep(c);
     RunUntilWallMovedOp op;
     op.wall = static_cast<int>(c.wallId->value);
     op.xmove = num(c.xmove, 0);
@@ -330,6 +334,40 @@ private:
     add(op);
   }
   void addStop(const StopCmd &) { add(StopOp{}); }
+
+  /// The checker's estimate and verdicts for run command `c` (one entry per CYC and IMPLE,
+  /// in order), in the IR's terms.
+  void addCheckedTimeStep(const Command &c) {
+    const std::vector<RunPhaseFacts> &phases = checked_.facts.phases;
+    const std::size_t k = scene_.checkedTimeSteps.size();
+    assert(k < phases.size() && phases[k].command == &c && "one checked phase per run command");
+    const RunPhaseFacts &facts = phases[k];
+    StabilitySummary s;
+    s.dt = facts.dt;
+    if (facts.estimate) {
+      s.estimated = true;
+      s.critical = facts.estimate->critical;
+      s.safeStep = facts.estimate->safeStep;
+      s.reason = facts.estimate->reason;
+    } else {
+      s.reason = "no particles whose materials the checker knows (none yet, or a checkpoint "
+                 "without particles)";
+    }
+    if (facts.verdict)
+      s.verdict = verdict<StabilitySummary>(*facts.verdict);
+    for (const WallSpeedFacts &w : facts.wallSpeeds)
+      s.walls.push_back({static_cast<int>(w.wall), w.travelPerStep, w.minRadius,
+                         verdict<WallSpeedCheck>(w.verdict)});
+    scene_.checkedTimeSteps.push_back(std::move(s));
+  }
+  template <class T> static typename T::Verdict verdict(stability::Verdict v) {
+    switch (v) {
+    case stability::Verdict::Stable: return T::Stable;
+    case stability::Verdict::Warned: return T::Warned;
+    case stability::Verdict::Refused: return T::Refused;
+    }
+    return T::Stable;
+  }
 
   const CheckedProgram &checked_;
   const SourceManager &sm_;

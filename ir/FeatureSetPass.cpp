@@ -5,7 +5,6 @@
 #include "ir/Passes.h"
 
 #include <algorithm>
-#include <cmath>
 #include <map>
 
 namespace vbox::ir {
@@ -17,7 +16,7 @@ bool mayBeNonZero(const ParamState &state) {
 
 struct WallState {
   double xv = 0, yv = 0;
-  WallMaterial material;
+  double fric = 0;
 };
 
 class FeatureSetPass final : public ScenePass {
@@ -61,14 +60,12 @@ private:
     fixedAxes_ = kAxisX | kAxisY | kAxisSpin;
     velocitySet_ = true;
   }
-  void step(const CreateWallOp &o) { walls_[o.id] = {0, 0, {o.kn, o.ks, o.fric}}; }
+  void step(const CreateWallOp &o) { walls_[o.id] = {0, 0, o.fric}; }
   void step(const ModifyWallOp &o) {
     WallState &wall = walls_[o.id];
     wall.xv = o.xv.value_or(wall.xv);
     wall.yv = o.yv.value_or(wall.yv);
-    wall.material.kn = o.kn.value_or(wall.material.kn);
-    wall.material.ks = o.ks.value_or(wall.material.ks);
-    wall.material.fric = o.fric.value_or(wall.material.fric);
+    wall.fric = o.fric.value_or(wall.fric);
   }
   void step(const CreateBondsOp &o) {
     (o.kind == CreateBondsOp::Kind::Parallel ? parallelBonds_ : contactBonds_) = true;
@@ -85,9 +82,6 @@ private:
   void step(const SetVelocityOp &o) {
     auto nonZero = [](const std::optional<double> &v) { return v && *v != 0; };
     velocitySet_ = velocitySet_ || nonZero(o.xv) || nonZero(o.yv) || nonZero(o.spin);
-    for (const auto &v : {o.xv, o.yv})
-      if (v)
-        maxPrescribedSpeed_ = std::max(maxPrescribedSpeed_, std::fabs(*v));
   }
   void step(const ExportOp &) { oneOff_.exportFile = true; }
   void step(const SaveOp &) { oneOff_.saveFile = true; }
@@ -101,7 +95,6 @@ private:
     case Key::Gravity:
       gx_ = o.value;
       gy_ = o.value2;
-      gravity_ = std::hypot(o.value, o.value2);
       gravitySet_ = true;
       break;
     case Key::Disk:
@@ -126,12 +119,12 @@ private:
     f.walls = restored_ ? -1 : static_cast<int>(walls_.size());
     for (const auto &[id, wall] : walls_) {
       f.movingWalls = f.movingWalls || wall.xv != 0 || wall.yv != 0;
-      f.friction = f.friction || wall.material.fric != 0;
+      f.friction = f.friction || wall.fric != 0;
     }
     f.movingWalls = f.movingWalls || restored_;
     f.fixedParticles = fixedAxes_ != 0;
     f.prescribedVelocity = f.fixedParticles && velocitySet_;
-    f.gravity = gravity_ != 0 || (restored_ && !gravitySet_);
+    f.gravity = gx_ != 0 || gy_ != 0 || (restored_ && !gravitySet_);
     f.diskMass = disk_ || (restored_ && !diskSet_);
     f.sphereMass = !disk_ || (restored_ && !diskSet_);
     f.fracTimeStep = dt_.kind == TimeStep::Frac;
@@ -163,22 +156,13 @@ private:
     phase.dt = dt_;
     phase.gx = gx_;
     phase.gy = gy_;
-    phase.gravity = gravity_;
-    double speed = maxPrescribedSpeed_;
-    phase.walls.clear();
-    for (const auto &[id, wall] : walls_) {
-      speed = std::max(speed, std::hypot(wall.xv, wall.yv));
-      phase.walls.push_back(wall.material);
-    }
-    phase.maxSpeed = speed;
   }
 
   std::map<int, WallState> walls_;
   bool restored_ = false, parallelBonds_ = false, contactBonds_ = false;
   unsigned fixedAxes_ = 0;
   bool velocitySet_ = false;
-  double maxPrescribedSpeed_ = 0;
-  double gx_ = 0, gy_ = 0, gravity_ = 0; // m/s²
+  double gx_ = 0, gy_ = 0; // m/s²
   bool disk_ = true, history_ = false;
   bool diskSet_ = true, gravitySet_ = true; // false after RES until a SET says
   bool savInterval_ = false, printInterval_ = false, psInterval_ = false, vtkInterval_ = false;

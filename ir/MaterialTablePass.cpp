@@ -11,8 +11,6 @@
 #include "ir/Passes.h"
 
 #include <algorithm>
-#include <cmath>
-#include <limits>
 
 namespace vbox::ir {
 namespace {
@@ -41,11 +39,7 @@ struct ValueSet {
 
 struct Population {
   int group = kNoGroup;
-  double minRadius = 0;                  // 0: known only at run time
-  std::optional<double> yLow, yHigh;     // extent of the centres when created, m
   std::array<ValueSet, kMaterialParamCount> params;
-  bool parallelBond = false, contactBond = false;
-  ValueSet ebmod, gbmod;
 
   Population() { params.fill(ValueSet::none()); }
   ValueSet &operator[](MaterialParam p) { return params[static_cast<std::size_t>(p)]; }
@@ -93,8 +87,6 @@ private:
     restored.group = kMixedGroup;
     for (ValueSet &set : restored.params)
       set.unknown = true;
-    restored.parallelBond = restored.contactBond = true;
-    restored.ebmod.unknown = restored.gbmod.unknown = true;
     populations_.push_back(restored);
   }
   void step(const LoadOp &) {
@@ -102,14 +94,10 @@ private:
     loaded.group = kMixedGroup; // the file's fourth column may name groups
     populations_.push_back(loaded);
   }
-  void step(const CreateBallOp &o) { created(o.group, o.radius, o.y, o.y); }
-  void step(const GenerateOp &o) {
-    created(o.group, *std::min_element(o.radii.begin(), o.radii.end()), o.y.lo.literal(),
-            o.y.hi.literal());
-  }
+  void step(const CreateBallOp &o) { created(o.group); }
+  void step(const GenerateOp &o) { created(o.group); }
   void step(const GenerateLineOp &o) {
-    Population &line =
-        created(o.group, o.radius, std::min(o.y1, o.y2), std::max(o.y1, o.y2));
+    Population &line = created(o.group);
     if (o.kn)
       line[MaterialParam::Kn].assign(*o.kn);
     if (o.ks)
@@ -137,46 +125,15 @@ private:
         p.group = c == Coverage::Full ? *o.group : kMixedGroup;
     }
   }
-  void step(const CreateBondsOp &o) {
-    for (Population &p : populations_) {
-      const Coverage c = coverage(o.selector, p);
-      if (c == Coverage::None)
-        continue;
-      if (o.kind == CreateBondsOp::Kind::Parallel) {
-        p.parallelBond = true;
-        p.ebmod.add(o.ebmod);
-        p.gbmod.add(o.gbmod);
-      } else {
-        p.contactBond = true;
-      }
-    }
-  }
-  void step(const BreakBondsOp &o) {
-    for (Population &p : populations_)
-      if (coverage(o.selector, p) == Coverage::Full)
-        p.parallelBond = p.contactBond = false;
-  }
   void step(const DeleteOp &o) {
     std::erase_if(populations_,
                   [&](const Population &p) { return coverage(o.selector, p) == Coverage::Full; });
-    // Erosion from above (`DEL RANGE y <level> <far above>`) lowers the pile top.
-    if (o.selector.terms.size() != 1 || o.selector.terms[0].kind != SelectorTerm::Kind::Box ||
-        o.selector.terms[0].x || !o.selector.terms[0].y)
-      return;
-    auto lo = o.selector.terms[0].y->lo.literal(), hi = o.selector.terms[0].y->hi.literal();
-    for (Population &p : populations_)
-      if (lo && hi && p.yHigh && *hi >= *p.yHigh && *lo < *p.yHigh)
-        p.yHigh = std::max(*lo, p.yLow.value_or(*lo));
   }
   template <class T> void step(const T &) {}
 
-  Population &created(int group, double minRadius, std::optional<double> yLow,
-                      std::optional<double> yHigh) {
+  Population &created(int group) {
     Population p;
     p.group = group;
-    p.minRadius = minRadius;
-    p.yLow = yLow;
-    p.yHigh = yHigh;
     populations_.push_back(p);
     return populations_.back();
   }
@@ -200,82 +157,7 @@ private:
       else
         state.kind = ParamState::Varying;
     }
-    std::optional<double> low, high;
-    for (const Population &p : populations_) {
-      addKinds(p, phase.kinds);
-      if (p.yLow && p.yHigh) {
-        low = std::min(low.value_or(*p.yLow), *p.yLow);
-        high = std::max(high.value_or(*p.yHigh), *p.yHigh);
-      }
-    }
-    // An over-estimate after erosion (DEL), which only makes the estimate more careful.
-    phase.pileHeight = low && high ? *high - *low : 0.0;
     return phase;
-  }
-
-  /// Every combination of the population's possible values, deduplicated into `kinds`.
-  static void addKinds(const Population &p, std::vector<MaterialKind> &kinds) {
-    MaterialKind base;
-    base.parallelBond = p.parallelBond;
-    base.contactBond = p.contactBond;
-    base.minRadius = p.minRadius;
-    base.known = p.minRadius > 0;
-    for (const ValueSet &set : p.params)
-      base.known = base.known && !set.unknown;
-    if (!base.known) {
-      pushUnique(kinds, base);
-      return;
-    }
-    // Unset values count as 0 (and the linear model), what a particle never PROPped holds.
-    auto options = [](const ValueSet &set) {
-      std::vector<double> values = set.values;
-      if (set.unset || values.empty())
-        values.push_back(0.0);
-      return values;
-    };
-    std::vector<MaterialKind> partial{base};
-    auto expand = [&](const ValueSet &set, auto assign) {
-      std::vector<MaterialKind> next;
-      for (const MaterialKind &kind : partial)
-        for (double v : options(set)) {
-          MaterialKind k = kind;
-          assign(k, v);
-          next.push_back(k);
-        }
-      partial = std::move(next);
-    };
-    expand(p[MaterialParam::Model], [](MaterialKind &k, double v) {
-      k.model = v != 0 ? ContactModel::Hertz : ContactModel::Linear;
-    });
-    expand(p[MaterialParam::Density], [](MaterialKind &k, double v) { k.density = v; });
-    expand(p[MaterialParam::Kn], [](MaterialKind &k, double v) { k.kn = v; });
-    expand(p[MaterialParam::Ks], [](MaterialKind &k, double v) { k.ks = v; });
-    expand(p[MaterialParam::Shear], [](MaterialKind &k, double v) { k.shear = v; });
-    expand(p[MaterialParam::Poiss], [](MaterialKind &k, double v) { k.poiss = v; });
-    expand(p[MaterialParam::Fric], [](MaterialKind &k, double v) { k.fric = v; });
-    if (p.parallelBond) {
-      expand(p.ebmod, [](MaterialKind &k, double v) { k.ebmod = v; });
-      expand(p.gbmod, [](MaterialKind &k, double v) { k.gbmod = v; });
-    }
-    for (const MaterialKind &kind : partial)
-      pushUnique(kinds, kind);
-  }
-
-  static void pushUnique(std::vector<MaterialKind> &kinds, const MaterialKind &kind) {
-    for (MaterialKind &existing : kinds) {
-      const bool same = existing.known == kind.known && existing.model == kind.model &&
-                        existing.density == kind.density && existing.kn == kind.kn &&
-                        existing.ks == kind.ks && existing.shear == kind.shear &&
-                        existing.poiss == kind.poiss && existing.fric == kind.fric &&
-                        existing.parallelBond == kind.parallelBond &&
-                        existing.contactBond == kind.contactBond &&
-                        existing.ebmod == kind.ebmod && existing.gbmod == kind.gbmod;
-      if (same) {
-        existing.minRadius = std::min(existing.minRadius, kind.minRadius);
-        return;
-      }
-    }
-    kinds.push_back(kind);
   }
 
   std::vector<Population> populations_;

@@ -10,11 +10,11 @@ namespace vbox::ir {
 
 /// Structural invariants (Verifier.cpp); also callable directly as verifyScene().
 std::unique_ptr<ScenePass> createVerifierPass();
-/// Creates Scene::phases and fills each phase's material table and material kinds.
+/// Creates Scene::phases and fills each phase's material table.
 std::unique_ptr<ScenePass> createMaterialTablePass();
 /// Fills each phase's feature set and time step, and the program's union (needs materials).
 std::unique_ptr<ScenePass> createFeatureSetPass();
-/// Fills each phase's stability summary (needs materials and features).
+/// Gives each phase the checker's stability estimate of its run (Scene::checkedTimeSteps).
 std::unique_ptr<ScenePass> createStabilityEstimatePass();
 
 } // namespace vbox::ir

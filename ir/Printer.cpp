@@ -151,23 +151,6 @@ std::string opText(const Scene &scene, const Op &op) {
   return head + f.text;
 }
 
-std::string kindText(const MaterialKind &kind) {
-  if (!kind.known)
-    return "known at run time only";
-  Fields f;
-  f.word(contactModelName(kind.model)).add("density", kind.density);
-  if (kind.model == ContactModel::Hertz)
-    f.add("shear", kind.shear).add("poiss", kind.poiss);
-  else
-    f.add("kn", kind.kn).add("ks", kind.ks);
-  f.add("fric", kind.fric).add("rmin", kind.minRadius);
-  if (kind.parallelBond)
-    f.word("parallel-bond").add("ebmod", kind.ebmod).add("gbmod", kind.gbmod);
-  if (kind.contactBond)
-    f.word("contact-bond");
-  return f.text.substr(1);
-}
-
 std::string timeStepText(const TimeStep &dt) {
   switch (dt.kind) {
   case TimeStep::Unset: return "dt unset";
@@ -177,12 +160,23 @@ std::string timeStepText(const TimeStep &dt) {
   return "";
 }
 
+const char *const kVerdicts[] = {"stable", "warned", "refused", "unknown"};
+
+/// `critical 0.0494 s, safe 0.0349 s, dt 0.05 s stable (what limits it)`; without a DT
+/// (SET FRAC) no verdict.
 std::string stabilityText(const StabilitySummary &s) {
   if (!s.estimated)
     return "no estimate" + (s.reason.empty() ? std::string() : ": " + s.reason);
-  static const char *verdicts[] = {"stable", "warned", "refused", "unknown"};
-  return "critical " + num(s.critical) + " s, safe " + num(s.safeStep) + " s, " +
-         verdicts[s.verdict] + (s.reason.empty() ? std::string() : " (" + s.reason + ")");
+  std::string text = "critical " + num(s.critical) + " s, safe " + num(s.safeStep) + " s";
+  if (s.dt)
+    text += std::string(", dt ") + num(*s.dt) + " s " + kVerdicts[s.verdict];
+  return text + (s.reason.empty() ? std::string() : " (" + s.reason + ")");
+}
+
+/// `wall 1: 0.1 m per step, smallest radius 60 m, stable`.
+std::string wallSpeedText(const WallSpeedCheck &w) {
+  return "wall " + std::to_string(w.wall) + ": " + num(w.travelPerStep) + " m per step, smallest radius " +
+         num(w.minRadius) + " m, " + kVerdicts[w.verdict];
 }
 
 } // namespace
@@ -240,9 +234,9 @@ std::string printScene(const Scene &scene) {
       out += "  # line " + std::to_string(op.loc.line);
     out += "\n  features: " + phase.features.str() + "\n";
     out += "  materials: " + phase.materials.str() + "\n";
-    for (const MaterialKind &kind : phase.kinds)
-      out += "  kind: " + kindText(kind) + "\n";
     out += "  stability: " + stabilityText(phase.stability) + "\n";
+    for (const WallSpeedCheck &wall : phase.stability.walls)
+      out += "  stability: " + wallSpeedText(wall) + "\n";
   }
   out += "program features: " + scene.features.str() + "\n";
   return out;

@@ -199,6 +199,9 @@ struct Scene {
   std::string name;                // the script's file name, for messages and the printer
   std::vector<std::string> groups; // group table, as first written
   std::vector<Op> ops;
+  /// The checker's time-step check of each run op, in order (filled by buildScene; empty for
+  /// a scene built by hand): the stability-estimate pass gives each phase its own.
+  std::vector<StabilitySummary> checkedTimeSteps;
 
   /// Analyses, filled by the passes (empty until they run).
   std::vector<Phase> phases;   // one per run op, in order

@@ -1,84 +1,40 @@
-// StabilityEstimatePass: the critical time step of each run phase, from the phase's material
-// kinds, walls, gravity, pile height and fastest wall, through the stability engineer's
-// estimateScene (runtime/stability/CriticalTimeStep.h, the same estimate the checker uses),
-// and the verdict on the phase's DT. It records; the checker is what refuses a script.
+// StabilityEstimatePass: each run phase's stability estimate is the checker's time-step
+// check of that run (frontend/CheckTimeStep.cpp: stability::estimateScene, with particles
+// whose places are known the stricter of it and stability::estimatePack, and the wall-speed
+// classification), carried by buildScene; one estimate, so --emit-scene shows what --check
+// decided. It records; the checker is what refuses a script.
 #include "ir/Passes.h"
-
-#include "stability/CriticalTimeStep.h"
-
-#include <cmath>
 
 namespace vbox::ir {
 namespace {
 
-stability::MaterialKind toStability(const MaterialKind &kind) {
-  stability::MaterialKind out;
-  out.model = kind.model == ContactModel::Hertz ? stability::ContactModel::Hertz
-                                                : stability::ContactModel::Linear;
-  out.density = kind.density;
-  out.kn = kind.kn;
-  out.ks = kind.ks;
-  out.shear = kind.shear;
-  out.poiss = kind.poiss;
-  out.radius = kind.minRadius;
-  out.fric = kind.fric;
-  if (kind.parallelBond) {
-    out.bondEbmod = kind.ebmod;
-    out.bondGbmod = kind.gbmod;
-  }
-  out.contactBond = kind.contactBond;
-  return out;
-}
-
-StabilitySummary estimate(const Phase &phase) {
-  StabilitySummary summary;
-  if (phase.kinds.empty()) {
-    summary.reason = "no particles";
-    return summary;
-  }
-  stability::SceneInput input;
-  for (const MaterialKind &kind : phase.kinds) {
-    if (!kind.known) {
-      summary.reason = "materials or radii known only at run time (restored or loaded)";
-      return summary;
-    }
-    if (!(kind.density > 0)) {
-      summary.reason = "a material has no density";
-      return summary;
-    }
-    input.kinds.push_back(toStability(kind));
-  }
-  for (const WallMaterial &wall : phase.walls)
-    input.walls.push_back({wall.kn, wall.ks, wall.fric});
-  input.mass = phase.features.sphereMass ? stability::MassConvention::Sphere
-                                         : stability::MassConvention::Disk;
-  input.load.gravity = phase.gravity;
-  input.load.pileHeight = phase.pileHeight;
-  input.load.impactSpeed = phase.maxSpeed;
-
-  const stability::SceneEstimate e = stability::estimateScene(input);
-  summary.estimated = true;
-  summary.critical = e.critical;
-  summary.safeStep = e.safeStep;
-  summary.reason = e.reason;
-  if (phase.dt.kind == TimeStep::Fixed && std::isfinite(e.critical)) {
-    switch (stability::classifyTimeStep(phase.dt.value, e)) {
-    case stability::Verdict::Stable: summary.verdict = StabilitySummary::Stable; break;
-    case stability::Verdict::Warned: summary.verdict = StabilitySummary::Warned; break;
-    case stability::Verdict::Refused: summary.verdict = StabilitySummary::Refused; break;
-    }
-  } else if (phase.dt.kind == TimeStep::Fixed) {
-    summary.verdict = StabilitySummary::Stable; // nothing stiff limits the step
-  }
-  return summary;
-}
-
 class StabilityEstimatePass final : public ScenePass {
 public:
   const char *name() const override { return "stability-estimate"; }
-  void run(Scene &scene, std::vector<Issue> &) override {
-    for (Phase &phase : scene.phases)
-      phase.stability = estimate(phase);
+  void run(Scene &scene, std::vector<Issue> &issues) override {
+    if (scene.checkedTimeSteps.empty()) {
+      for (Phase &phase : scene.phases)
+        phase.stability.reason = "the scene was not built from a checked program";
+      return;
+    }
+    if (scene.checkedTimeSteps.size() != scene.phases.size()) {
+      issues.push_back({Issue::Error, {}, "stability-estimate: " + std::to_string(scene.phases.size()) +
+                                              " run phases but " +
+                                              std::to_string(scene.checkedTimeSteps.size()) +
+                                              " checked time steps"});
+      return;
+    }
+    for (std::size_t i = 0; i < scene.phases.size(); ++i) {
+      Phase &phase = scene.phases[i];
+      const StabilitySummary &checked = scene.checkedTimeSteps[i];
+      // The checker checked the DT the script sets; a different one here is a builder bug.
+      if (phase.dt.kind == TimeStep::Fixed && checked.dt && *checked.dt != phase.dt.value) {
+        issues.push_back({Issue::Error, scene.ops[phase.op].loc,
+                          "stability-estimate: the checker checked another time step"});
+        return;
+      }
+      phase.stability = checked;
+    }
   }
 };
 

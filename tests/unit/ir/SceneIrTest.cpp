@@ -1,10 +1,17 @@
 // Tests of the Scene IR: values, printer, verifier, and the material-table and feature-set
 // passes on the manual's push scene (chapter 3) built op by op as BuildScene does.
+#include "ir/BuildScene.h"
 #include "ir/Passes.h"
 #include "ir/Printer.h"
 #include "ir/Verifier.h"
 
+#include "Checker.h"
+#include "Parser.h"
+
 #include <gtest/gtest.h>
+
+#include <fstream>
+#include <iterator>
 
 namespace vbox::ir {
 namespace {
@@ -186,7 +193,6 @@ TEST(Analyses, PushScenePhasesHaveTheirFeatures) {
   EXPECT_TRUE(pushing.parallelBonds);
   EXPECT_FALSE(pushing.contactBonds);
   EXPECT_TRUE(pushing.movingWalls && pushing.friction && pushing.savOutput);
-  EXPECT_DOUBLE_EQ(scene.phases[2].maxSpeed, 2.0);
   EXPECT_EQ(scene.features.str(),
             "hertz parallel-bonds walls=3 moving-walls gravity sphere-mass damping friction "
             "out:print out:ps out:vtk out:sav");
@@ -201,11 +207,6 @@ TEST(Analyses, PushSceneMaterialsAreUniform) {
   const MaterialTable &pushing = scene.phases[2].materials;
   EXPECT_EQ(pushing[MaterialParam::Fric].kind, ParamState::Uniform);
   EXPECT_EQ(pushing[MaterialParam::Fric].value, 0.3);
-  ASSERT_EQ(scene.phases[2].kinds.size(), 1u);
-  const MaterialKind &kind = scene.phases[2].kinds[0];
-  EXPECT_TRUE(kind.known && kind.parallelBond);
-  EXPECT_EQ(kind.minRadius, 60.0);
-  EXPECT_EQ(kind.ebmod, 2e8);
 }
 
 TEST(Analyses, PropOverTheGeneratedGroupKeepsMaterialsUniform) {
@@ -237,21 +238,84 @@ TEST(Analyses, PropOverTheGeneratedGroupKeepsMaterialsUniform) {
   EXPECT_EQ(s.phases[4].materials[MaterialParam::Density].kind, ParamState::Uniform);
 }
 
-TEST(Analyses, StabilityTellsSphereFromDiskMasses) {
-  Scene spheres = pushScene();
+/// A script through the parser, the checker and buildScene, analysed.
+struct Built {
+  SourceManager sm;
+  DiagnosticsEngine diags;
+  CheckedProgram checked;
+  Scene scene;
   std::vector<Issue> issues;
-  ASSERT_TRUE(analyse(spheres, issues)) << messages(issues);
-  const StabilitySummary &settle = spheres.phases[0].stability;
-  ASSERT_TRUE(settle.estimated) << settle.reason;
-  EXPECT_GT(settle.critical, 0.05);
-  EXPECT_NE(settle.verdict, StabilitySummary::Refused) << printScene(spheres);
+  explicit Built(std::string text) {
+    FileId file = sm.addBuffer("t.py", std::move(text));
+    CheckOptions options;
+    options.baseDirectory = VBOX_EXAMPLES_DIR;
+    checked = checkProgram(parseBuffer(sm, file, diags), sm, diags, options);
+    if (!checked.ok)
+      return;
+    scene = buildScene(checked, sm, "t.py");
+    analysed = analyse(scene, issues);
+  }
+  bool analysed = false;
+};
 
-  Scene disks = pushScene();
-  disks.ops[1].as<SetParamOp>()->value = 1; // SET disk on: 80x lighter particles
-  ASSERT_TRUE(analyse(disks, issues)) << messages(issues);
-  EXPECT_LT(disks.phases[0].stability.critical, 0.05);
-  EXPECT_EQ(disks.phases[0].stability.verdict, StabilitySummary::Refused) << printScene(disks);
-  EXPECT_LT(disks.phases[0].stability.critical, settle.critical / 3);
+/// examples/push.py, the manual's push scene, with `SET disk` and `SET DT` replaced.
+std::string pushText(const std::string &disk, const std::string &dt) {
+  std::ifstream in(VBOX_EXAMPLES_DIR "/push.py");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto replace = [&text](const std::string &from, const std::string &to) {
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos)
+      text.replace(at, from.size(), to);
+  };
+  replace("SET disk off", "SET disk " + disk);
+  replace("SET DT 5e-2", "SET DT " + dt);
+  return text;
+}
+
+TEST(Analyses, StabilityIsTheCheckersEstimate) {
+  Built spheres(pushText("off", "5e-2"));
+  ASSERT_TRUE(spheres.analysed) << messages(spheres.issues);
+  ASSERT_EQ(spheres.scene.phases.size(), 3u);
+  const StabilitySummary &settle = spheres.scene.phases[0].stability;
+  const stability::SceneEstimate &checked = *spheres.checked.facts.phases[0].estimate;
+  ASSERT_TRUE(settle.estimated) << settle.reason;
+  EXPECT_EQ(settle.critical, checked.critical);
+  EXPECT_EQ(settle.safeStep, checked.safeStep);
+  EXPECT_EQ(settle.reason, checked.reason);
+  EXPECT_GT(settle.critical, 0.05);
+  EXPECT_EQ(settle.dt, 0.05);
+  EXPECT_EQ(settle.verdict, StabilitySummary::Stable) << printScene(spheres.scene);
+  EXPECT_TRUE(settle.walls.empty()); // wall 1 is still at rest
+  // The push: wall 1 advances 2 m/s · 0.05 s = 0.1 m per step against the 60 m radius.
+  const StabilitySummary &pushing = spheres.scene.phases[2].stability;
+  ASSERT_EQ(pushing.walls.size(), 1u);
+  EXPECT_EQ(pushing.walls[0].wall, 1);
+  EXPECT_DOUBLE_EQ(pushing.walls[0].travelPerStep, 0.1);
+  EXPECT_EQ(pushing.walls[0].minRadius, 60.0);
+  EXPECT_EQ(pushing.walls[0].verdict, WallSpeedCheck::Stable);
+
+  // Disc masses are 80x lighter: a third of the limit at most (DT 0.005 s passes the check).
+  Built disks(pushText("on", "5e-3"));
+  ASSERT_TRUE(disks.analysed) << messages(disks.issues);
+  EXPECT_LT(disks.scene.phases[0].stability.critical, settle.critical / 3);
+  EXPECT_EQ(disks.scene.phases[0].stability.critical, disks.checked.facts.phases[0].estimate->critical);
+}
+
+TEST(Analyses, StabilityAfterRestoreIsThePacksEstimate) {
+  // examples/0000046000.sav: settled 60 and 80 m Hertz discs, DAMP 0.4, DT 0.01 s; its real
+  // contacts (stability::estimatePack) limit the step to 0.049.. s
+  // (tests/lit/diag/restore-time-step.vbox).
+  Built restored("RES 0000046000.sav\nCYC 10\nSTOP\n");
+  ASSERT_TRUE(restored.analysed) << messages(restored.issues);
+  const StabilitySummary &s = restored.scene.phases[0].stability;
+  ASSERT_TRUE(s.estimated) << s.reason;
+  EXPECT_EQ(s.critical, restored.checked.facts.phases[0].estimate->critical);
+  EXPECT_GE(s.critical, 0.049);
+  EXPECT_LT(s.critical, 0.050);
+  EXPECT_NE(s.reason.find("of the starting pack"), std::string::npos) << s.reason;
+  EXPECT_EQ(s.dt, 0.01); // the checkpoint's
+  EXPECT_EQ(s.verdict, StabilitySummary::Stable);
 }
 
 TEST(Analyses, RestoredStateMayHoldEverything) {
@@ -264,9 +328,8 @@ TEST(Analyses, RestoredStateMayHoldEverything) {
   const FeatureSet &f = s.phases[0].features;
   EXPECT_TRUE(f.restored && f.hertz && f.linear && f.parallelBonds && f.contactBonds);
   EXPECT_EQ(f.walls, -1);
-  EXPECT_FALSE(s.phases[0].kinds.at(0).known);
   EXPECT_EQ(s.phases[0].materials[MaterialParam::Density].kind, ParamState::Varying);
-  EXPECT_FALSE(s.phases[0].stability.estimated);
+  EXPECT_FALSE(s.phases[0].stability.estimated); // built by hand, not by the checker
 }
 
 TEST(Printer, PrintsOpsSelectorsAndAnalyses) {
@@ -284,8 +347,6 @@ TEST(Printer, PrintsOpsSelectorsAndAnalyses) {
   EXPECT_NE(text.find("phase 0: run 5000 steps, dt 0.05  # line 237\n"
                       "  features: hertz walls=3 gravity sphere-mass damping out:print out:ps out:vtk\n"),
             std::string::npos) << text;
-  EXPECT_NE(text.find("  kind: hertz density 2500 shear 2.9e+09 poiss 0.2 fric 0.3 rmin 60 "
-                      "parallel-bond ebmod 2e+08 gbmod 2e+08\n"), std::string::npos) << text;
 }
 
 } // namespace
