@@ -3,8 +3,8 @@
 # specialised program against --no-specialize (the runtime's generic reference kernels), as
 # alternating runs on 1 thread. Scenes: bench/compile/push_10k.py in full (the compiled twin
 # of bench/engine's vboxsim scene: settling without bonds, pushing with bonds) and every
-# example shortened: each CYC to at most CAP steps, each IMPLE to TRAVEL m of wall travel, and
-# no PRINT/PS/VTK/SAV files, so the phases time the step loop rather than the writers.
+# example up to its first run longer than CAP steps or TRAVEL m (shorten, below), with no
+# PRINT/PS/VTK/SAV files, so the phases time the step loop rather than the writers.
 # CPU time, not the wall clock: on the shared 2-core machine the wall clock mostly measures
 # the others' load. Prints one line per phase and the total per scene. A quicker scene of the
 # same kind is bench/compile/push_like.py (1,603 particles): pass it as SCENE.
@@ -20,17 +20,41 @@ work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 cp examples/*.dat examples/*.sav "$work/" 2>/dev/null || true
 
-# The shortened copy of an example (RES/LOAD files sit beside it in $work).
+# The shortened copy of an example (RES/LOAD files sit beside it in $work): the script as it
+# is up to the first run it must cut, which runs CAP steps (a CYC) or TRAVEL m of wall travel
+# (an IMPLE), and then STOP. So every timed step is a step of the real run: cutting a settling
+# CYC and going on would bond and push a pack still falling (extens_rigid: particles at
+# hundreds of m/s, deep contacts, particles leaving the box). PRINT/PS/VTK/SAV files are
+# dropped (blank lines, so phases keep their script lines).
 shorten() {
-  sed -E -e "s/^([Cc][Yy][Cc][[:space:]]+)([0-9]+)/echo \"\1\$(( \2 < $CAP ? \2 : $CAP ))\"/e" \
-         -e '/^[Ss][Ee][Tt][[:space:]]+([Pp][Rr][Ii][Nn][Tt]|[Pp][Ss]|[Vv][Tt][Kk]|[Ss][Aa][Vv][Ee]?)[[:space:]]/d' \
-         -e "s/([Xx][Mm][Oo][Vv][Ee]|[Yy][Mm][Oo][Vv][Ee])[[:space:]]+(-?)[0-9.]+/\\1 \\2$TRAVEL/" \
-         -e 's/[[:space:]]+([Ss][Aa][Vv][Ee]|[Pp][Rr][Ii][Nn][Tt]|[Pp][Ss]|[Vv][Tt][Kk])[[:space:]]+[0-9.]+//g' "$1"
+  awk -v cap="$CAP" -v travel="$TRAVEL" '
+    { line = tolower($0) }
+    line ~ /^[ \t]*set[ \t]+(print|ps|vtk|save?)[ \t]/ { print ""; next }
+    line ~ /^[ \t]*cyc[ \t]+[0-9]+/ {
+      match(line, /[0-9]+/); steps = substr(line, RSTART, RLENGTH) + 0
+      if (steps > cap) { print "CYC " cap; print "STOP"; exit }
+      print; next
+    }
+    line ~ /^[ \t]*imple[ \t]/ {
+      gsub(/[ \t]+(save|print|ps|vtk)[ \t]+[0-9.]+/, "", line)
+      cut = 0
+      for (axis = 0; axis < 2; ++axis) {
+        key = axis ? "ymove" : "xmove"
+        if (!match(line, key "[ \t]+-?[0-9.]+")) continue
+        value = substr(line, RSTART, RLENGTH); sub(key "[ \t]+", "", value)
+        if (value + 0 > travel || value + 0 < -travel) {
+          line = substr(line, 1, RSTART - 1) key " " (value < 0 ? -travel : travel) substr(line, RSTART + RLENGTH)
+          cut = 1
+        }
+      }
+      print line
+      if (cut) { print "STOP"; exit }
+      next
+    }
+    { print }' "$1"
 }
 
-# "line cpu particle-steps" per phase of one run. A shortened example may stop on the guard
-# (exit 3) where its full settling would not; both builds stop at the same step, so the
-# phases before it still compare.
+# "line cpu particle-steps" per phase of one run (a run the guard stops counts up to there).
 phases() {
   { "$@" -j 1 --out "$work/out" 2>/dev/null || true; } | sed -nE 's/^.*:([0-9]+): ([0-9]+) steps of ([0-9]+) particles in [0-9.]+ s \(CPU ([0-9.]+) s\).*/\1 \4 \2 \3/p' |
     awk '{ printf "%s %s %.0f\n", $1, $2, $3 * $4 }'

@@ -391,11 +391,12 @@ bool writeHistories(vboxc_program *p) {
 }
 
 /// Runs `cycle` between the STEPBAR phase lines and, unless quiet, reports the phase's speed:
-/// steps, wall and CPU seconds and particle-steps per second (the benchmark figure of
-/// docs/compiler.md).
+/// steps, wall and CPU seconds, particle-steps per second (the benchmark figure of
+/// docs/compiler.md) and the neighbour-list builds it took.
 template <class Cycle> int timedRun(vboxc_program *p, uint32_t line, const std::string &phase, Cycle cycle) {
   const uint64_t step0 = vbox_step(p->world);
   const uint64_t particles = vbox_particle_count(p->world);
+  const uint64_t builds0 = vbox_list_builds(p->world);
   if (p->bar)
     p->bar->beginPhase(phase, step0);
   const auto start = std::chrono::steady_clock::now();
@@ -407,10 +408,12 @@ template <class Cycle> int timedRun(vboxc_program *p, uint32_t line, const std::
   if (p->bar && status != kStoppedBySignal)
     p->bar->endPhase(vbox_step(p->world));
   if (!p->quiet && status == 0)
-    std::printf("%s:%u: %llu steps of %llu particles in %.3f s (CPU %.3f s), %.3g particle-steps/s\n",
+    std::printf("%s:%u: %llu steps of %llu particles in %.3f s (CPU %.3f s), %.3g particle-steps/s, "
+                "%llu list builds\n",
                 p->script.c_str(), line, static_cast<unsigned long long>(steps),
                 static_cast<unsigned long long>(particles), seconds, cpuSeconds,
-                seconds > 0 ? static_cast<double>(steps) * static_cast<double>(particles) / seconds : 0.0);
+                seconds > 0 ? static_cast<double>(steps) * static_cast<double>(particles) / seconds : 0.0,
+                static_cast<unsigned long long>(vbox_list_builds(p->world) - builds0));
   return status;
 }
 
