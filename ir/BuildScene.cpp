@@ -340,9 +340,15 @@ private:
   void addCheckedTimeStep(const Command &c) {
     const std::vector<RunPhaseFacts> &phases = checked_.facts.phases;
     const std::size_t k = scene_.checkedTimeSteps.size();
-    assert(k < phases.size() && phases[k].command == &c && "one checked phase per run command");
-    const RunPhaseFacts &facts = phases[k];
     StabilitySummary s;
+    // The checker checks every CYC and IMPLE of an accepted program, in order.
+    assert(k < phases.size() && phases[k].command == &c && "one checked phase per run command");
+    if (k >= phases.size() || phases[k].command != &c) {
+      s.reason = "the checker recorded no time-step check for this run";
+      scene_.checkedTimeSteps.push_back(std::move(s));
+      return;
+    }
+    const RunPhaseFacts &facts = phases[k];
     s.dt = facts.dt;
     if (facts.estimate) {
       s.estimated = true;

@@ -21,7 +21,7 @@ public:
       issues.push_back({Issue::Error, {}, "stability-estimate: " + std::to_string(scene.phases.size()) +
                                               " run phases but " +
                                               std::to_string(scene.checkedTimeSteps.size()) +
-                                              " checked time steps"});
+                                              " checked by the checker"});
       return;
     }
     for (std::size_t i = 0; i < scene.phases.size(); ++i) {
