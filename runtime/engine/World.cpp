@@ -7,6 +7,7 @@
 #include "integrate/InstabilityGuard.h"
 #include "neighbour/CellGrid.h"
 #include "stability/CriticalTimeStep.h"
+#include "stability/PackTimeStep.h"
 
 #include <algorithm>
 #include <cmath>
@@ -247,20 +248,6 @@ Status World::setTimeFraction(double frac) {
   return Status::Ok;
 }
 
-void World::contactSprings(std::size_t i, std::size_t j, double u, bool sticks, double *kn,
-                           double *ks) const {
-  if (p_.model[i] == VBOX_MODEL_HERTZ) {
-    double rTilde = 2.0 * p_.radius[i] * p_.radius[j] / (p_.radius[i] + p_.radius[j]);
-    double g = 0.5 * (p_.shear[i] + p_.shear[j]), nu = 0.5 * (p_.poiss[i] + p_.poiss[j]);
-    stability::HertzContact c{stability::hertzNormalCoefficient(rTilde, g, nu), rTilde, g, nu};
-    *kn = stability::hertzTangentNormalStiffness(c, u);
-    *ks = sticks ? stability::hertzShearStiffness(c, c.hn * u * std::sqrt(u)) : 0.0;
-  } else {
-    *kn = stability::seriesStiffness(p_.kn[i], p_.kn[j]);
-    *ks = sticks ? stability::seriesStiffness(p_.ks[i], p_.ks[j]) : 0.0;
-  }
-}
-
 double World::wallOverlap(std::size_t i, const WallSegment &w, double *nx, double *ny) const {
   double rx = p_.x[i] - w.x1, ry = p_.y[i] - w.y1;
   if (-rx * w.ey + ry * w.ex <= 0.0)
@@ -273,8 +260,22 @@ double World::wallOverlap(std::size_t i, const WallSegment &w, double *nx, doubl
   return p_.radius[i] - d;
 }
 
+// The springs of each contact come from stability::ballBallSprings / ballWallSprings, the
+// functions the checker's pack estimate (estimatePack) sums too.
 std::vector<stability::StiffnessSum> World::stiffnessSums() const {
   const std::size_t n = p_.size();
+  auto particle = [&](std::size_t i) {
+    stability::PackParticle q;
+    q.radius = p_.radius[i];
+    q.model = p_.model[i] == VBOX_MODEL_HERTZ ? stability::ContactModel::Hertz
+                                              : stability::ContactModel::Linear;
+    q.kn = p_.kn[i];
+    q.ks = p_.ks[i];
+    q.shear = p_.shear[i];
+    q.poiss = p_.poiss[i];
+    q.fric = p_.fric[i];
+    return q;
+  };
   std::vector<stability::StiffnessSum> sum(n);
   std::vector<uint8_t> touched(n, 0);
   for (std::size_t i = 0; i < n; ++i)
@@ -286,22 +287,22 @@ std::vector<stability::StiffnessSum> World::stiffnessSums() const {
       const BondState *bond = b >= 0 && !bonds_[b].broken ? &bonds_[b] : nullptr;
       if (u <= 0.0 && !bond)
         continue;
-      bool contactBonded = bond && bond->kind == VBOX_BOND_CONTACT;
-      double kn = 0.0, ks = 0.0;
-      if (u > 0.0 || contactBonded)
-        contactSprings(i, j, std::fabs(u), contactBonded || std::min(p_.fric[i], p_.fric[j]) > 0.0,
-                       &kn, &ks);
-      double bend = 0.0;
-      if (bond && bond->kind == VBOX_BOND_ELASTIC) {
-        kn += bond->knA;
-        ks += bond->ksA;
-        bend = bond->knI;
+      stability::PackBond packBond;
+      if (bond) {
+        packBond.kind = bond->kind == VBOX_BOND_CONTACT ? stability::BondKind::Contact
+                                                         : stability::BondKind::Elastic;
+        packBond.knA = bond->knA;
+        packBond.ksA = bond->ksA;
+        packBond.knI = bond->knI;
       }
-      stability::addContactStiffness(sum[i], kn, ks, p_.radius[i] - 0.5 * u, bend);
-      stability::addContactStiffness(sum[j], kn, ks, p_.radius[j] - 0.5 * u, bend);
+      stability::ContactSprings c =
+          stability::ballBallSprings(particle(i), particle(j), u, bond ? &packBond : nullptr);
+      stability::addContactStiffness(sum[i], c.kn, c.ks, p_.radius[i] - 0.5 * u, c.bend);
+      stability::addContactStiffness(sum[j], c.kn, c.ks, p_.radius[j] - 0.5 * u, c.bend);
       touched[i] = touched[j] = 1;
     }
   const std::vector<WallSegment> &segs = walls_.segments();
+  const auto wallMode = static_cast<stability::HertzWallMode>(params_.hertzWallMode);
   for (std::size_t i = 0; i < n; ++i)
     for (uint32_t e = list_.wallOffset[i]; e < list_.wallOffset[i + 1]; ++e) {
       const WallSegment &w = segs[list_.wallIndex[e]];
@@ -309,34 +310,28 @@ std::vector<stability::StiffnessSum> World::stiffnessSums() const {
       double u = wallOverlap(i, w, &nx, &ny);
       if (u <= 0.0)
         continue;
-      bool sticks = std::min(p_.fric[i], w.fric) > 0.0;
-      double kn, ks;
-      if (p_.model[i] == VBOX_MODEL_HERTZ) {
-        stability::HertzContact c = stability::hertzBallWall(
-            p_.radius[i], p_.shear[i], p_.poiss[i],
-            static_cast<stability::HertzWallMode>(params_.hertzWallMode));
-        kn = stability::hertzTangentNormalStiffness(c, u);
-        ks = sticks ? stability::hertzShearStiffness(c, c.hn * u * std::sqrt(u)) : 0.0;
-      } else {
-        kn = stability::seriesStiffness(p_.kn[i], w.kn);
-        ks = sticks ? stability::seriesStiffness(p_.ks[i], w.ks) : 0.0;
-      }
-      stability::addContactStiffness(sum[i], kn, ks, p_.radius[i] - 0.5 * u);
+      stability::PackWall wall;
+      wall.kn = w.kn;
+      wall.ks = w.ks;
+      wall.fric = w.fric;
+      stability::ContactSprings c = stability::ballWallSprings(particle(i), wall, u, wallMode);
+      stability::addContactStiffness(sum[i], c.kn, c.ks, p_.radius[i] - 0.5 * u);
       touched[i] = 1;
     }
   double g = std::sqrt(params_.gx * params_.gx + params_.gy * params_.gy);
   for (std::size_t i = 0; i < n; ++i) {
     if (touched[i])
       continue;
-    double u = 0.01 * p_.radius[i], kn, ks;
+    double u = 0.01 * p_.radius[i];
     if (p_.model[i] == VBOX_MODEL_HERTZ && g > 0.0) {
       double r = p_.radius[i];
       stability::HertzContact c{stability::hertzNormalCoefficient(r, p_.shear[i], p_.poiss[i]), r,
                                 p_.shear[i], p_.poiss[i]};
       u = stability::hertzOverlapAtForce(c, p_.mass[i] * g);
     }
-    contactSprings(i, i, u, p_.fric[i] > 0.0, &kn, &ks);
-    stability::addContactStiffness(sum[i], kn, ks, p_.radius[i]);
+    // A like partner: the particle against a copy of itself.
+    stability::ContactSprings c = stability::ballBallSprings(particle(i), particle(i), u, nullptr);
+    stability::addContactStiffness(sum[i], c.kn, c.ks, p_.radius[i]);
   }
   return sum;
 }

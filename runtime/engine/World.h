@@ -198,9 +198,6 @@ private:
   /// Each particle's k_tran and k_rot from its current contacts (PHYSICS §9); particles
   /// without contacts count one like contact at their own weight. Needs current lists.
   std::vector<stability::StiffnessSum> stiffnessSums() const;
-  /// Normal tangent and shear stiffness of a contact of i and j (j = i: like partner) at
-  /// overlap u; a shear spring that slips at zero force (`sticks` false) adds nothing.
-  void contactSprings(std::size_t i, std::size_t j, double u, bool sticks, double *kn, double *ks) const;
   /// Overlap of ball i with wall w from its active side (<= 0: no contact), and the unit
   /// normal from the wall to the ball.
   double wallOverlap(std::size_t i, const WallSegment &w, double *nx, double *ny) const;

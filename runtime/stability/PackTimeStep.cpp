@@ -39,16 +39,6 @@ std::pair<double, double> contactSprings(const HertzContact* hertz, double kn, d
   return {kn, shearSticks ? ks : 0.0};
 }
 
-std::pair<double, double> ballBallSprings(const PackParticle& a, const PackParticle& b, double u,
-                                          bool shearSticks) {
-  if (a.model == ContactModel::Hertz && b.model == ContactModel::Hertz) {
-    HertzContact c = hertzBallBall(a.radius, a.shear, a.poiss, b.radius, b.shear, b.poiss);
-    return contactSprings(&c, 0.0, 0.0, u, shearSticks);
-  }
-  return contactSprings(nullptr, seriesStiffness(a.kn, b.kn), seriesStiffness(a.ks, b.ks), u,
-                        shearSticks);
-}
-
 /// Overlap of particle p with a wall segment: R − distance to the segment.
 double wallOverlap(const PackParticle& p, const PackWall& w) {
   double ex = w.x2 - w.x1, ey = w.y2 - w.y1;
@@ -64,6 +54,42 @@ std::pair<std::size_t, std::size_t> orderedPair(std::size_t i, std::size_t j) {
 }
 
 } // namespace
+
+ContactSprings ballBallSprings(const PackParticle& a, const PackParticle& b, double u,
+                               const PackBond* bond) {
+  ContactSprings k;
+  bool contactBond = bond && bond->kind == BondKind::Contact;
+  if (u > 0.0 || contactBond) {
+    bool sticks = std::min(a.fric, b.fric) > 0.0 || contactBond;
+    if (a.model == ContactModel::Hertz && b.model == ContactModel::Hertz) {
+      HertzContact c = hertzBallBall(a.radius, a.shear, a.poiss, b.radius, b.shear, b.poiss);
+      std::tie(k.kn, k.ks) = contactSprings(&c, 0.0, 0.0, std::fabs(u), sticks);
+    } else {
+      std::tie(k.kn, k.ks) = contactSprings(nullptr, seriesStiffness(a.kn, b.kn),
+                                            seriesStiffness(a.ks, b.ks), std::fabs(u), sticks);
+    }
+  }
+  if (bond && bond->kind == BondKind::Elastic) {
+    k.kn += bond->knA;
+    k.ks += bond->ksA;
+    k.bend = bond->knI;
+  }
+  return k;
+}
+
+ContactSprings ballWallSprings(const PackParticle& p, const PackWall& w, double u,
+                               HertzWallMode mode) {
+  bool sticks = std::min(p.fric, w.fric) > 0.0;
+  ContactSprings k;
+  if (p.model == ContactModel::Hertz) {
+    HertzContact c = hertzBallWall(p.radius, p.shear, p.poiss, mode);
+    std::tie(k.kn, k.ks) = contactSprings(&c, 0.0, 0.0, u, sticks);
+  } else {
+    std::tie(k.kn, k.ks) = contactSprings(nullptr, seriesStiffness(p.kn, w.kn),
+                                          seriesStiffness(p.ks, w.ks), u, sticks);
+  }
+  return k;
+}
 
 PackEstimate estimatePack(const PackInput& pack) {
   PackEstimate result;
@@ -85,20 +111,10 @@ PackEstimate estimatePack(const PackInput& pack) {
   std::vector<bool> bondCounted(pack.bonds.size(), false);
 
   auto addPair = [&](std::size_t i, std::size_t j, double u, const PackBond* bond) {
-    const PackParticle &a = ps[i], &b = ps[j];
-    bool contactBond = bond && bond->kind == BondKind::Contact;
-    bool sticks = std::min(a.fric, b.fric) > 0.0 || contactBond;
-    double kn = 0.0, ks = 0.0, bend = 0.0;
-    if (u > 0.0 || contactBond)
-      std::tie(kn, ks) = ballBallSprings(a, b, std::fabs(u), sticks);
-    if (bond && bond->kind == BondKind::Elastic) {
-      kn += bond->knA;
-      ks += bond->ksA;
-      bend = bond->knI;
-    }
+    ContactSprings k = ballBallSprings(ps[i], ps[j], u, bond);
     double overlap = std::max(0.0, u);
-    add(springs[i], kn, ks, a.radius - 0.5 * u, bend, overlap, bond != nullptr);
-    add(springs[j], kn, ks, b.radius - 0.5 * u, bend, overlap, bond != nullptr);
+    add(springs[i], k.kn, k.ks, ps[i].radius - 0.5 * u, k.bend, overlap, bond != nullptr);
+    add(springs[j], k.kn, k.ks, ps[j].radius - 0.5 * u, k.bend, overlap, bond != nullptr);
   };
   auto findBond = [&](std::size_t i, std::size_t j) -> std::size_t {
     auto key = std::make_pair(orderedPair(i, j), std::size_t{0});
@@ -131,16 +147,8 @@ PackEstimate estimatePack(const PackInput& pack) {
       double u = wallOverlap(p, w);
       if (u <= 0.0)
         continue;
-      bool sticks = std::min(p.fric, w.fric) > 0.0;
-      std::pair<double, double> k;
-      if (p.model == ContactModel::Hertz) {
-        HertzContact c = hertzBallWall(p.radius, p.shear, p.poiss, pack.hertzWall);
-        k = contactSprings(&c, 0.0, 0.0, u, sticks);
-      } else {
-        k = contactSprings(nullptr, seriesStiffness(p.kn, w.kn), seriesStiffness(p.ks, w.ks), u,
-                           sticks);
-      }
-      add(springs[i], k.first, k.second, p.radius - 0.5 * u, 0.0, u, false);
+      ContactSprings k = ballWallSprings(p, w, u, pack.hertzWall);
+      add(springs[i], k.kn, k.ks, p.radius - 0.5 * u, 0.0, u, false);
       ++result.wallContacts;
     }
 

@@ -69,11 +69,27 @@ struct PackEstimate {
   std::size_t wallContacts = 0; // touching particle-wall pairs
 };
 
-/// Sums every contact's springs into its particles: Hertz tangent normal stiffness
-/// 1.5·hn·√U at the contact's overlap and Mindlin shear stiffness at its force hn·U^{3/2};
-/// linear k_n, k_s in series; a shear spring counts only where friction (both sides) or a
-/// contact bond makes it carry force; lever arm R − U/2 as in the engine. Intact bonds add
-/// their springs; a contact bond apart keeps the contact springs at its separation.
+/// The springs one contact adds to each of its two particles (one source for estimatePack
+/// and the engine's running estimate, World::stiffnessSums).
+struct ContactSprings {
+  double kn = 0.0, ks = 0.0; // N/m
+  double bend = 0.0;         // N·m/rad: an elastic bond's k̄_nI
+};
+
+/// Ball-ball contact at u = R_a + R_b − d (u ≤ 0: apart, held only by a bond): Hertz
+/// tangent normal stiffness 1.5·hn·√U and Mindlin shear stiffness at the force hn·U^{3/2}
+/// when both are Hertz, else linear k_n, k_s in series; the shear spring counts only where
+/// friction (both sides) or a contact bond makes it carry force; a contact bond keeps the
+/// contact springs at its separation |u|; an elastic bond adds its own springs.
+ContactSprings ballBallSprings(const PackParticle& a, const PackParticle& b, double u,
+                               const PackBond* bond);
+
+/// Ball-wall contact at overlap u > 0 (a Hertz ball by its own G, ν and the wall mode).
+ContactSprings ballWallSprings(const PackParticle& p, const PackWall& w, double u,
+                               HertzWallMode mode);
+
+/// Sums every contact's springs (ballBallSprings, ballWallSprings) into its particles, with
+/// the lever arm R − U/2 as in the engine; bonds whose particles do not touch count too.
 PackEstimate estimatePack(const PackInput& pack);
 
 /// The stricter of the a-priori scene estimate and the pack's: when the pack limits, the
