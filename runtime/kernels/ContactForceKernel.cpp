@@ -49,6 +49,29 @@ inline bool useHertz(const KernelConfig *cfg, unsigned modelA, unsigned modelB) 
   return modelA == VBOX_MODEL_HERTZ && modelB == VBOX_MODEL_HERTZ;
 }
 
+// Shear displacement of a contact over the last step (§3.3-§3.4): the relative velocity
+// along s minus the spins at their lever arms, times dt.
+inline double pairShearStep(const KernelView *v, uint64_t i, uint32_t j, double sx, double sy,
+                            double leverA, double leverB, double dt) {
+  double dvx = v->vx[j] - v->vx[i], dvy = v->vy[j] - v->vy[i];
+  return (dvx * sx + dvy * sy - (v->spin[i] * leverA + v->spin[j] * leverB)) * dt;
+}
+
+inline double wallShearStep(const KernelView *v, uint64_t p, const WallSegment *w, double sx,
+                            double sy, double lever, double dt) {
+  double dvx = v->vx[p] - w->vx, dvy = v->vy[p] - w->vy;
+  return (dvx * sx + dvy * sy - v->spin[p] * lever) * dt;
+}
+
+// Energy a shear spring loses when its contact opens with F_s != 0 (§10): the work of the
+// last step's half-kick (the spring force falls from F_s to 0), and for a linear spring its
+// strain 1/2 F_s^2/k_s, which the state form booked; a Hertz spring has only its work.
+inline double releasedShearEnergy(const KernelConfig *cfg, const Material &a, const Material &b,
+                                  double fs, double ks, double dUs) {
+  double work = shearWork(fs, 0.0, dUs);
+  return useHertz(cfg, a.model, b.model) || !(ks > 0.0) ? work : work + 0.5 * fs * fs / ks;
+}
+
 // This chunk's ledger sums, kept in registers and written once at the end.
 struct Sums {
   double contactStrain = 0.0, bondStrain = 0.0, slip = 0.0, bondBreak = 0.0, wallWork = 0.0;
@@ -91,6 +114,15 @@ inline void pairForce(const KernelConfig *cfg, KernelView *v, const UniformHertz
   }
   double rSum = rA + rB;
   if (!bond && d2 >= rSum * rSum) {
+    if ((cfg->features & VBOX_FEAT_LEDGER) && v->pairFs[k] != 0.0) {
+      // Opened within the step: d exceeds R_A + R_B by at most the step's separation, so the
+      // contact frame at d = R_A + R_B (levers R_A, R_B) serves without a square root.
+      double inv = 1.0 / rSum;
+      double dUs = pairShearStep(v, i, j, -dy * inv, dx * inv, rA, rB, cfg->dt);
+      Material mA = materialOf(cfg, v, i), mB = materialOf(cfg, v, j);
+      sums.slip += releasedShearEnergy(cfg, mA, mB, v->pairFs[k], seriesStiffness(mA.ks, mB.ks),
+                                       dUs);
+    }
     v->pairFs[k] = 0.0;
     v->pairFx[k] = 0.0;
     v->pairFy[k] = 0.0;
@@ -106,11 +138,9 @@ inline void pairForce(const KernelConfig *cfg, KernelView *v, const UniformHertz
   double sx = -ny, sy = nx;
   double U = rSum - d;
   double leverA = rA - 0.5 * U, leverB = rB - 0.5 * U;
-  double dvx = v->vx[j] - v->vx[i], dvy = v->vy[j] - v->vy[i];
-  double vn = dvx * nx + dvy * ny;
-  double vs = dvx * sx + dvy * sy - (v->spin[i] * leverA + v->spin[j] * leverB);
+  double vn = (v->vx[j] - v->vx[i]) * nx + (v->vy[j] - v->vy[i]) * ny;
   double dt = cfg->dt;
-  double dU = -vn * dt, dUs = vs * dt;
+  double dU = -vn * dt, dUs = pairShearStep(v, i, j, sx, sy, leverA, leverB, dt);
 
   if (runawayOverlap(U, dU, smaller(rA, rB)))
     flagStatus(v, chunk, VBOX_GUARD_OVERLAP, i);
@@ -166,6 +196,9 @@ inline void pairForce(const KernelConfig *cfg, KernelView *v, const UniformHertz
           strain += 0.5 * fs * fs / ks;
       }
     }
+  } else if ((cfg->features & VBOX_FEAT_LEDGER) && v->pairFs[k] != 0.0) {
+    // An elastic-bonded pair whose contact opened.
+    slip = releasedShearEnergy(cfg, mA, mB, v->pairFs[k], seriesStiffness(mA.ks, mB.ks), dUs);
   }
   v->pairFs[k] = fs;
 
@@ -229,6 +262,11 @@ inline void wallForce(const KernelConfig *cfg, KernelView *v, const UniformHertz
   }
   double delta = r - dist;
   if (!touching || delta <= 0.0) {
+    if ((cfg->features & VBOX_FEAT_LEDGER) && v->wallFs[e] != 0.0) {
+      double dUs = wallShearStep(v, p, w, -ny, nx, r - 0.5 * delta, cfg->dt);
+      Material m = materialOf(cfg, v, p);
+      sums.slip += releasedShearEnergy(cfg, m, m, v->wallFs[e], seriesStiffness(m.ks, w->ks), dUs);
+    }
     v->wallFs[e] = 0.0;
     v->wallFx[e] = 0.0;
     v->wallFy[e] = 0.0;
@@ -237,10 +275,8 @@ inline void wallForce(const KernelConfig *cfg, KernelView *v, const UniformHertz
   }
   double sx = -ny, sy = nx;
   double lever = r - 0.5 * delta;
-  double dvx = v->vx[p] - w->vx, dvy = v->vy[p] - w->vy;
-  double vn = dvx * nx + dvy * ny;
-  double vs = dvx * sx + dvy * sy - v->spin[p] * lever;
-  double dUs = vs * cfg->dt;
+  double vn = (v->vx[p] - w->vx) * nx + (v->vy[p] - w->vy) * ny;
+  double dUs = wallShearStep(v, p, w, sx, sy, lever, cfg->dt);
   if (runawayOverlap(delta, -vn * cfg->dt, r))
     flagStatus(v, chunk, VBOX_GUARD_OVERLAP, p);
 

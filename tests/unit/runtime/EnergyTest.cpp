@@ -93,20 +93,18 @@ TEST(Energy, RattlingLinearLatticeErrorShrinksWithTimeStep) {
   EXPECT_GT(residual[0], 8.0 * residual[1]);
 }
 
-// 96 spheres of R 63-77 m (G 2.9 GPa, nu 0.2, undamped) dropped 1.5 km into a box of three
-// walls under gravity for 200 s, Hertz-Mindlin with friction mu. The ledger books the Mindlin
-// shear springs by their trapezoid work, so the residual is integration error and converges.
-// Measured at mu 0.3: -7.4e-4 at DT 0.02 s, -1.0e-4 at 0.01, -2.7e-5 at 0.005 (slip 1.6e15 J);
-// with the strain formula 1/2 F_s^2/k_s it was 3.7e-3, 2.8e-4, -1.6e-3: no convergence.
-double frictionalHertzDropResidual(double mu, double dt, Status *status) {
+// 96 balls of R 63-77 m (density 2500, undamped) dropped 1.5 km into a box of three walls
+// under gravity for 200 s with friction mu: Hertz-Mindlin spheres (G 2.9 GPa, nu 0.2) or
+// linear ones (KN = KS = 1e13 N/m, walls too). Returns the relative residual.
+double frictionalDropResidual(bool hertzModel, double mu, double dt, Status *status) {
   World w;
   runOnOneThread(w);
   EXPECT_EQ(w.setDisk(false), Status::Ok);
-  Material m = hertz(2500.0, 2.9e9, 0.2, mu);
-  const double s = 140.0;
-  EXPECT_EQ(w.createWall(0, 0.0, 0.0, 20.0 * s, 0.0, 1e7, 1e7, mu), Status::Ok);
-  EXPECT_EQ(w.createWall(1, 0.0, 30.0 * s, 0.0, 0.0, 1e7, 1e7, mu), Status::Ok);
-  EXPECT_EQ(w.createWall(2, 20.0 * s, 0.0, 20.0 * s, 30.0 * s, 1e7, 1e7, mu), Status::Ok);
+  Material m = hertzModel ? hertz(2500.0, 2.9e9, 0.2, mu) : linear(2500.0, 1e13, 1e13, mu);
+  const double s = 140.0, k = hertzModel ? 1e7 : 1e13;
+  EXPECT_EQ(w.createWall(0, 0.0, 0.0, 20.0 * s, 0.0, k, k, mu), Status::Ok);
+  EXPECT_EQ(w.createWall(1, 0.0, 30.0 * s, 0.0, 0.0, k, k, mu), Status::Ok);
+  EXPECT_EQ(w.createWall(2, 20.0 * s, 0.0, 20.0 * s, 30.0 * s, k, k, mu), Status::Ok);
   for (int j = 0; j < 8; ++j)
     for (int i = 0; i < 12; ++i)
       addBall(w, s * (1.0 + 1.2 * i + 0.1 * (j % 2)), s * (1.0 + 1.3 * j),
@@ -118,28 +116,36 @@ double frictionalHertzDropResidual(double mu, double dt, Status *status) {
   return w.ledger().relativeResidual();
 }
 
-// Bounds: 2e-4 at DT 0.005 s (7x the measurement) and at least 4x below the DT 0.02 s run
-// (27x measured; second order gives 16x).
+// The ledger books the Mindlin shear springs by their trapezoid work, so the residual is
+// integration error and converges. Measured at mu 0.3: -5.6e-4 at DT 0.02 s, -6.8e-5 at
+// 0.01, -2.0e-5 at 0.005 (slip 1.6e15 J); with the strain formula 1/2 F_s^2/k_s it was
+// 3.7e-3, 2.8e-4, -1.6e-3: no convergence. Bounds: 2e-4 at DT 0.005 s (10x the
+// measurement) and at least 4x below the DT 0.02 s run (27x measured, 16x for second order).
 TEST(Energy, FrictionalHertzResidualConvergesWithTimeStep) {
   Status status;
-  double coarse = frictionalHertzDropResidual(0.3, 0.02, &status);
+  double coarse = frictionalDropResidual(true, 0.3, 0.02, &status);
   EXPECT_EQ(status, Status::Ok);
-  double fine = frictionalHertzDropResidual(0.3, 0.005, &status);
+  double fine = frictionalDropResidual(true, 0.3, 0.005, &status);
   EXPECT_EQ(status, Status::Ok);
   EXPECT_LT(std::fabs(fine), 2e-4);
   EXPECT_GT(std::fabs(coarse), 4.0 * std::fabs(fine));
 }
 
-// Sticking Mindlin springs (mu 100) take energy by hysteresis: k_s follows F_n^(1/3), so a
-// contact loads its shear spring stiffer than it unloads it. Booked as their work this is
-// dissipation (slip 1.6e15 J); booked as 1/2 F_s^2/k_s it left a residual of 0.15 that the
-// guard took for energy from nothing and stopped the run. Measured residual 2.1e-2 at DT
-// 0.01 s (5.8e-3 at 0.005, 1.3e-3 at 0.0025: second order); bound 5e-2.
-TEST(Energy, StickingHertzShearSpringsDissipateWithoutTrippingTheGuard) {
+// Sticking shear springs (mu 100) still carry force when their contact opens; the spring
+// force then drops to 0, and the ledger books what it had (its last half-kick's work, and a
+// linear spring's 1/2 F_s^2/k_s) as dissipation. Sticking Mindlin springs also dissipate by
+// hysteresis (loaded stiffer than unloaded). Measured: Hertz -1.6e-4 at DT 0.01 s (2.1e-2
+// without the opening term; 0.15 with the strain formula, which the guard took for energy
+// from nothing and stopped the run); linear -5.3e-4 at 0.005 s (-0.89 without the opening
+// term). Bounds 1e-3 and 3e-3.
+TEST(Energy, StickingShearSpringsThatOpenAreBookedAsDissipation) {
   Status status;
-  double residual = frictionalHertzDropResidual(100.0, 0.01, &status);
+  double hertzResidual = frictionalDropResidual(true, 100.0, 0.01, &status);
   EXPECT_EQ(status, Status::Ok);
-  EXPECT_LT(std::fabs(residual), 5e-2);
+  EXPECT_LT(std::fabs(hertzResidual), 1e-3);
+  double linearResidual = frictionalDropResidual(false, 100.0, 0.005, &status);
+  EXPECT_EQ(status, Status::Ok);
+  EXPECT_LT(std::fabs(linearResidual), 3e-3);
 }
 
 TEST(Energy, FrictionAndDampingDissipate) {
