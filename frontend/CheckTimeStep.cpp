@@ -447,7 +447,7 @@ void Checker::checkRunPhase(const Command &run) {
       diags_.report(run.nameRange.begin, diag::note_run_starts_here) << run.nameRange;
     }
   }
-  if (phase.dt) checkWallSpeeds(run, *phase.dt);
+  checkWallSpeeds(run, phase.dt);
   lastPhase_ = phase;
   lastWallsVersion_ = wallsVersion_;
   lastGravity_ = gravity_;
@@ -455,24 +455,36 @@ void Checker::checkRunPhase(const Command &run) {
   facts_.phases.push_back(phase);
 }
 
-/// A wall that advances a large part of the smallest radius per step (classifyWallSpeed):
-/// each wall is reported once for a given speed, DT and radius.
-void Checker::checkWallSpeeds(const Command &run, double dt) {
+/// A moving wall: its advance per step against the smallest radius (classifyWallSpeed, at a
+/// fixed DT) and how deep it drives into a resting particle (classifyWallImpact, any DT, SET
+/// FRAC too); each wall is reported once for a given speed, DT and radius.
+void Checker::checkWallSpeeds(const Command &run, std::optional<double> dt) {
   double minRadius = std::numeric_limits<double>::infinity();
   for (size_t i : compactLive(livePopulations_))
     for (double r : populations_[i].radii) minRadius = std::min(minRadius, r);
-  if (!std::isfinite(minRadius)) return;
+  if (!std::isfinite(minRadius) || !lastScene_) return;
   for (auto &[id, w] : walls_) {
     double speed = std::hypot(w.xv, w.yv);
     if (!w.velocityKnown || !w.velocitySetBy || speed == 0) continue;
-    stability::Verdict verdict = stability::classifyWallSpeed(speed, dt, minRadius);
-    auto key = std::tuple(speed, dt, minRadius);
-    if (verdict == stability::Verdict::Stable || w.reportedSpeed == key) continue;
+    auto key = std::tuple(speed, dt.value_or(0.0), minRadius);
+    if (w.reportedSpeed == key) continue;
+    stability::Verdict advance = dt ? stability::classifyWallSpeed(speed, *dt, minRadius) : stability::Verdict::Stable;
+    stability::WallImpact impact = stability::wallImpact(*lastScene_, {w.kn, w.ks, w.fric}, speed);
+    stability::Verdict depth = stability::classifyWallImpact(impact);
+    if (advance == stability::Verdict::Stable && depth == stability::Verdict::Stable) continue;
     w.reportedSpeed = key;
-    bool refused = verdict == stability::Verdict::Refused;
-    diags_.report(run.nameRange.begin, refused ? diag::err_wall_too_fast : diag::warn_wall_fast)
-        << id << speed * dt << dt << minRadius << run.nameRange;
-    diags_.report(w.velocitySetBy->nameRange.begin, diag::note_wall_velocity_here) << id << w.velocitySetBy->range;
+    if (advance != stability::Verdict::Stable) {
+      bool refused = advance == stability::Verdict::Refused;
+      diags_.report(run.nameRange.begin, refused ? diag::err_wall_too_fast : diag::warn_wall_fast)
+          << id << speed * *dt << *dt << minRadius << run.nameRange;
+      diags_.report(w.velocitySetBy->nameRange.begin, diag::note_wall_velocity_here) << id << w.velocitySetBy->range;
+    }
+    if (depth != stability::Verdict::Stable) {
+      bool refused = depth == stability::Verdict::Refused;
+      diags_.report(run.nameRange.begin, refused ? diag::err_wall_impact_through : diag::warn_wall_impact_deep)
+          << id << speed << std::round(impact.overlapRatio * 100.0) / 100.0 << impact.radius << run.nameRange;
+      diags_.report(w.velocitySetBy->nameRange.begin, diag::note_wall_impact_speed) << id << w.velocitySetBy->range;
+    }
   }
 }
 

@@ -222,7 +222,7 @@ private:
   std::vector<size_t> familyMembers(size_t family) const;
   /// What any particle of `family` may hold: each value's range over its members.
   Population familyValues(size_t family) const;
-  void checkWallSpeeds(const Command &run, double dt);
+  void checkWallSpeeds(const Command &run, std::optional<double> dt);
   std::optional<stability::SceneInput> lastScene_;
   std::optional<RunPhaseFacts> lastPhase_;
   unsigned wallsVersion_ = 0, lastWallsVersion_ = 0; // bumped by every WALL command

@@ -80,6 +80,10 @@ double hertzShearStiffness(const HertzContact& c, double normalForce) {
   return mindlinCoefficient(c) * std::cbrt(std::fabs(normalForce));
 }
 
+double hertzImpactOverlap(const HertzContact& c, double mass, double speed) {
+  return std::pow(5.0 * mass * speed * speed / (4.0 * c.hn), 0.4);
+}
+
 void addContactStiffness(StiffnessSum& sum, double kn, double ks, double lever, double kBend) {
   sum.kTran += kn + ks;
   sum.kRot += ks * lever * lever + kBend;
@@ -122,7 +126,7 @@ double hertzDesignForce(const SceneInput& scene, const MaterialKind& self, doubl
   double force = pileForce;
   double v = scene.load.impactSpeed;
   if (v > 0.0) {
-    double overlap = std::pow(5.0 * mass * v * v / (4.0 * c.hn), 0.4);
+    double overlap = hertzImpactOverlap(c, mass, v);
     force = std::max(force, c.hn * overlap * std::sqrt(overlap));
   }
   if (scene.load.overlapRatio > 0.0) {
@@ -370,6 +374,37 @@ Verdict classifyWallSpeed(double speed, double dt, double minRadius) {
   if (travel >= minRadius)
     return Verdict::Refused;
   if (travel > kWallTravelWarnFraction * minRadius)
+    return Verdict::Warned;
+  return Verdict::Stable;
+}
+
+WallImpact wallImpact(const SceneInput& scene, const WallKind& wall, double speed) {
+  WallImpact deepest;
+  if (speed == 0.0)
+    return deepest;
+  for (const MaterialKind& k : scene.kinds) {
+    if (k.radius <= 0.0 || k.density <= 0.0)
+      continue;
+    double mass = particleMass(k.radius, k.density, scene.mass).mass;
+    double overlap = 0.0;
+    if (k.model == ContactModel::Hertz && k.shear > 0.0) {
+      overlap = hertzImpactOverlap(hertzBallWall(k.radius, k.shear, k.poiss, scene.hertzWall),
+                                   mass, std::fabs(speed));
+    } else if (k.model == ContactModel::Linear) {
+      double kn = seriesStiffness(k.kn, wall.kn);
+      if (kn > 0.0)
+        overlap = std::fabs(speed) * std::sqrt(mass / kn);
+    }
+    if (overlap / k.radius > deepest.overlapRatio)
+      deepest = {overlap / k.radius, k.radius};
+  }
+  return deepest;
+}
+
+Verdict classifyWallImpact(const WallImpact& impact) {
+  if (impact.overlapRatio >= 1.0)
+    return Verdict::Refused;
+  if (impact.overlapRatio > kWallImpactWarnRatio)
     return Verdict::Warned;
   return Verdict::Stable;
 }

@@ -69,6 +69,9 @@ double hertzOverlapAtForce(const HertzContact& c, double normalForce);
 double hertzTangentNormalStiffness(const HertzContact& c, double overlap);
 /// Mindlin shear stiffness 2(3⟨G⟩²(1−⟨ν⟩)R̃)^{1/3}/(2−⟨ν⟩)·|F_n|^{1/3}.
 double hertzShearStiffness(const HertzContact& c, double normalForce);
+/// Johnson's largest overlap of a free Hertz impact at approach speed v with effective mass m:
+/// δ_max = (5mv²/(4h_n))^{2/5}.
+double hertzImpactOverlap(const HertzContact& c, double mass, double speed);
 
 // ---------------------------------------------------------------- per particle (§9)
 
@@ -229,6 +232,22 @@ inline constexpr double kWallTravelWarnFraction = 0.1;
 /// The largest DT at which a wall moving at `speed` stays within kWallTravelWarnFraction of
 /// `minRadius` per step; +inf for a wall at rest.
 double wallSpeedTimeStep(double speed, double minRadius);
+
+/// How deep a wall moving at `speed` drives into a resting particle: Johnson's free impact with
+/// the particle's full mass (the wall does not recoil), Hertz δ = (5mv²/(4h_n))^{2/5} with the
+/// scene's wall option, linear δ = v·√(m/k) with k = series(kn, wall kn); the kind it drives
+/// deepest relative to its radius (none without a contact law: a linear wall of kn 0). A
+/// particle backed by others is driven deeper still, so this is the least the wall reaches.
+struct WallImpact {
+  double overlapRatio = 0.0; // δ / R
+  double radius = 0.0;       // m, of that kind
+};
+WallImpact wallImpact(const SceneInput& scene, const WallKind& wall, double speed);
+/// Refused when the impact reaches a full radius: the wall passes the particle's centre and
+/// leaves it on the wall's passive side (PHYSICS §3.2), whatever DT. Warned past half a
+/// radius, where the instability guard counts contacts as deep (outside the contact law).
+Verdict classifyWallImpact(const WallImpact& impact);
+inline constexpr double kWallImpactWarnRatio = 0.5;
 
 /// Refused above `critical`, warned above `safeStep`, else stable.
 Verdict classifyTimeStep(double dt, const SceneEstimate& estimate);

@@ -3,9 +3,12 @@
 # STABILITY-EXPECT: refused
 # Why: the wall advances 2000 m/s x 0.05 s = 100 m per step, more than the 60 m radius: a
 #   particle centre can pass to the wall's passive side in one step and fall through the
-#   one-sided wall (classifyWallSpeed: refused at one radius per step). The impact at
-#   2000 m/s also stiffens the contacts: the time-step check alone gives guaranteed 0.038 s,
-#   critical 0.054 s (warned at DT 0.05). Our engine: stopped by the guard 3 steps into the push.
+#   one-sided wall (classifyWallSpeed: refused at one radius per step). And at any DT the wall
+#   drives 2.98 R deep into a resting 60 m sphere (Johnson, classifyWallImpact: refused; see
+#   fast_wall_fine_dt.py), so SET FRAC is refused too. The impact also stiffens the contacts:
+#   guaranteed 0.038 s, critical 0.054 s (warned at DT 0.05).
+# Observed: through the C ABI the guard stops it 3 steps into the push at DT 0.05; pushed at DT
+#   0.01 or 0.002 s the guard stops it too (a centre reaching the other body within a step).
 START
 SET disk off
 BOX left 0.0 right 2100.0 bottom 0.0 height 1500.0 kn=0e10 ks=0e10 fric 0.00

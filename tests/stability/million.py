@@ -5,7 +5,8 @@
 #   sqrt(m/k_tran) x 0.845 (DAMP 0.4) gives guaranteed 6.95e-3 s, critical 9.8e-3 s.
 #   DT 5e-3 is 0.72 of the guaranteed step. The Hertz step scales with R, and with the
 #   load only as F^(-1/6), so a tenfold smaller particle needs about a tenfold smaller DT.
-# Size: 1e6 particles x 2000 steps; run by the engine benchmarks, not by the unit tests.
+# Size: 1e6 particles x 2000 steps (bench size); the suite runs it with CYC cut to 100 steps
+#   (runners/run_compiled_suite.py SHORT_RUNS: about 20 s, 0.6 GB): residual 2.0e-3, FRAC 0.4 -1.6e-3.
 START
 SET disk off
 BOX left 0.0 right 41000.0 bottom 0.0 height 8000.0 kn=0e10 ks=0e10 fric 0.00

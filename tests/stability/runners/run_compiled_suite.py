@@ -4,14 +4,15 @@
 time-step diagnostic; warned: a time-step warning; refused: a time-step error), and every
 scene that is not refused is compiled and run (`vboxc --run`): it must end normally (exit 0)
 or, for a warned scene only, be stopped by the instability guard (exit 3 and its message).
-No file a run writes may hold NaN or Inf. Prints one table row per script.
+No file a run writes may hold NaN or Inf. Prints one table row per script. Benchmark-size
+scenes (SHORT_RUNS: million.py) run from a copy with every CYC cut to a few steps.
 
 Then every scene that runs is run again with each `SET DT x` replaced by `SET FRAC 0.4`
 (a copy under --work; the script stays as it is): the automatic time step must keep it
 stable (exit 0, |energy residual| below --frac-residual-limit, no NaN or Inf written), and
 the program must report the time steps it used (time_step_min_s/max_s/last_s of summary.json
-and the summary's `time step` line). A scene SET FRAC 0.4 does not keep stable is listed in
-FRAC_GUARD_EXPECTED with the measured reason: the guard must stop it with its message.
+and the summary's `time step` line). A scene the checker refuses at any DT (a wall driving
+through particles) is listed in FRAC_REFUSED_EXPECTED: its FRAC copy must be refused too.
 
 Known disagreements (a checker or compiler gap another area owns) are listed, with the
 reason, in known_disagreements.txt, like lit's XFAIL: such a script is still run and its row
@@ -32,22 +33,22 @@ import time
 
 SUITE_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SEVERITY = {"stable": 0, "warned": 1, "refused": 2}
-# Benchmark-size scenes: checked, not run in the tests (docs/stability.md §4 says why).
 KNOWN_FILE = os.path.join(SUITE_DIR, "known_disagreements.txt")
-CHECK_ONLY = {"million.py": "10^6 particles is benchmark size (bench/engine); checked only"}
+# Benchmark-size scenes run at the suite's size: every CYC cut to this many steps (a copy).
+SHORT_RUNS = {"million.py": 100}  # 10^6 particles: 100 steps here (about 20 s, 0.6 GB), 2000 in bench/engine
+CYC = re.compile(r"^(\s*CYC\s+)\d+", re.IGNORECASE | re.MULTILINE)
 # The checker's stability verdicts: the time step against the scene's critical step, and a
 # moving wall's advance per step against the smallest radius (classifyWallSpeed).
-STABILITY_ERRORS = ("err_time_step_unstable", "err_wall_too_fast")
-STABILITY_WARNINGS = ("warn_time_step_large", "warn_wall_fast")
+STABILITY_ERRORS = ("err_time_step_unstable", "err_wall_too_fast", "err_wall_impact_through")
+STABILITY_WARNINGS = ("warn_time_step_large", "warn_wall_fast", "warn_wall_impact_deep")
 FRAC = 0.4
 SET_DT = re.compile(r"^(\s*SET\b.*?\b)DT\s+[-+0-9.eE]+", re.IGNORECASE | re.MULTILINE)
-# Scenes SET FRAC 0.4 does not keep stable, with the measured reason (docs/stability.md §4):
-# the guard must stop them with its message (never silently); one that runs stable is
-# reported as XPASS without failing, so a fix elsewhere merges cleanly (then delete its line).
-FRAC_GUARD_EXPECTED = {
-    "fast_wall.py": "a 2000 m/s wall: Johnson's Hertz overlap of a 60 m sphere hit at that speed is "
-                    "179 m = 3.0 R; fixed DT 0.01 to 0.002 for the push: the guard stops it; 0.001 and "
-                    "0.0005: it runs with residual 0.87: no DT resolves it",
+# Scenes the checker refuses whatever DT, so at SET FRAC 0.4 too, with the reason
+# (docs/stability.md §4): their FRAC copies must be refused by `vboxc --check`, and are not run.
+FRAC_REFUSED_EXPECTED = {
+    name: "a 2000 m/s wall drives 2.98 R into a resting 60 m sphere (Johnson): it passes particle "
+          "centres whatever DT (err_wall_impact_through)"
+    for name in ("fast_wall.py", "fast_wall_fine_dt.py")
 }
 GUARD_EXIT = 3
 GUARD_TEXT = "instability at step"
@@ -102,21 +103,25 @@ def non_finite_files(out_dir):
 def run_residual(out_dir, stdout):
     """The run's energy residual: the largest |value| of the script's `HIST ID 1 INTERVAL 100
     RESIDUAL` (hist_1.csv: every suite script records it, so a residual that grew and fell
-    back still counts), else energy_residual of summary.json (the end of the run), else the
+    back still counts) and of energy_residual in summary.json (the end of the run), else the
     summary's `energy residual` line; None when there is none."""
+    values = []
     hist = os.path.join(out_dir, "hist_1.csv")
     if os.path.exists(hist):
         with open(hist) as f:
             rows = [line.strip().split(",") for line in f][1:]
-        values = [float(r[1]) for r in rows if len(r) == 2]
-        if values:
-            return max(values, key=lambda v: abs(v) if math.isfinite(v) else math.inf)
+        values += [float(r[1]) for r in rows if len(r) == 2]
     path = os.path.join(out_dir, "summary.json")
     if os.path.exists(path):
         with open(path) as f:
-            return float(json.load(f)["energy_residual"])
-    m = re.search(r"energy residual\s+([-+0-9.eE]+|nan|inf)", stdout)
-    return float(m.group(1)) if m else None
+            values.append(float(json.load(f)["energy_residual"]))
+    else:
+        m = re.search(r"energy residual\s+([-+0-9.eE]+|nan|inf)", stdout)
+        if m:
+            values.append(float(m.group(1)))
+    if not values:
+        return None
+    return max(values, key=lambda v: abs(v) if math.isfinite(v) else math.inf)
 
 
 def known_disagreements():
@@ -135,22 +140,31 @@ def known_disagreements():
 def run_scene(vboxc, script, out_dir, timeout):
     start = time.monotonic()
     done = subprocess.run([vboxc, "--run", script, "--", "-j", "1", "--out", out_dir],
-                          cwd=SUITE_DIR, capture_output=True, text=True, timeout=timeout)
+                          cwd=os.path.dirname(script), capture_output=True, text=True, timeout=timeout)
     return done, time.monotonic() - start
 
 
-def frac_copy(script, frac_dir):
-    """A copy of the script in frac_dir with every `SET ... DT x` made `SET ... FRAC 0.4`; its
-    relative inputs resolve through a link to the suite's inputs/ (LOAD reads inputs/...)."""
+def scene_copy(script, copy_dir, frac):
+    """The script as the suite runs it: itself, or a copy in copy_dir with every `SET ... DT x`
+    made `SET ... FRAC 0.4` (frac) and every CYC cut to SHORT_RUNS steps; a copy's relative
+    inputs resolve through a link to the suite's inputs/ (LOAD reads inputs/...). None when
+    frac and there is no SET DT to replace."""
+    name = os.path.basename(script)
+    if not frac and name not in SHORT_RUNS:
+        return script
     with open(script) as f:
-        text, count = SET_DT.subn(lambda m: f"{m.group(1)}FRAC {FRAC}", f.read())
-    if count == 0:
-        return None
-    os.makedirs(frac_dir, exist_ok=True)
-    link = os.path.join(frac_dir, "inputs")
+        text = f.read()
+    if frac:
+        text, count = SET_DT.subn(lambda m: f"{m.group(1)}FRAC {FRAC}", text)
+        if count == 0:
+            return None
+    if name in SHORT_RUNS:
+        text = CYC.sub(lambda m: f"{m.group(1)}{SHORT_RUNS[name]}", text)
+    os.makedirs(copy_dir, exist_ok=True)
+    link = os.path.join(copy_dir, "inputs")
     if not os.path.islink(link):
         os.symlink(os.path.join(SUITE_DIR, "inputs"), link)
-    path = os.path.join(frac_dir, os.path.basename(script))
+    path = os.path.join(copy_dir, name)
     with open(path, "w") as f:
         f.write(text)
     return path
@@ -177,19 +191,20 @@ def reported_time_steps(out_dir, stdout):
 
 def run_frac(vboxc, name, work, timeout, residual_limit):
     """The scene at SET FRAC 0.4: (row text, problems)."""
-    script = frac_copy(os.path.join(SUITE_DIR, name), os.path.join(work, "frac"))
+    script = scene_copy(os.path.join(SUITE_DIR, name), os.path.join(work, "frac"), frac=True)
     if script is None:
         return "no SET DT to replace", ["no SET DT in the script"]
+    verdict, diag, _, _ = check_verdict(vboxc, script)
+    if name in FRAC_REFUSED_EXPECTED or verdict == "refused":
+        if verdict == "refused" and name in FRAC_REFUSED_EXPECTED:
+            return "refused by the check, not run: " + FRAC_REFUSED_EXPECTED[name], []
+        return f"--check says {verdict}", [f"the FRAC copy's check says {verdict}: " + " | ".join(diag)[:300]]
     out_dir = os.path.join(work, "frac", name[:-3])
     os.makedirs(out_dir, exist_ok=True)
-    start = time.monotonic()
     try:
-        done = subprocess.run([vboxc, "--run", script, "--", "-j", "1", "--out", out_dir],
-                              cwd=os.path.dirname(script), capture_output=True, text=True,
-                              timeout=timeout)
+        done, seconds = run_scene(vboxc, script, out_dir, timeout)
     except subprocess.TimeoutExpired:
         return "timed out", [f"FRAC run exceeded {timeout:.0f} s"]
-    seconds = time.monotonic() - start
     text = done.stdout + done.stderr
     problems = []
     residual = run_residual(out_dir, done.stdout)
@@ -200,12 +215,7 @@ def run_frac(vboxc, name, work, timeout, residual_limit):
     else:
         dt_text = "DT min {:.3g}, max {:.3g}, last {:.3g} s".format(*steps)
     energy = "no residual" if residual is None else f"residual {residual:.2g}"
-    if name in FRAC_GUARD_EXPECTED and done.returncode != 0:
-        if done.returncode != GUARD_EXIT or GUARD_TEXT not in text:
-            problems.append(f"expected the guard to stop it ({FRAC_GUARD_EXPECTED[name]}), "
-                            f"got exit {done.returncode}")
-        note = f"guard stopped it (exit 3, its message), {dt_text}"
-    elif done.returncode != 0:
+    if done.returncode != 0:
         tail = " | ".join(text.strip().splitlines()[-3:])
         problems.append(f"FRAC {FRAC} run exit {done.returncode}: {tail[:300]}")
         note = f"exit {done.returncode}, {dt_text}"
@@ -213,8 +223,6 @@ def run_frac(vboxc, name, work, timeout, residual_limit):
         note = f"ran in {seconds:.1f} s, {energy}, {dt_text}"
         if not (residual is not None and math.isfinite(residual) and abs(residual) < residual_limit):
             problems.append(f"FRAC {FRAC} run without bounded energy: {energy}")
-        elif name in FRAC_GUARD_EXPECTED:
-            note += " (XPASS: stable, delete its FRAC_GUARD_EXPECTED line)"
     bad = non_finite_files(out_dir)
     if bad:
         problems.append("FRAC run wrote NaN/Inf to " + ", ".join(bad))
@@ -257,39 +265,39 @@ def main():
             problems.append("other errors: " + " | ".join(other_errors))
         run_note, exit_code = "not run (refused)", "-"
         if verdict != "refused" and not other_errors:
-            if name in CHECK_ONLY:
-                run_note = "not run: " + CHECK_ONLY[name]
-            else:
-                out_dir = os.path.join(os.path.abspath(args.work), name[:-3])
-                os.makedirs(out_dir, exist_ok=True)
-                try:
-                    done, seconds = run_scene(vboxc, script, out_dir, args.timeout)
-                except subprocess.TimeoutExpired:
-                    problems.append(f"run exceeded {args.timeout:.0f} s")
-                    done = None
-                if done is not None:
-                    exit_code = str(done.returncode)
-                    text = done.stdout + done.stderr
-                    residual = run_residual(out_dir, done.stdout)
-                    energy = ("residual not reported by the compiled program" if residual is None
-                              else f"largest residual {residual:.2g}")
-                    if done.returncode == 0:
-                        run_note = f"ran to the end in {seconds:.1f} s, {energy}"
-                        if verdict == "stable" and not (residual is not None and math.isfinite(residual)
-                                                        and abs(residual) < args.residual_limit):
-                            problems.append(f"stable scene without bounded energy: {energy}")
-                    elif done.returncode == GUARD_EXIT and GUARD_TEXT in text:
-                        guard = next(l for l in text.splitlines() if GUARD_TEXT in l)
-                        run_note = "guard stopped it: " + guard.split("error: ", 1)[-1][:110]
-                        if verdict != "warned":
-                            problems.append("a scene predicted stable blew up")
-                    else:
-                        tail = " | ".join(text.strip().splitlines()[-3:])
-                        run_note = "failed: " + tail[:300]
-                        problems.append(f"exit {done.returncode}: the compiled path cannot run it: {tail[:300]}")
-                    bad = non_finite_files(out_dir)
-                    if bad:
-                        problems.append("NaN/Inf written to " + ", ".join(bad))
+            out_dir = os.path.join(os.path.abspath(args.work), name[:-3])
+            os.makedirs(out_dir, exist_ok=True)
+            run_script = scene_copy(script, os.path.join(os.path.abspath(args.work), "short"), frac=False)
+            try:
+                done, seconds = run_scene(vboxc, run_script, out_dir, args.timeout)
+            except subprocess.TimeoutExpired:
+                problems.append(f"run exceeded {args.timeout:.0f} s")
+                done = None
+            if done is not None:
+                exit_code = str(done.returncode)
+                text = done.stdout + done.stderr
+                residual = run_residual(out_dir, done.stdout)
+                energy = ("residual not reported by the compiled program" if residual is None
+                          else f"largest residual {residual:.2g}")
+                if done.returncode == 0:
+                    run_note = f"ran to the end in {seconds:.1f} s, {energy}"
+                    if name in SHORT_RUNS:
+                        run_note += f" (every CYC cut to {SHORT_RUNS[name]} steps)"
+                    if verdict == "stable" and not (residual is not None and math.isfinite(residual)
+                                                    and abs(residual) < args.residual_limit):
+                        problems.append(f"stable scene without bounded energy: {energy}")
+                elif done.returncode == GUARD_EXIT and GUARD_TEXT in text:
+                    guard = next(l for l in text.splitlines() if GUARD_TEXT in l)
+                    run_note = "guard stopped it: " + guard.split("error: ", 1)[-1][:110]
+                    if verdict != "warned":
+                        problems.append("a scene predicted stable blew up")
+                else:
+                    tail = " | ".join(text.strip().splitlines()[-3:])
+                    run_note = "failed: " + tail[:300]
+                    problems.append(f"exit {done.returncode}: the compiled path cannot run it: {tail[:300]}")
+                bad = non_finite_files(out_dir)
+                if bad:
+                    problems.append("NaN/Inf written to " + ", ".join(bad))
         status = "FAIL: " + "; ".join(problems) if problems else "agrees"
         if problems:
             failures.append(name)
@@ -312,24 +320,21 @@ def main():
         print("unexpected (not as known_disagreements.txt says): " + ", ".join(unexpected))
     frac_failures = []
     if not args.no_frac:
-        frac_scenes = [n for n in scripts if n not in CHECK_ONLY]
-        guard_stops = 0
+        refused = 0
         print(f"\n| script | SET FRAC {FRAC} (every SET DT replaced) | observation |")
         print("|---|---|---|")
-        for name in frac_scenes:
+        for name in scripts:
             note, problems = run_frac(vboxc, name, os.path.abspath(args.work), args.timeout,
                                       args.frac_residual_limit)
             if problems:
                 frac_failures.append(name)
-            stopped = not problems and "guard stopped it" in note
-            if stopped:
-                guard_stops += 1
-            status = ("FAIL: " + "; ".join(problems) if problems
-                      else "not stable, as listed: " + FRAC_GUARD_EXPECTED[name] if stopped else "stable")
+            was_refused = not problems and name in FRAC_REFUSED_EXPECTED
+            refused += was_refused
+            status = "FAIL: " + "; ".join(problems) if problems else "refused, as listed" if was_refused else "stable"
             print(f"| {name} | {note} | {status} |", flush=True)
-        stable = len(frac_scenes) - len(frac_failures) - guard_stops
-        print(f"\n{stable} of {len(frac_scenes)} scenes stable at SET FRAC {FRAC}; "
-              f"{guard_stops} stopped by the guard with its message (FRAC_GUARD_EXPECTED)")
+        stable = len(scripts) - len(frac_failures) - refused
+        print(f"\n{stable} of {len(scripts) - refused} scenes stable at SET FRAC {FRAC}; "
+              f"{refused} refused by the check at any DT (FRAC_REFUSED_EXPECTED)")
         if frac_failures:
             print(f"not as expected at SET FRAC {FRAC}: " + ", ".join(frac_failures))
     return 1 if unexpected or frac_failures else 0

@@ -242,5 +242,45 @@ TEST(Walls, SpeedPerStepAgainstRadius) {
   EXPECT_EQ(classifyWallSpeed(-1200.0, 0.05, 60.0), Verdict::Refused); // one radius per step
 }
 
+/// Johnson's impact of a wall on a resting particle (fast_wall*.py): 60 m Hertz spheres of the
+/// manual, and 1 mm linear discs against a KN 1e12 wall (k 5e11 N/m, m 7.854e-3 kg).
+TEST(Walls, ImpactDepthAgainstRadius) {
+  SceneInput scene;
+  scene.mass = MassConvention::Sphere;
+  MaterialKind k;
+  k.model = ContactModel::Hertz;
+  k.density = 2500.0;
+  k.shear = 2.9e9;
+  k.poiss = 0.2;
+  for (double r : {80.0, 60.0}) {
+    k.radius = r;
+    scene.kinds.push_back(k);
+  }
+  const WallKind wall;
+  // Spheres: δ/R = (5mv²/(4h_n))^{2/5}/R does not depend on R (m ∝ R³, h_n ∝ √R).
+  EXPECT_NEAR(wallImpact(scene, wall, 2000.0).overlapRatio, 2.979249, 1e-6);
+  EXPECT_EQ(classifyWallImpact(wallImpact(scene, wall, 2000.0)), Verdict::Refused);
+  EXPECT_NEAR(wallImpact(scene, wall, -300.0).overlapRatio, 0.653100, 1e-6);
+  EXPECT_EQ(classifyWallImpact(wallImpact(scene, wall, 300.0)), Verdict::Warned);
+  EXPECT_NEAR(wallImpact(scene, wall, 200.0).overlapRatio, 0.472179, 1e-6);
+  EXPECT_EQ(classifyWallImpact(wallImpact(scene, wall, 200.0)), Verdict::Stable);
+  EXPECT_EQ(classifyWallImpact(wallImpact(scene, wall, 2.0)), Verdict::Stable); // the manual
+  // Discs are lighter: at R = 60 m, 0.516 R; the smaller kind is driven deeper (δ/R ∝ R^{-2/5}).
+  scene.mass = MassConvention::Disk;
+  WallImpact disc = wallImpact(scene, wall, 2000.0);
+  EXPECT_NEAR(disc.overlapRatio, 0.516263, 1e-6);
+  EXPECT_EQ(disc.radius, 60.0);
+
+  SceneInput lin;
+  MaterialKind l;
+  l.density = 2500.0;
+  l.kn = l.ks = 1e12;
+  l.radius = 1e-3;
+  lin.kinds.push_back(l);
+  EXPECT_NEAR(wallImpact(lin, WallKind{1e12, 1e12, 0.0}, 1000.0).overlapRatio, 0.1253314, 1e-6);
+  EXPECT_EQ(wallImpact(lin, WallKind{}, 1000.0).overlapRatio, 0.0); // a kn-0 wall carries no force
+  EXPECT_EQ(wallImpact(scene, wall, 0.0).overlapRatio, 0.0);
+}
+
 } // namespace
 } // namespace vbox::stability

@@ -2,8 +2,9 @@
 // lattices) through our engine's C ABI and checks that what the run does agrees with the
 // checker's prediction: every DT predicted stable runs with a small energy residual, every
 // refused DT is stopped by the instability guard, and SET FRAC 0.4 keeps each scene stable.
-// The push deposition (push_disk_on*.py, push_disk_off.py) is built with GEN's placement.
-// For the stiff scenes the largest stable DT is bisected and compared with the estimate.
+// The push deposition (push_disk_on*.py, push_disk_off.py) and the fast-wall push are built
+// with GEN's placement. For the stiff scenes the largest stable DT is bisected and compared
+// with the estimate; with no damping and no friction the residual must shrink with DT.
 #include "generate/GenPlacement.h"
 #include "stability/CriticalTimeStep.h"
 #include "vboxrt.h"
@@ -145,6 +146,8 @@ void expectStopped(const LatticeScene& s, double dt) {
 TEST(EngineSuite, LinearStiff) {
   expectStable(linearStiff(), 5e-8);  // linear_stiff_below.py: stable
   expectStopped(linearStiff(), 2e-7); // linear_stiff_above.py: refused
+  // linear_stiff_at.py: DT at the critical step, warned; the guard stops it (limit 9.08e-8 s).
+  expectStopped(linearStiff(), 1.02e-7);
 }
 
 TEST(EngineSuite, MassRatio) {
@@ -250,25 +253,32 @@ TEST(EngineSuite, BisectedLimitIsWithinTwoOfTheEstimate) {
   }
 }
 
-/// The deposition of push_disk_on.py / push_disk_off.py: GEN 60/80 m Hertz particles in
-/// 4 km x 10 km between the manual's three walls, DAMP 0.4, gravity.
-RunResult pushDeposition(bool disk, double dt, uint64_t steps) {
+/// The manual's pile: GEN up to `num` 60/80 m Hertz particles (DAMP 0.4, frictionless) in
+/// x (10, width), y (10, height) between a floor at y = 10 and walls at x = 10 and x = width,
+/// gravity, a BOX 100 m wider, up to `boxTop`.
+vbox_world* manualPile(bool disk, double dt, double width, double height, double boxTop, uint64_t num) {
   vbox_world* w = vbox_create();
-  vbox_set_box(w, 0.0, 0.0, 4100.0, 11000.0);
+  vbox_set_box(w, 0.0, 0.0, width + 100.0, boxTop);
   vbox_set_param(w, VBOX_PARAM_DISK, disk ? 1.0 : 0.0);
   vbox_set_param(w, VBOX_PARAM_THREADS, 1);
   vbox_set_param(w, VBOX_PARAM_DT, dt);
   vbox_set_param(w, VBOX_PARAM_GRAVITY_Y, -9.8);
   vbox_material m{2500.0, 0.0, 0.4, 0.0, 0.0, 2.9e9, 0.2, VBOX_MODEL_HERTZ};
   vbox_set_default_material(w, &m);
-  vbox_wall_create(w, 0, 0.0, 10.0, 4000.0, 10.0, 0.0, 0.0, 0.0);
-  vbox_wall_create(w, 1, 10.0, 10000.0, 10.0, 10.0, 0.0, 0.0, 0.0);
-  vbox_wall_create(w, 2, 4000.0, 10.0, 4000.0, 10000.0, 0.0, 0.0, 0.0);
-  GenRequest gen{10000, {60.0, 80.0}, 10.0, 4000.0, 10.0, 10000.0};
+  vbox_wall_create(w, 0, 0.0, 10.0, width, 10.0, 0.0, 0.0, 0.0);
+  vbox_wall_create(w, 1, 10.0, height, 10.0, 10.0, 0.0, 0.0, 0.0);
+  vbox_wall_create(w, 2, width, 10.0, width, height, 0.0, 0.0, 0.0);
+  GenRequest gen{num, {60.0, 80.0}, 10.0, width, 10.0, height};
   Random random;
   GenResult placed = placeParticles(gen, {}, random);
   for (std::size_t i = 0; i < placed.x.size(); ++i)
     vbox_add_particle(w, placed.x[i], placed.y[i], placed.r[i], -1, nullptr);
+  return w;
+}
+
+/// The deposition of push_disk_on.py / push_disk_off.py: 4 km x 10 km.
+RunResult pushDeposition(bool disk, double dt, uint64_t steps) {
+  vbox_world* w = manualPile(disk, dt, 4000.0, 10000.0, 11000.0, 10000);
   RunResult r;
   r.status = vbox_cycle(w, steps);
   vbox_energy e;
@@ -321,6 +331,83 @@ TEST(EngineSuite, BisectedLimitOfTheDiscMassDeposition) {
   EXPECT_GE(limit, e.safeStep);
   EXPECT_GE(limit, 0.5 * e.critical);
   EXPECT_LE(limit, 2.0 * e.critical);
+}
+
+/// The push of fast_wall*.py: the manual's pile of spheres in 2 km x 1 km, settled 2000 steps
+/// at DT 0.05, then wall 1 pushed 500 m at `speed` with DT `pushDt`.
+struct WallPush {
+  int status = VBOX_OK;
+  uint64_t particles = 0, behindWall = 0, deepContacts = 0;
+  double relativeResidual = 0.0;
+};
+
+WallPush fastWallPush(double speed, double pushDt) {
+  vbox_world* w = manualPile(false, 0.05, 2000.0, 1000.0, 1500.0, 2000);
+  WallPush r;
+  r.status = vbox_cycle(w, 2000);
+  if (r.status == VBOX_OK) {
+    vbox_set_param(w, VBOX_PARAM_DT, pushDt);
+    vbox_wall_set_velocity(w, 1, speed, 0.0);
+    r.status = vbox_cycle(w, static_cast<uint64_t>(std::llround(500.0 / (speed * pushDt))));
+  }
+  // Wall 1 pushes towards +x: a centre at or left of its line is on its passive side.
+  const double wallX = 10.0 + vbox_wall_travelled(w, 1);
+  vbox_particle_view v;
+  vbox_particles_view(w, &v);
+  r.particles = v.n;
+  for (uint64_t i = 0; i < v.n; ++i)
+    r.behindWall += v.x[i] <= wallX ? 1 : 0;
+  vbox_deep_overlaps deep;
+  vbox_deep_overlaps_get(w, &deep);
+  r.deepContacts = deep.contacts;
+  vbox_energy e;
+  vbox_energy_get(w, &e);
+  r.relativeResidual = e.relativeResidual;
+  vbox_destroy(w);
+  return r;
+}
+
+/// fast_wall_fine_dt.py is refused whatever DT (classifyWallImpact: a 2000 m/s wall drives
+/// 2.98 R into a resting 60 m sphere); the observation behind it: at DT 1e-3 (2 m per step)
+/// the push runs to its end, the guard does not stop it, and particles end behind the wall.
+/// fast_wall_warned.py's 200 m/s (0.47 R) leaves none behind.
+TEST(EngineSuite, FastWallDrivesThroughParticlesAtAnyDt) {
+  WallPush fast = fastWallPush(2000.0, 1e-3);
+  std::printf("2000 m/s, DT 1e-3: status %d, %llu of %llu particles behind wall 1, %llu deep contacts, "
+              "residual %.3g\n", fast.status, (unsigned long long)fast.behindWall,
+              (unsigned long long)fast.particles, (unsigned long long)fast.deepContacts, fast.relativeResidual);
+  EXPECT_EQ(fast.status, VBOX_OK);
+  EXPECT_GT(fast.behindWall, 0u);
+  WallPush slow = fastWallPush(200.0, 1e-3);
+  std::printf("200 m/s, DT 1e-3: status %d, %llu of %llu particles behind wall 1, residual %.3g\n", slow.status,
+              (unsigned long long)slow.behindWall, (unsigned long long)slow.particles, slow.relativeResidual);
+  EXPECT_EQ(slow.status, VBOX_OK);
+  EXPECT_EQ(slow.behindWall, 0u);
+}
+
+/// Issue 6: with no damping and no friction the energy residual is the integration error
+/// alone and must shrink as DT shrinks. The residuals of the same simulated time (`steps` at
+/// DT 0.4 x critical) at DT = 0.4, 0.2, 0.1, 0.05 x the checker's critical step.
+std::vector<double> residualsAsDtHalves(const LatticeScene& s, uint64_t steps) {
+  const double critical = estimate(s).critical;
+  std::vector<double> residuals;
+  for (double f = 0.4; f > 0.04; f /= 2.0) {
+    RunResult r = run(s, f * critical, static_cast<uint64_t>(std::llround(steps * 0.4 / f)));
+    EXPECT_EQ(r.status, VBOX_OK) << s.file << " DT " << f << " x critical: " << r.message;
+    residuals.push_back(r.relativeResidual);
+    std::printf("%s DT %.3g (%.3g x critical): relative residual %.3e\n", s.file.c_str(), f * critical, f,
+                r.relativeResidual);
+  }
+  return residuals;
+}
+
+/// The frictionless, undamped Hertz lattice of hertz_tiny.py: the Hertz force grows from zero
+/// with the overlap, so the leapfrog cycle keeps its second order and every halving divides
+/// the residual by about 4 (measured 3.8-4.0: -8.4e-3, -2.2e-3, -5.8e-4, -1.5e-4).
+TEST(EngineSuite, ResidualShrinksWithDtOnTheHertzLattice) {
+  std::vector<double> r = residualsAsDtHalves(hertzTiny(), 2000);
+  for (std::size_t i = 1; i < r.size(); ++i)
+    EXPECT_GE(std::fabs(r[i - 1]), 3.0 * std::fabs(r[i])) << "halving " << i;
 }
 
 } // namespace

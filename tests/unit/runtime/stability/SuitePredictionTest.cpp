@@ -128,6 +128,7 @@ std::map<std::string, std::function<std::vector<Phase>()>> suite() {
   };
   for (auto [file, dt] : {std::pair{"linear_stiff_below.py", 5e-8},
                           std::pair{"linear_stiff_near.py", 9e-8},
+                          std::pair{"linear_stiff_at.py", 1.02e-7},
                           std::pair{"linear_stiff_above.py", 2e-7}})
     s[file] = [dt] {
       return std::vector{lattice("lattice_r1e-3_u1e-3.dat", {linear(1e-3, 1e12, 2500, 0, 0)},
@@ -149,12 +150,18 @@ std::map<std::string, std::function<std::vector<Phase>()>> suite() {
   s["heavy_overlap.py"] = [] {
     return std::vector{lattice("lattice_r60_u1e-1.dat", {hertz(60, 0, 0)}, M::Sphere, 0, 0.15)};
   };
-  for (auto [file, v] : {std::pair{"fast_wall.py", 2000.0}, std::pair{"fast_wall_warned.py", 200.0}})
-    s[file] = [v] {
+  struct FastWall {
+    const char* file;
+    double speed, pushDt;
+  };
+  for (FastWall f : {FastWall{"fast_wall.py", 2000.0, 0.05}, FastWall{"fast_wall_fine_dt.py", 2000.0, 1e-3},
+                     FastWall{"fast_wall_warned.py", 200.0, 0.05}})
+    s[f.file] = [f] {
       Phase settle = pile(M::Sphere, 990, 0, 0, 0.05);
       Phase push = settle;
-      push.scene.load.impactSpeed = v;
-      push.wallSpeed = v;
+      push.scene.load.impactSpeed = f.speed;
+      push.wallSpeed = f.speed;
+      push.dt = f.pushDt;
       return std::vector{settle, push};
     };
   s["damp0_fric0.py"] = [] {
@@ -214,6 +221,7 @@ TEST(Suite, EveryScriptHasAPredictionThatTheEstimatorGives) {
         for (const MaterialKind& k : p.scene.kinds)
           rMin = std::min(rMin, k.radius);
         v = worse(v, classifyWallSpeed(p.wallSpeed, p.dt, rMin));
+        v = worse(v, classifyWallImpact(wallImpact(p.scene, p.scene.walls.front(), p.wallSpeed)));
       }
       worst = worse(worst, v);
       got.push_back(name(v));
