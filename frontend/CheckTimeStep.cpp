@@ -356,6 +356,7 @@ void Checker::checkRunPhase(const Command &run) {
       gravity_ == lastGravity_ && fastestSpeed_ == lastSpeed_) {
     phase.estimate = lastPhase_->estimate;
     phase.verdict = lastPhase_->verdict;
+    phase.wallSpeeds = lastPhase_->wallSpeeds;
     facts_.phases.push_back(phase);
     return;
   }
@@ -447,7 +448,7 @@ void Checker::checkRunPhase(const Command &run) {
       diags_.report(run.nameRange.begin, diag::note_run_starts_here) << run.nameRange;
     }
   }
-  checkWallSpeeds(run, phase.dt);
+  checkWallSpeeds(run, phase.dt, phase);
   lastPhase_ = phase;
   lastWallsVersion_ = wallsVersion_;
   lastGravity_ = gravity_;
@@ -456,9 +457,10 @@ void Checker::checkRunPhase(const Command &run) {
 }
 
 /// A moving wall: its advance per step against the smallest radius (classifyWallSpeed, at a
-/// fixed DT) and how deep it drives into a resting particle (classifyWallImpact, any DT, SET
-/// FRAC too); each wall is reported once for a given speed, DT and radius.
-void Checker::checkWallSpeeds(const Command &run, std::optional<double> dt) {
+/// fixed DT, recorded in every phase) and how deep it drives into a resting particle
+/// (classifyWallImpact, any DT, SET FRAC too); each wall is reported once for a given speed,
+/// DT and radius.
+void Checker::checkWallSpeeds(const Command &run, std::optional<double> dt, RunPhaseFacts &phase) {
   double minRadius = std::numeric_limits<double>::infinity();
   for (size_t i : compactLive(livePopulations_))
     for (double r : populations_[i].radii) minRadius = std::min(minRadius, r);
@@ -466,9 +468,10 @@ void Checker::checkWallSpeeds(const Command &run, std::optional<double> dt) {
   for (auto &[id, w] : walls_) {
     double speed = std::hypot(w.xv, w.yv);
     if (!w.velocityKnown || !w.velocitySetBy || speed == 0) continue;
+    stability::Verdict advance = dt ? stability::classifyWallSpeed(speed, *dt, minRadius) : stability::Verdict::Stable;
+    if (dt) phase.wallSpeeds.push_back({id, speed * *dt, minRadius, advance});
     auto key = std::tuple(speed, dt.value_or(0.0), minRadius);
     if (w.reportedSpeed == key) continue;
-    stability::Verdict advance = dt ? stability::classifyWallSpeed(speed, *dt, minRadius) : stability::Verdict::Stable;
     stability::WallImpact impact = stability::wallImpact(*lastScene_, {w.kn, w.ks, w.fric}, speed);
     stability::Verdict depth = stability::classifyWallImpact(impact);
     if (advance == stability::Verdict::Stable && depth == stability::Verdict::Stable) continue;
