@@ -1,14 +1,133 @@
-// parallelFor over chunks: the only OpenMP in the project (TEAM.md, TOOLCHAIN.md).
+// parallelFor over chunks and the thread team of a parallel session: the only OpenMP in the
+// project (TEAM.md, TOOLCHAIN.md). Why the team exists: docs/performance.md "Thread team".
 #include "engine/ParallelFor.h"
 
 #include <omp.h>
+#include <sched.h>
+
+#include <atomic>
+#include <chrono>
+#include <exception>
 
 namespace vbox {
+
+namespace {
+
+// How long a waiting thread polls (yielding the CPU between polls) before it sleeps. A step's
+// hand-offs (start of a loop, end of a loop) come within a few microseconds on an idle
+// machine; a wait longer than this is a serial phase (list build, output) or a descheduled
+// partner on a loaded one, where sleeping costs less than polling.
+constexpr std::chrono::microseconds kPollBeforeSleep{50};
+
+// A word that threads wait on until `ready()` holds: poll, then sleep on the word (futex);
+// whoever changes it calls wake(). `sleepers` makes wake() a plain load when nobody sleeps
+// (sequentially consistent on both sides: a sleeper either sees the change or is seen).
+struct WaitWord {
+  std::atomic<uint32_t> value{0};
+  std::atomic<int> sleepers{0};
+
+  template <typename Ready> void waitUntil(Ready &&ready) {
+    if (ready())
+      return;
+    auto start = std::chrono::steady_clock::now();
+    for (unsigned polls = 1;; ++polls) {
+      for (int k = 0; k < 32; ++k) {
+#if defined(__x86_64__) || defined(__i386__)
+        __builtin_ia32_pause();
+#endif
+        if (ready())
+          return;
+      }
+      if (polls % 8 == 0 && std::chrono::steady_clock::now() - start > kPollBeforeSleep)
+        break;
+      sched_yield();
+      if (ready())
+        return;
+    }
+    for (;;) {
+      uint32_t seen = value.load();
+      sleepers.fetch_add(1);
+      if (ready()) {
+        sleepers.fetch_sub(1);
+        return;
+      }
+      value.wait(seen);
+      sleepers.fetch_sub(1);
+      if (ready())
+        return;
+    }
+  }
+
+  void wake() {
+    if (sleepers.load() > 0)
+      value.notify_all();
+  }
+};
+
+// The team of one parallel session: thread 0 (the caller) posts loops, threads 1.. run their
+// share of every loop. `start` counts posted loops, `finished` the workers done with the
+// current one.
+struct Team {
+  int size = 1;
+  WaitWord start, finished;
+  void (*task)(void *, uint64_t) = nullptr;
+  void *closure = nullptr;
+  uint64_t nChunks = 0;
+  bool quit = false;
+
+  // Thread `member`'s contiguous share of the chunks, as OpenMP's schedule(static) gives it.
+  void runShare(int member) {
+    uint64_t n = nChunks, t = static_cast<uint64_t>(size), m = static_cast<uint64_t>(member);
+    uint64_t begin = n * m / t, end = n * (m + 1) / t;
+    for (uint64_t c = begin; c < end; ++c)
+      task(closure, c);
+  }
+
+  void post(void (*f)(void *, uint64_t), void *c, uint64_t n) {
+    task = f;
+    closure = c;
+    nChunks = n;
+    finished.value.store(0);
+    start.value.fetch_add(1);
+    start.wake();
+    runShare(0);
+    const uint32_t workers = static_cast<uint32_t>(size - 1);
+    finished.waitUntil([&] { return finished.value.load() == workers; });
+  }
+
+  void serve(int member) {
+    uint32_t done = 0;
+    for (;;) {
+      start.waitUntil([&] { return start.value.load() != done; });
+      done = start.value.load();
+      if (quit)
+        return;
+      runShare(member);
+      finished.value.fetch_add(1);
+      finished.wake();
+    }
+  }
+
+  void dismiss() {
+    quit = true;
+    start.value.fetch_add(1);
+    start.wake();
+  }
+};
+
+thread_local Team *postingTeam = nullptr; // set on thread 0 while its session runs
+thread_local bool teamWorker = false;     // set on threads 1.. while they serve
+
+} // namespace
 
 void parallelForChunks(uint64_t nChunks, int threads, void (*task)(void *, uint64_t),
                        void *closure) {
   int64_t n = static_cast<int64_t>(nChunks);
-  if (threads == 1 || n <= 1) {
+  if (postingTeam && n > 1) {
+    postingTeam->post(task, closure, nChunks);
+    return;
+  }
+  if (threads == 1 || n <= 1 || postingTeam || teamWorker) {
     for (int64_t c = 0; c < n; ++c)
       task(closure, static_cast<uint64_t>(c));
     return;
@@ -17,6 +136,37 @@ void parallelForChunks(uint64_t nChunks, int threads, void (*task)(void *, uint6
 #pragma omp parallel for schedule(static) num_threads(t)
   for (int64_t c = 0; c < n; ++c)
     task(closure, static_cast<uint64_t>(c));
+}
+
+void parallelSessionRun(int threads, void (*body)(void *), void *closure) {
+  int t = threads > 0 ? threads : omp_get_max_threads();
+  if (t <= 1 || postingTeam || teamWorker || omp_in_parallel()) {
+    body(closure);
+    return;
+  }
+  Team team;
+  std::exception_ptr error;
+#pragma omp parallel num_threads(t)
+  {
+    int member = omp_get_thread_num();
+    if (member == 0) {
+      team.size = omp_get_num_threads();
+      postingTeam = &team;
+      try {
+        body(closure);
+      } catch (...) {
+        error = std::current_exception();
+      }
+      postingTeam = nullptr;
+      team.dismiss();
+    } else {
+      teamWorker = true;
+      team.serve(member);
+      teamWorker = false;
+    }
+  }
+  if (error)
+    std::rethrow_exception(error);
 }
 
 int defaultThreadCount() { return omp_get_max_threads(); }

@@ -1,4 +1,5 @@
-// parallelFor over chunks: the runtime's only parallel loop (implemented in ParallelFor.cpp).
+// parallelFor over chunks, and parallel sessions that keep one thread team for many loops: the
+// runtime's only parallel loops (implemented in ParallelFor.cpp).
 #ifndef VBOX_ENGINE_PARALLELFOR_H
 #define VBOX_ENGINE_PARALLELFOR_H
 
@@ -19,6 +20,20 @@ template <typename F> void parallelFor(uint64_t nChunks, int threads, F &&f) {
   parallelForChunks(nChunks, threads,
                     [](void *c, uint64_t chunk) { (*static_cast<Fn *>(c))(chunk); },
                     const_cast<void *>(static_cast<const void *>(&f)));
+}
+
+/// Run body(closure) on the calling thread with `threads` threads (0: the OpenMP default)
+/// standing by: every parallelFor it issues runs on that team, whose threads wait for the next
+/// loop by polling briefly before they sleep, instead of a new OpenMP region per loop (whose
+/// threads sleep between loops: a wake-up per loop). Results are those of parallelFor.
+/// Exceptions thrown by the body propagate after the team has stopped.
+void parallelSessionRun(int threads, void (*body)(void *), void *closure);
+
+/// Convenience over a callable `f()`.
+template <typename F> void parallelSession(int threads, F &&f) {
+  using Fn = std::remove_reference_t<F>;
+  parallelSessionRun(threads, [](void *c) { (*static_cast<Fn *>(c))(); },
+                     const_cast<void *>(static_cast<const void *>(&f)));
 }
 
 /// Number of threads the OpenMP runtime would use by default.

@@ -1015,19 +1015,26 @@ Status World::runUntil(uint64_t maxSteps, const std::function<bool()> &done) {
   vbox_chunk_kernel forces = usedSpecialised_ ? specialisedForces_ : vbox_kernel_contact_forces;
   vbox_chunk_kernel integrate = usedSpecialised_ ? specialisedIntegrate_ : vbox_kernel_integrate;
   saveGood();
-  for (uint64_t k = 0; k < maxSteps && !done(); ++k) {
-    if (params_.frac > 0.0 && (listDirty_ || k == 0)) {
-      double crit = criticalTimeStep();
-      if (!(crit < INFINITY))
-        return fail(Status::InvalidInput, "SET FRAC: no stiffness to estimate a time step from");
-      params_.dt = cfg.dt = std::min(params_.frac * crit, movingWallTimeStep());
+  // One thread team for the whole run: a step's four loop hand-offs cost a short poll
+  // instead of a thread wake-up each (docs/performance.md "Thread team").
+  Status status = Status::Ok;
+  parallelSession(plan_.threads, [&] {
+    for (uint64_t k = 0; k < maxSteps && !done(); ++k) {
+      if (params_.frac > 0.0 && (listDirty_ || k == 0)) {
+        double crit = criticalTimeStep();
+        if (!(crit < INFINITY)) {
+          status = fail(Status::InvalidInput, "SET FRAC: no stiffness to estimate a time step from");
+          return;
+        }
+        params_.dt = cfg.dt = std::min(params_.frac * crit, movingWallTimeStep());
+      }
+      if (status = stepOnce(cfg, forces, integrate); status != Status::Ok)
+        return;
+      if (observer_ && observer_())
+        return;
     }
-    if (Status s = stepOnce(cfg, forces, integrate); s != Status::Ok)
-      return s;
-    if (observer_ && observer_())
-      break;
-  }
-  return Status::Ok;
+  });
+  return status;
 }
 
 Status World::cycle(uint64_t steps) {
