@@ -133,6 +133,7 @@ inline void pairForce(const KernelConfig *cfg, KernelView *v, const UniformHertz
     }
     fn = c.fn;
     ks = c.ks;
+    double compliance = shearCompliance(ks);
     double fsTrial = shearIncrement(v->pairFs[k], ks, dUs);
     if (contactBonded) {
       ContactBondResult r = contactBond(fn, fsTrial, bond->fnc, bond->fsc, mu);
@@ -144,14 +145,14 @@ inline void pairForce(const KernelConfig *cfg, KernelView *v, const UniformHertz
         if (cfg->features & VBOX_FEAT_LEDGER) {
           double kn = seriesStiffness(mA.kn, mB.kn);
           double before = (kn > 0.0 ? 0.5 * c.fn * c.fn / kn : 0.0) +
-                          (ks > 0.0 ? 0.5 * fsTrial * fsTrial / ks : 0.0);
+                          0.5 * fsTrial * fsTrial * compliance;
           double after = (kn > 0.0 ? 0.5 * fn * fn / kn : 0.0) +
-                         (ks > 0.0 ? 0.5 * fs * fs / ks : 0.0);
+                         0.5 * fs * fs * compliance;
           sums.bondBreak += before - after;
         }
       }
     } else {
-      fs = coulombSlip(v->pairFs[k], fsTrial, ks, dUs, mu, fn, &slip);
+      fs = coulombSlip(v->pairFs[k], fsTrial, compliance, dUs, mu, fn, &slip);
     }
     if (cfg->features & VBOX_FEAT_LEDGER) {
       if (hertz)
@@ -160,8 +161,7 @@ inline void pairForce(const KernelConfig *cfg, KernelView *v, const UniformHertz
         double kn = seriesStiffness(mA.kn, mB.kn);
         strain = kn > 0.0 ? 0.5 * fn * fn / kn : 0.0;
       }
-      if (ks > 0.0)
-        strain += 0.5 * fs * fs / ks;
+      strain += 0.5 * fs * fs * compliance;
     }
   }
   v->pairFs[k] = fs;
@@ -259,16 +259,16 @@ inline void wallForce(const KernelConfig *cfg, KernelView *v, const UniformHertz
     strain = kn > 0.0 ? 0.5 * c.fn * c.fn / kn : 0.0;
   }
   double slip = 0.0;
-  double fs = coulombSlip(v->wallFs[e], shearIncrement(v->wallFs[e], c.ks, dUs), c.ks, dUs,
-                          mu, c.fn, &slip);
+  double compliance = shearCompliance(c.ks);
+  double fs = coulombSlip(v->wallFs[e], shearIncrement(v->wallFs[e], c.ks, dUs), compliance,
+                          dUs, mu, c.fn, &slip);
   v->wallFs[e] = fs;
   double fx = c.fn * nx + fs * sx, fy = c.fn * ny + fs * sy;
   v->wallFx[e] = fx;
   v->wallFy[e] = fy;
   v->wallM[e] = -lever * fs;
   if (cfg->features & VBOX_FEAT_LEDGER) {
-    if (c.ks > 0.0)
-      strain += 0.5 * fs * fs / c.ks;
+    strain += 0.5 * fs * fs * compliance;
     sums.contactStrain += strain;
     sums.slip += slip;
     sums.wallWork += (fx * w->vx + fy * w->vy) * cfg->dt;
