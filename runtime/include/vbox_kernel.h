@@ -40,7 +40,7 @@ enum { VBOX_BOND_CONTACT = 1u, VBOX_BOND_ELASTIC = 2u };
 enum {
   VBOX_LEDGER_CONTACT_STRAIN = 0, /* J, contacts' elastic energy at x^n (§10) */
   VBOX_LEDGER_BOND_STRAIN,        /* J, elastic bonds' strain energy */
-  VBOX_LEDGER_SLIP,               /* J this step, friction dissipation */
+  VBOX_LEDGER_SLIP,               /* J this step, shear springs' dissipation (EnergyLedger.h) */
   VBOX_LEDGER_BOND_BREAK,         /* J this step, strain energy lost when bonds broke */
   VBOX_LEDGER_WALL_WORK,          /* J this step, work of moving walls on balls */
   VBOX_LEDGER_KINETIC,            /* J, kinetic energy at t^n, 1/2 m v^{n-1/2} v^{n+1/2} */

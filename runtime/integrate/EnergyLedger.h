@@ -10,7 +10,9 @@ namespace vbox {
 struct EnergyLedger {
   // State at the last step, J.
   double kinetic = 0.0, gravity = 0.0, contactStrain = 0.0, bondStrain = 0.0;
-  // Accumulated since the ledger started, J.
+  // Accumulated since the ledger started, J. slip: what the shear springs took and did not
+  // give back (Coulomb slip, a spring's loss when its contact opens; for Hertz-Mindlin their
+  // whole work, docs/physics.md "Shear springs").
   double slip = 0.0, damping = 0.0, bondBreak = 0.0;
   double wallWork = 0.0, prescribedWork = 0.0;
   /// Energy changed by commands between cycles (INI, PROP, BOND, DEL ...), J.
