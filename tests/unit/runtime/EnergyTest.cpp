@@ -75,9 +75,10 @@ TEST(Energy, BoundedLinearLatticeKeepsEnergyAtHalfTheCriticalStep) {
 // energy grows: leapfrog's integration error, not the ledger's (LAMMPS's velocity Verlet on
 // this scene follows the same trajectory and gains as much, docs/physics.md §10). It shrinks
 // faster than (DT)^2: over the same 1.64 ms, measured |residual| 0.17 at 0.35 of the
-// critical step and 1.6e-4 at 0.125 (0.077 and 1.8e-3 from the suite's LOAD file, whose
-// rounding starts another trajectory of this chaotic rattle). Bounds: the finer run below
-// 5e-3, and at least 8x (the (0.35/0.125)^2 of a second-order error) below the coarser.
+// critical step and 1.6e-4 at 0.125. The rattle is chaotic, so rounding picks the
+// trajectory: over six starts (the suite's LOAD file, centres moved by 1e-12 to 1e-11 m)
+// 0.077-0.17 and 1.5e-4-2.0e-3, ratio 43 or more. Bounds: the finer run below 5e-3, and at
+// least 8x (the (0.35/0.125)^2 of a second-order error) below the coarser.
 TEST(Energy, RattlingLinearLatticeErrorShrinksWithTimeStep) {
   double residual[2];
   const double fraction[2] = {0.35, 0.125};
