@@ -55,10 +55,10 @@ double boundedLinearLattice(World &w, double press) {
 }
 
 // Walls pressed 2 um in keep the lattice's contacts closed (about 0.01 contact onsets a
-// step): a linear elastic system, whose energy leapfrog keeps. Measured |residual| 1.1e-4
-// after 20,000 steps at half the critical step, not growing (LAMMPS, the same scene: within
-// 9e-4 of its start, bounded, with its full-step kinetic energy); the bound 1e-3 leaves a
-// margin of 9 for another rounding's trajectory.
+// step): a linear elastic system, whose energy leapfrog keeps. Measured |residual| 4.3e-5
+// after 20,000 steps at half the critical step, not growing, and the same to 1 % with the
+// centres moved by up to 1e-10 m (1.1e-4 from the suite's LOAD file; LAMMPS on that: within
+// 9e-4 of its start, bounded, with its full-step kinetic energy). Bound 1e-3.
 TEST(Energy, BoundedLinearLatticeKeepsEnergyAtHalfTheCriticalStep) {
   World w;
   double critical = boundedLinearLattice(w, 2e-6);
