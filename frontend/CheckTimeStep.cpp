@@ -449,6 +449,7 @@ void Checker::checkRunPhase(const Command &run) {
     }
   }
   checkWallSpeeds(run, phase.dt, phase);
+  checkGenCollapses(run, phase.dt);
   lastPhase_ = phase;
   lastWallsVersion_ = wallsVersion_;
   lastGravity_ = gravity_;
@@ -489,6 +490,49 @@ void Checker::checkWallSpeeds(const Command &run, std::optional<double> dt, RunP
       diags_.report(w.velocitySetBy->nameRange.begin, diag::note_wall_impact_speed) << id << w.velocitySetBy->range;
     }
   }
+}
+
+/// The runs under gravity after a GEN while its loose pack collapses onto the settled pile
+/// (stability::genCollapse), until its top has landed; reported once, judged at a fixed DT
+/// (SET FRAC follows the running estimate, so its runs are not judged).
+void Checker::checkGenCollapses(const Command &run, std::optional<double> dt) {
+  if (gravity_ == 0 || !lastScene_) return;
+  const auto *cyc = run.kind == CommandKind::Cyc ? static_cast<const CycCmd *>(&run) : nullptr;
+  double duration = cyc && cyc->steps && dt ? double(cyc->steps->value) * *dt : INFINITY; // IMPLE: until it ends
+  std::vector<PendingCollapse> falling;
+  for (PendingCollapse &gen : pendingCollapses_) {
+    gen.fallTime += duration;
+    if (!dt) continue;
+    const Population pop = familyValues(gen.population);
+    stability::SceneInput pile;
+    pile.mass = lastScene_->mass;
+    pile.load.gravity = gravity_;
+    // The deepest, fastest impact the values it may hold allow: heaviest, softest, least damped.
+    for (double r : pop.radii) {
+      stability::MaterialKind k;
+      k.model = pop.maybeHertz ? stability::ContactModel::Hertz : stability::ContactModel::Linear;
+      k.density = pop.density.hi;
+      k.shear = pop.shear.everSet() ? pop.shear.lo : 0.0;
+      k.poiss = pop.poiss.everSet() ? pop.poiss.lo : 0.0;
+      k.kn = pop.kn.everSet() ? pop.kn.lo : 0.0;
+      k.radius = r;
+      k.damp = pop.damp.everSet() ? std::max(0.0, pop.damp.lo) : 0.0;
+      pile.kinds.push_back(k);
+    }
+    stability::GenCollapse c = stability::genCollapse(pile, gen.region, *dt, gen.fallTime);
+    if (c.verdict == stability::Verdict::Stable) {
+      if (!c.fallComplete) falling.push_back(gen);
+      continue;
+    }
+    bool refused = c.verdict == stability::Verdict::Refused;
+    auto two = [](double v) { return std::round(v * 100.0) / 100.0; };
+    diags_.report(run.nameRange.begin, refused ? diag::err_gen_collapse_through : diag::warn_gen_collapse_fast)
+        << int64_t(std::llround(c.drop)) << int64_t(std::llround(c.speed)) << two(c.overlapRatio) << *dt << two(c.closingRatio)
+        << stability::roundStepDown(c.resolvedStep) << run.nameRange;
+    diags_.report(gen.gen->nameRange.begin, diag::note_gen_collapse_here)
+        << two(c.placedFraction) << pile.load.packing << gen.gen->range;
+  }
+  pendingCollapses_ = std::move(falling);
 }
 
 } // namespace vbox

@@ -548,6 +548,11 @@ void Checker::checkGen(const GenCmd &c) {
       p.yLow = std::max(p.yLow, box_->bottom);
       p.yHigh = std::min(p.yHigh, box_->top);
     }
+    if (c.num && width > 0 && p.yHigh > p.yLow) {
+      stability::GenRegion region{double(c.num->value), {}, width, p.yHigh - p.yLow};
+      for (const Num &r : c.radii) region.radii.push_back(r.value);
+      pendingCollapses_.push_back({&c, populations_.size(), std::move(region)});
+    }
     // GEN stops when the region is full, so the pile is at most what NUM
     // particles fill across the region's width (random packing, area fraction 0.85).
     if (c.num && width > 0) {

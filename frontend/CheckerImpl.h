@@ -6,6 +6,7 @@
 #include "Checker.h"
 
 #include "io/SavFormat.h"
+#include "stability/GenCollapse.h"
 #include "stability/PackTimeStep.h"
 
 #include <limits>
@@ -228,6 +229,16 @@ private:
   unsigned wallsVersion_ = 0, lastWallsVersion_ = 0; // bumped by every WALL command
   double lastGravity_ = 0, lastSpeed_ = 0;
   stability::SceneEstimate lastEstimate_;
+  /// GENs whose pack has not run under gravity yet: its collapse onto the settled pile is judged
+  /// at the first run with gravity (stability::genCollapse, at a fixed DT).
+  struct PendingCollapse {
+    const GenCmd *gen;
+    size_t population;
+    stability::GenRegion region;
+    double fallTime = 0; // s run under gravity since the GEN
+  };
+  std::vector<PendingCollapse> pendingCollapses_;
+  void checkGenCollapses(const Command &run, std::optional<double> dt);
 };
 
 } // namespace vbox

@@ -15,6 +15,7 @@ set(fuzzer "${CMAKE_CURRENT_BINARY_DIR}/vboxc-frontend-fuzzer")
 # The runtime rules the checker calls (time step, RANGE, the LOAD reader), compiled with it.
 set(runtime_src "${CMAKE_SOURCE_DIR}/runtime/stability/CriticalTimeStep.cpp"
     "${CMAKE_SOURCE_DIR}/runtime/stability/PackTimeStep.cpp"
+    "${CMAKE_SOURCE_DIR}/runtime/stability/GenCollapse.cpp"
     "${CMAKE_SOURCE_DIR}/runtime/select/Selector.cpp" "${CMAKE_SOURCE_DIR}/runtime/generate/LoadXyr.cpp"
     "${CMAKE_SOURCE_DIR}/runtime/io/AtomicFile.cpp" "${CMAKE_SOURCE_DIR}/runtime/io/IoStatus.cpp"
     "${CMAKE_SOURCE_DIR}/runtime/io/SavReader.cpp" "${CMAKE_SOURCE_DIR}/runtime/io/SavWriter.cpp")

@@ -19,3 +19,8 @@ endif()
 add_executable(pack_time_step_tests PackTimeStepTest.cpp)
 target_link_libraries(pack_time_step_tests PRIVATE vboxrt_stability GTest::gtest_main)
 gtest_discover_tests(pack_time_step_tests)
+
+# The collapse of a generated pack under gravity (GenCollapse.h; used by vboxc --check).
+add_executable(gen_collapse_tests GenCollapseTest.cpp)
+target_link_libraries(gen_collapse_tests PRIVATE vboxrt_stability GTest::gtest_main)
+gtest_discover_tests(gen_collapse_tests)
