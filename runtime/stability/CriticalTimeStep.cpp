@@ -402,7 +402,7 @@ WallImpact wallImpact(const SceneInput& scene, const WallKind& wall, double spee
 }
 
 Verdict classifyWallImpact(const WallImpact& impact) {
-  if (impact.overlapRatio >= 1.0)
+  if (impact.overlapRatio > kWallImpactRefuseRatio)
     return Verdict::Refused;
   if (impact.overlapRatio > kWallImpactWarnRatio)
     return Verdict::Warned;

@@ -237,17 +237,19 @@ double wallSpeedTimeStep(double speed, double minRadius);
 /// the particle's full mass (the wall does not recoil), Hertz δ = (5mv²/(4h_n))^{2/5} with the
 /// scene's wall option, linear δ = v·√(m/k) with k = series(kn, wall kn); the kind it drives
 /// deepest relative to its radius (none without a contact law: a linear wall of kn 0). A
-/// particle backed by others is driven deeper still, so this is the least the wall reaches.
+/// particle backed by a pack is driven deeper still (measured: about twice as deep).
 struct WallImpact {
   double overlapRatio = 0.0; // δ / R
   double radius = 0.0;       // m, of that kind
 };
 WallImpact wallImpact(const SceneInput& scene, const WallKind& wall, double speed);
-/// Refused when the impact reaches a full radius: the wall passes the particle's centre and
-/// leaves it on the wall's passive side (PHYSICS §3.2), whatever DT. Warned past half a
-/// radius, where the instability guard counts contacts as deep (outside the contact law).
+/// Refused past half a radius: a particle backed by the pack then reaches the wall's line, and
+/// the wall leaves it on its passive side (PHYSICS §3.2) whatever DT (fast_wall*.py: 0.51 R
+/// free keeps every particle, 0.56 R loses 3 of 75 through the wall). Warned past a quarter,
+/// where backed contacts pass R/2 (the guard's deep contacts, outside the contact law).
 Verdict classifyWallImpact(const WallImpact& impact);
-inline constexpr double kWallImpactWarnRatio = 0.5;
+inline constexpr double kWallImpactRefuseRatio = 0.5;
+inline constexpr double kWallImpactWarnRatio = 0.25;
 
 /// Refused above `critical`, warned above `safeStep`, else stable.
 Verdict classifyTimeStep(double dt, const SceneEstimate& estimate);

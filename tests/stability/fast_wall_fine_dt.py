@@ -5,7 +5,7 @@
 # Why: the wall advances 2 m per step, a thirtieth of the 60 m radius (classifyWallSpeed: no
 #   warning), and the impact's stiffening gives critical 0.054 s (DT 1e-3 passes). But a wall
 #   at 2000 m/s drives 2.98 R deep into a resting 60 m sphere (Johnson: (5mv²/(4h_n))^{2/5} =
-#   179 m; classifyWallImpact: refused at one radius), so it passes particle centres and leaves
+#   179 m; classifyWallImpact: refused above R/2), so it passes particle centres and leaves
 #   them on its passive side whatever DT: no DT resolves it.
 # Observed: refused, so not compiled; through the C ABI (EngineSuite.FastWallDrivesThrough...)
 #   the push at DT 1e-3 runs to the end without a guard stop or deep-contact warning and leaves

@@ -2,14 +2,15 @@
 # a 2 km x 1 km pile of the manual's 60/80 m Hertz spheres pushed by wall 1 at 200.0 m/s.
 # STABILITY-EXPECT: warned
 # Why: the wall advances 200 m/s x 0.05 s = 10 m per step, a sixth of the 60 m radius
-#   (classifyWallSpeed: warned above a tenth). Its impacts (Johnson: 3.99e12 N on a 60 m
-#   sphere) raise the contact stiffness: time-step check guaranteed 0.060 s, critical 0.085 s,
-#   so DT 0.05 itself passes.
+#   (classifyWallSpeed: warned above a tenth), and drives a resting 60 m sphere 0.47 R deep
+#   (Johnson: 28 m; classifyWallImpact: warned above R/4, refused above R/2). Its impacts
+#   (3.99e12 N on a 60 m sphere) raise the contact stiffness: guaranteed 0.060 s, critical
+#   0.085 s, so DT 0.05 itself passes.
 # Observed: LAMMPS, a 60 m sphere hitting another at 200 m/s, undamped: gains energy above
 #   0.216..0.221 s; at 2 m/s above 0.498..0.509 s (both above the predicted critical steps).
-#   Our engine runs it to the end (residual 4.3e-3): a 200 m/s Hertz impact on a 60 m sphere
-#   overlaps 28 m = 0.47 R even when resolved exactly (Johnson), and the guard counts such
-#   physically deep contacts and warns instead of stopping (docs/physics.md).
+#   Our engine runs it to the end (residual 4.3e-3); the pile behind the struck spheres drives
+#   contacts to 0.90 R (52 counted as physically deep by the guard, which warns), and no
+#   particle passes the wall (also at DT 1e-3; at 250 m/s 3 do: fast_wall_250.py).
 START
 SET disk off
 BOX left 0.0 right 2100.0 bottom 0.0 height 1500.0 kn=0e10 ks=0e10 fric 0.00

@@ -46,9 +46,9 @@ SET_DT = re.compile(r"^(\s*SET\b.*?\b)DT\s+[-+0-9.eE]+", re.IGNORECASE | re.MULT
 # Scenes the checker refuses whatever DT, so at SET FRAC 0.4 too, with the reason
 # (docs/stability.md §4): their FRAC copies must be refused by `vboxc --check`, and are not run.
 FRAC_REFUSED_EXPECTED = {
-    name: "a 2000 m/s wall drives 2.98 R into a resting 60 m sphere (Johnson): it passes particle "
-          "centres whatever DT (err_wall_impact_through)"
-    for name in ("fast_wall.py", "fast_wall_fine_dt.py")
+    name: "the wall drives a resting 60 m sphere past R/2 (Johnson; a backed one twice as deep): it "
+          "passes particle centres whatever DT (err_wall_impact_through)"
+    for name in ("fast_wall.py", "fast_wall_fine_dt.py", "fast_wall_250.py")
 }
 GUARD_EXIT = 3
 GUARD_TEXT = "instability at step"

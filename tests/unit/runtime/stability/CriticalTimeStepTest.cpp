@@ -261,10 +261,11 @@ TEST(Walls, ImpactDepthAgainstRadius) {
   EXPECT_NEAR(wallImpact(scene, wall, 2000.0).overlapRatio, 2.979249, 1e-6);
   EXPECT_EQ(classifyWallImpact(wallImpact(scene, wall, 2000.0)), Verdict::Refused);
   EXPECT_NEAR(wallImpact(scene, wall, -300.0).overlapRatio, 0.653100, 1e-6);
-  EXPECT_EQ(classifyWallImpact(wallImpact(scene, wall, 300.0)), Verdict::Warned);
+  EXPECT_EQ(classifyWallImpact(wallImpact(scene, wall, 250.0)), Verdict::Refused); // 0.56 R
   EXPECT_NEAR(wallImpact(scene, wall, 200.0).overlapRatio, 0.472179, 1e-6);
-  EXPECT_EQ(classifyWallImpact(wallImpact(scene, wall, 200.0)), Verdict::Stable);
-  EXPECT_EQ(classifyWallImpact(wallImpact(scene, wall, 2.0)), Verdict::Stable); // the manual
+  EXPECT_EQ(classifyWallImpact(wallImpact(scene, wall, 200.0)), Verdict::Warned);
+  EXPECT_EQ(classifyWallImpact(wallImpact(scene, wall, 50.0)), Verdict::Stable); // 0.16 R
+  EXPECT_EQ(classifyWallImpact(wallImpact(scene, wall, 2.0)), Verdict::Stable);  // the manual
   // Discs are lighter: at R = 60 m, 0.516 R; the smaller kind is driven deeper (δ/R ∝ R^{-2/5}).
   scene.mass = MassConvention::Disk;
   WallImpact disc = wallImpact(scene, wall, 2000.0);

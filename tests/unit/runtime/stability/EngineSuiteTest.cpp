@@ -367,22 +367,23 @@ WallPush fastWallPush(double speed, double pushDt) {
   return r;
 }
 
-/// fast_wall_fine_dt.py is refused whatever DT (classifyWallImpact: a 2000 m/s wall drives
-/// 2.98 R into a resting 60 m sphere); the observation behind it: at DT 1e-3 (2 m per step)
-/// the push runs to its end, the guard does not stop it, and particles end behind the wall.
-/// fast_wall_warned.py's 200 m/s (0.47 R) leaves none behind.
+/// fast_wall_fine_dt.py and fast_wall_250.py are refused whatever DT (classifyWallImpact: a
+/// 2000 m/s wall drives a resting 60 m sphere 2.98 R deep, a 250 m/s one 0.56 R); the
+/// observation behind it: at DT 1e-3 (R/30 and R/240 per step) the push runs to its end, the
+/// guard does not stop it, and particles end behind the wall. fast_wall_warned.py's 200 m/s
+/// (0.47 R) leaves none behind.
 TEST(EngineSuite, FastWallDrivesThroughParticlesAtAnyDt) {
-  WallPush fast = fastWallPush(2000.0, 1e-3);
-  std::printf("2000 m/s, DT 1e-3: status %d, %llu of %llu particles behind wall 1, %llu deep contacts, "
-              "residual %.3g\n", fast.status, (unsigned long long)fast.behindWall,
-              (unsigned long long)fast.particles, (unsigned long long)fast.deepContacts, fast.relativeResidual);
-  EXPECT_EQ(fast.status, VBOX_OK);
-  EXPECT_GT(fast.behindWall, 0u);
-  WallPush slow = fastWallPush(200.0, 1e-3);
-  std::printf("200 m/s, DT 1e-3: status %d, %llu of %llu particles behind wall 1, residual %.3g\n", slow.status,
-              (unsigned long long)slow.behindWall, (unsigned long long)slow.particles, slow.relativeResidual);
-  EXPECT_EQ(slow.status, VBOX_OK);
-  EXPECT_EQ(slow.behindWall, 0u);
+  for (double speed : {2000.0, 250.0, 200.0}) {
+    WallPush r = fastWallPush(speed, 1e-3);
+    std::printf("%g m/s, DT 1e-3: status %d, %llu of %llu particles behind wall 1, %llu deep contacts, "
+                "residual %.3g\n", speed, r.status, (unsigned long long)r.behindWall,
+                (unsigned long long)r.particles, (unsigned long long)r.deepContacts, r.relativeResidual);
+    EXPECT_EQ(r.status, VBOX_OK) << speed;
+    if (speed > 200.0)
+      EXPECT_GT(r.behindWall, 0u) << speed;
+    else
+      EXPECT_EQ(r.behindWall, 0u) << speed;
+  }
 }
 
 /// Issue 6: with no damping and no friction the energy residual is the integration error

@@ -155,7 +155,7 @@ std::map<std::string, std::function<std::vector<Phase>()>> suite() {
     double speed, pushDt;
   };
   for (FastWall f : {FastWall{"fast_wall.py", 2000.0, 0.05}, FastWall{"fast_wall_fine_dt.py", 2000.0, 1e-3},
-                     FastWall{"fast_wall_warned.py", 200.0, 0.05}})
+                     FastWall{"fast_wall_250.py", 250.0, 1e-3}, FastWall{"fast_wall_warned.py", 200.0, 0.05}})
     s[f.file] = [f] {
       Phase settle = pile(M::Sphere, 990, 0, 0, 0.05);
       Phase push = settle;
