@@ -2,10 +2,13 @@
 // project (TEAM.md, TOOLCHAIN.md). Why the team exists: docs/performance.md "Thread team".
 #include "engine/ParallelFor.h"
 
+#include <linux/futex.h>
 #include <omp.h>
-#include <sched.h>
+#include <sys/syscall.h>
+#include <unistd.h>
 
 #include <atomic>
+#include <climits>
 #include <chrono>
 #include <exception>
 
@@ -13,14 +16,27 @@ namespace vbox {
 
 namespace {
 
-// How long a waiting thread polls (yielding the CPU between polls) before it sleeps. A step's
-// hand-offs (start of a loop, end of a loop) come within a few microseconds on an idle
-// machine; a wait longer than this is a serial phase (list build, output) or a descheduled
-// partner on a loaded one, where sleeping costs less than polling.
+// How long a waiting thread polls before it sleeps. A step's hand-offs (start of a loop, end
+// of a loop) come within a few microseconds on an idle machine; a wait longer than this is a
+// serial phase (list build, output) or a descheduled partner on a loaded one, where sleeping
+// costs less than polling. Polling never yields: on a loaded machine a yielded CPU comes back
+// only after the others' time slices (milliseconds), a sleeper is woken at once.
 constexpr std::chrono::microseconds kPollBeforeSleep{50};
 
-// A word that threads wait on until `ready()` holds: poll, then sleep on the word (futex);
-// whoever changes it calls wake(). `sleepers` makes wake() a plain load when nobody sleeps
+// Sleep while *word == expected (FUTEX_WAIT: the kernel checks the value atomically), and wake
+// every sleeper on word. Raw futexes rather than std::atomic::wait, whose spin phase yields the
+// CPU (see kPollBeforeSleep).
+void futexWait(std::atomic<uint32_t> &word, uint32_t expected) {
+  syscall(SYS_futex, reinterpret_cast<uint32_t *>(&word), FUTEX_WAIT_PRIVATE, expected, nullptr,
+          nullptr, 0);
+}
+void futexWakeAll(std::atomic<uint32_t> &word) {
+  syscall(SYS_futex, reinterpret_cast<uint32_t *>(&word), FUTEX_WAKE_PRIVATE, INT_MAX, nullptr,
+          nullptr, 0);
+}
+
+// A word that threads wait on until `ready()` holds: poll, then sleep on the word; whoever
+// changes it calls wake(). `sleepers` makes wake() a plain load when nobody sleeps
 // (sequentially consistent on both sides: a sleeper either sees the change or is seen).
 struct WaitWord {
   std::atomic<uint32_t> value{0};
@@ -30,20 +46,15 @@ struct WaitWord {
     if (ready())
       return;
     auto start = std::chrono::steady_clock::now();
-    for (unsigned polls = 1;; ++polls) {
-      for (int k = 0; k < 32; ++k) {
+    do {
+      for (int k = 0; k < 64; ++k) {
 #if defined(__x86_64__) || defined(__i386__)
         __builtin_ia32_pause();
 #endif
         if (ready())
           return;
       }
-      if (polls % 8 == 0 && std::chrono::steady_clock::now() - start > kPollBeforeSleep)
-        break;
-      sched_yield();
-      if (ready())
-        return;
-    }
+    } while (std::chrono::steady_clock::now() - start < kPollBeforeSleep);
     for (;;) {
       uint32_t seen = value.load();
       sleepers.fetch_add(1);
@@ -51,7 +62,7 @@ struct WaitWord {
         sleepers.fetch_sub(1);
         return;
       }
-      value.wait(seen);
+      futexWait(value, seen);
       sleepers.fetch_sub(1);
       if (ready())
         return;
@@ -60,7 +71,7 @@ struct WaitWord {
 
   void wake() {
     if (sleepers.load() > 0)
-      value.notify_all();
+      futexWakeAll(value);
   }
 };
 
