@@ -8,7 +8,9 @@
 // left wall pushes at 2 m/s.
 #include "vboxrt.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -21,6 +23,7 @@ namespace {
 struct Options {
   int columns = 250, rows = 40;
   uint64_t settleSteps = 2000, pushSteps = 2000;
+  uint64_t blocks = 1; // the push phase as this many engine calls, timed each
   int threads = 0;
   double skin = 0.0; // Verlet skin / largest radius, 0: the engine default
   bool json = false;
@@ -30,7 +33,7 @@ struct Options {
 [[noreturn]] void usage(const char *argv0) {
   std::fprintf(stderr,
                "usage: %s [--columns N] [--rows N] [--settle STEPS] [--push STEPS] "
-               "[--threads N] [--skin F] [--json] [--lammps-data FILE]\n",
+               "[--threads N] [--skin F] [--blocks N] [--json] [--lammps-data FILE]\n",
                argv0);
   std::exit(2);
 }
@@ -57,11 +60,12 @@ Options parse(int argc, char **argv) {
     else if (a == "--push") o.pushSteps = static_cast<uint64_t>(number(next()));
     else if (a == "--threads") o.threads = static_cast<int>(number(next()));
     else if (a == "--json") o.json = true;
+    else if (a == "--blocks") o.blocks = static_cast<uint64_t>(number(next()));
     else if (a == "--skin") o.skin = std::strtod(next(), nullptr);
     else if (a == "--lammps-data") o.lammpsData = next();
     else usage(argv[0]);
   }
-  if (o.columns < 2 || o.rows < 1)
+  if (o.columns < 2 || o.rows < 1 || o.blocks < 1 || (o.blocks > 1 && o.blocks > o.pushSteps))
     usage(argv[0]);
   return o;
 }
@@ -168,9 +172,24 @@ int main(int argc, char **argv) {
   check(w, vbox_bond_elastic(w, nullptr, 2e8, 2e8, 2e7, 4e7, 10.0, 1.0, 1, 0.3));
   uint64_t bonds = vbox_bond_count_intact(w);
   check(w, vbox_wall_set_velocity(w, 1, 2.0, 0.0));
+  // With --blocks B the push runs as B engine calls (the same steps: results do not depend on
+  // how a run is cut into calls) and the fastest block is reported too: on a shared machine
+  // the others' load only ever adds time, so the minimum over short blocks is the steadiest
+  // figure for comparing builds.
   auto t2 = std::chrono::steady_clock::now();
   double c2 = cpuSeconds();
-  check(w, vbox_cycle(w, o.pushSteps));
+  double bestBlockWall = INFINITY, bestBlockCpu = INFINITY;
+  const uint64_t blockSteps = o.pushSteps / o.blocks;
+  for (uint64_t b = 0; b < o.blocks; ++b) {
+    uint64_t steps = b + 1 < o.blocks ? blockSteps : o.pushSteps - blockSteps * (o.blocks - 1);
+    auto b0 = std::chrono::steady_clock::now();
+    double bc0 = cpuSeconds();
+    check(w, vbox_cycle(w, steps));
+    if (steps == blockSteps) {
+      bestBlockWall = std::min(bestBlockWall, seconds(b0, std::chrono::steady_clock::now()));
+      bestBlockCpu = std::min(bestBlockCpu, cpuSeconds() - bc0);
+    }
+  }
   auto t3 = std::chrono::steady_clock::now();
   double c3 = cpuSeconds();
   uint64_t pushBuilds = vbox_list_builds(w) - settleBuilds;
@@ -195,6 +214,11 @@ int main(int argc, char **argv) {
                 vbox_top(w, nullptr), e.relativeResidual, c1 - c0, c3 - c2, settle, push,
                 static_cast<unsigned long long>(settleBuilds),
                 static_cast<unsigned long long>(pushBuilds));
+    if (o.blocks > 1)
+      std::printf("{\"push_block_steps\": %llu, \"push_block_best_pss\": %.0f, "
+                  "\"push_block_best_wall_s\": %.4f, \"push_block_best_cpu_s\": %.4f}\n",
+                  static_cast<unsigned long long>(blockSteps), n * blockSteps / bestBlockWall,
+                  bestBlockWall, bestBlockCpu);
   } else {
     std::printf("particles %.0f, threads %d\n", n, o.threads);
     std::printf("settling: %llu steps in %.3f s (cpu %.3f s) = %.3g particle-steps/s\n",
@@ -203,6 +227,10 @@ int main(int argc, char **argv) {
                 static_cast<unsigned long long>(o.pushSteps), push, c3 - c2, pushRate,
                 static_cast<unsigned long long>(bonds),
                 static_cast<unsigned long long>(vbox_bond_count_intact(w)));
+    if (o.blocks > 1)
+      std::printf("fastest push block: %llu steps in %.4f s (cpu %.4f s) = %.3g particle-steps/s\n",
+                  static_cast<unsigned long long>(blockSteps), bestBlockWall, bestBlockCpu,
+                  n * blockSteps / bestBlockWall);
     std::printf("memory:   %.0f bytes per particle (resident growth)\n", bytesPerParticle);
     std::printf("top %.1f m, energy residual %.2e\n", vbox_top(w, nullptr), e.relativeResidual);
   }
