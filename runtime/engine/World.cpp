@@ -1016,9 +1016,10 @@ Status World::runUntil(uint64_t maxSteps, const std::function<bool()> &done) {
   vbox_chunk_kernel integrate = usedSpecialised_ ? specialisedIntegrate_ : vbox_kernel_integrate;
   saveGood();
   // One thread team for the whole run: a step's four loop hand-offs cost a short poll
-  // instead of a thread wake-up each (docs/performance.md "Thread team").
+  // instead of a thread wake-up each (docs/performance.md "Thread team"). A scene of one
+  // chunk has no parallel step loop to serve.
   Status status = Status::Ok;
-  parallelSession(plan_.threads, [&] {
+  parallelSession(p_.size() > plan_.chunkSize ? plan_.threads : 1, [&] {
     for (uint64_t k = 0; k < maxSteps && !done(); ++k) {
       if (params_.frac > 0.0 && (listDirty_ || k == 0)) {
         double crit = criticalTimeStep();
