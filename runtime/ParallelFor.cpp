@@ -7,6 +7,7 @@
 #include <sys/syscall.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <climits>
 #include <chrono>
@@ -16,16 +17,25 @@ namespace vbox {
 
 namespace {
 
-// How long a waiting thread polls before it sleeps. A step's hand-offs (start of a loop, end
-// of a loop) come within a few microseconds on an idle machine; a wait longer than this is a
-// serial phase (list build, output) or a descheduled partner on a loaded one, where sleeping
-// costs less than polling. Polling never yields: on a loaded machine a yielded CPU comes back
-// only after the others' time slices (milliseconds), a sleeper is woken at once.
-constexpr std::chrono::microseconds kPollBeforeSleep{50};
+// How long a waiting thread polls before it sleeps, at most. A step's hand-offs (start of a
+// loop, end of a loop) come within a few microseconds on an idle machine; a wait longer than
+// this is a serial phase (list build, output) or a descheduled partner on a loaded machine,
+// where polling only takes the CPU from the others (our partner among them). So each waiter
+// adapts its window (PollWindow): halved after every wait longer than kMaxPoll, doubled after
+// every shorter one. Polling never yields: on a loaded machine a yielded CPU comes
+// back only after the others' time slices (milliseconds), a sleeper is woken at once.
+constexpr std::chrono::nanoseconds kMaxPoll{50000};
+constexpr std::chrono::nanoseconds kMinPoll{500};
+
+struct PollWindow {
+  std::chrono::nanoseconds length = kMaxPoll;
+  void met() { length = std::min(kMaxPoll, 2 * length + kMinPoll); }
+  void slept() { length /= 2; }
+};
 
 // Sleep while *word == expected (FUTEX_WAIT: the kernel checks the value atomically), and wake
 // every sleeper on word. Raw futexes rather than std::atomic::wait, whose spin phase yields the
-// CPU (see kPollBeforeSleep).
+// CPU (see kMaxPoll).
 void futexWait(std::atomic<uint32_t> &word, uint32_t expected) {
   syscall(SYS_futex, reinterpret_cast<uint32_t *>(&word), FUTEX_WAIT_PRIVATE, expected, nullptr,
           nullptr, 0);
@@ -42,31 +52,41 @@ struct WaitWord {
   std::atomic<uint32_t> value{0};
   std::atomic<int> sleepers{0};
 
-  template <typename Ready> void waitUntil(Ready &&ready) {
+  template <typename Ready> void waitUntil(PollWindow &window, Ready &&ready) {
     if (ready())
       return;
     auto start = std::chrono::steady_clock::now();
-    do {
-      for (int k = 0; k < 64; ++k) {
+    if (window.length >= kMinPoll) {
+      do {
+        for (int k = 0; k < 64; ++k) {
 #if defined(__x86_64__) || defined(__i386__)
-        __builtin_ia32_pause();
+          __builtin_ia32_pause();
 #endif
-        if (ready())
-          return;
-      }
-    } while (std::chrono::steady_clock::now() - start < kPollBeforeSleep);
+          if (ready()) {
+            window.met();
+            return;
+          }
+        }
+      } while (std::chrono::steady_clock::now() - start < window.length);
+    }
     for (;;) {
       uint32_t seen = value.load();
       sleepers.fetch_add(1);
       if (ready()) {
         sleepers.fetch_sub(1);
-        return;
+        break;
       }
       futexWait(value, seen);
       sleepers.fetch_sub(1);
       if (ready())
-        return;
+        break;
     }
+    // A wait that a full window would have met widens it again (a window shrunk under load
+    // recovers when the load goes).
+    if (std::chrono::steady_clock::now() - start <= kMaxPoll)
+      window.met();
+    else
+      window.slept();
   }
 
   void wake() {
@@ -85,6 +105,7 @@ struct Team {
   void *closure = nullptr;
   uint64_t nChunks = 0;
   bool quit = false;
+  PollWindow posterWindow; // thread 0's, for the end of its loops
 
   // Thread `member`'s contiguous share of the chunks, as OpenMP's schedule(static) gives it.
   void runShare(int member) {
@@ -103,13 +124,14 @@ struct Team {
     start.wake();
     runShare(0);
     const uint32_t workers = static_cast<uint32_t>(size - 1);
-    finished.waitUntil([&] { return finished.value.load() == workers; });
+    finished.waitUntil(posterWindow, [&] { return finished.value.load() == workers; });
   }
 
   void serve(int member) {
     uint32_t done = 0;
+    PollWindow window;
     for (;;) {
-      start.waitUntil([&] { return start.value.load() != done; });
+      start.waitUntil(window, [&] { return start.value.load() != done; });
       done = start.value.load();
       if (quit)
         return;
