@@ -156,7 +156,7 @@ thread_local bool teamWorker = false;     // set on threads 1.. while they serve
 void parallelForChunks(uint64_t nChunks, int threads, void (*task)(void *, uint64_t),
                        void *closure) {
   int64_t n = static_cast<int64_t>(nChunks);
-  if (postingTeam && n > 1) {
+  if (postingTeam && n > 1 && threads != 1) {
     postingTeam->post(task, closure, nChunks);
     return;
   }
