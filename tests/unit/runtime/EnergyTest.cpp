@@ -55,10 +55,10 @@ double boundedLinearLattice(World &w, double press) {
 }
 
 // Walls pressed 2 um in keep the lattice's contacts closed (about 0.01 contact onsets a
-// step): a linear elastic system, whose energy leapfrog keeps. Measured |residual| 1.1e-4
-// after 20,000 steps at half the critical step, not growing (LAMMPS, the same scene: within
-// 9e-4 of its start, bounded, with its full-step kinetic energy); the bound 1e-3 leaves a
-// margin of 9 for another rounding's trajectory.
+// step): a linear elastic system, whose energy leapfrog keeps. Measured |residual| 4.3e-5
+// after 20,000 steps at half the critical step, not growing, and the same to 1 % with the
+// centres moved by up to 1e-10 m (1.1e-4 from the suite's LOAD file; LAMMPS on that: within
+// 9e-4 of its start, bounded, with its full-step kinetic energy). Bound 1e-3.
 TEST(Energy, BoundedLinearLatticeKeepsEnergyAtHalfTheCriticalStep) {
   World w;
   double critical = boundedLinearLattice(w, 2e-6);
@@ -75,9 +75,10 @@ TEST(Energy, BoundedLinearLatticeKeepsEnergyAtHalfTheCriticalStep) {
 // energy grows: leapfrog's integration error, not the ledger's (LAMMPS's velocity Verlet on
 // this scene follows the same trajectory and gains as much, docs/physics.md §10). It shrinks
 // faster than (DT)^2: over the same 1.64 ms, measured |residual| 0.17 at 0.35 of the
-// critical step and 1.6e-4 at 0.125 (0.077 and 1.8e-3 from the suite's LOAD file, whose
-// rounding starts another trajectory of this chaotic rattle). Bounds: the finer run below
-// 5e-3, and at least 8x (the (0.35/0.125)^2 of a second-order error) below the coarser.
+// critical step and 1.6e-4 at 0.125. The rattle is chaotic, so rounding picks the
+// trajectory: over six starts (the suite's LOAD file, centres moved by 1e-12 to 1e-11 m)
+// 0.077-0.17 and 1.5e-4-2.0e-3, ratio 43 or more. Bounds: the finer run below 5e-3, and at
+// least 8x (the (0.35/0.125)^2 of a second-order error) below the coarser.
 TEST(Energy, RattlingLinearLatticeErrorShrinksWithTimeStep) {
   double residual[2];
   const double fraction[2] = {0.35, 0.125};
