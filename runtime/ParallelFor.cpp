@@ -2,10 +2,14 @@
 // project (TEAM.md, TOOLCHAIN.md). Why the team exists: docs/performance.md "Thread team".
 #include "engine/ParallelFor.h"
 
+#include <linux/futex.h>
 #include <omp.h>
-#include <sched.h>
+#include <sys/syscall.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
+#include <climits>
 #include <chrono>
 #include <exception>
 
@@ -13,54 +17,81 @@ namespace vbox {
 
 namespace {
 
-// How long a waiting thread polls (yielding the CPU between polls) before it sleeps. A step's
-// hand-offs (start of a loop, end of a loop) come within a few microseconds on an idle
-// machine; a wait longer than this is a serial phase (list build, output) or a descheduled
-// partner on a loaded one, where sleeping costs less than polling.
-constexpr std::chrono::microseconds kPollBeforeSleep{50};
+// How long a waiting thread polls before it sleeps, at most. A step's hand-offs (start of a
+// loop, end of a loop) come within a few microseconds on an idle machine; a wait longer than
+// this is a serial phase (list build, output) or a descheduled partner on a loaded machine,
+// where polling only takes the CPU from the others (our partner among them). So each waiter
+// adapts its window (PollWindow): halved after every wait longer than kMaxPoll, doubled after
+// every shorter one. Polling never yields: on a loaded machine a yielded CPU comes
+// back only after the others' time slices (milliseconds), a sleeper is woken at once.
+constexpr std::chrono::nanoseconds kMaxPoll{50000};
+constexpr std::chrono::nanoseconds kMinPoll{500};
 
-// A word that threads wait on until `ready()` holds: poll, then sleep on the word (futex);
-// whoever changes it calls wake(). `sleepers` makes wake() a plain load when nobody sleeps
+struct PollWindow {
+  std::chrono::nanoseconds length = kMaxPoll;
+  void met() { length = std::min(kMaxPoll, 2 * length + kMinPoll); }
+  void slept() { length /= 2; }
+};
+
+// Sleep while *word == expected (FUTEX_WAIT: the kernel checks the value atomically), and wake
+// every sleeper on word. Raw futexes rather than std::atomic::wait, whose spin phase yields the
+// CPU (see kMaxPoll).
+void futexWait(std::atomic<uint32_t> &word, uint32_t expected) {
+  syscall(SYS_futex, reinterpret_cast<uint32_t *>(&word), FUTEX_WAIT_PRIVATE, expected, nullptr,
+          nullptr, 0);
+}
+void futexWakeAll(std::atomic<uint32_t> &word) {
+  syscall(SYS_futex, reinterpret_cast<uint32_t *>(&word), FUTEX_WAKE_PRIVATE, INT_MAX, nullptr,
+          nullptr, 0);
+}
+
+// A word that threads wait on until `ready()` holds: poll, then sleep on the word; whoever
+// changes it calls wake(). `sleepers` makes wake() a plain load when nobody sleeps
 // (sequentially consistent on both sides: a sleeper either sees the change or is seen).
 struct WaitWord {
   std::atomic<uint32_t> value{0};
   std::atomic<int> sleepers{0};
 
-  template <typename Ready> void waitUntil(Ready &&ready) {
+  template <typename Ready> void waitUntil(PollWindow &window, Ready &&ready) {
     if (ready())
       return;
     auto start = std::chrono::steady_clock::now();
-    for (unsigned polls = 1;; ++polls) {
-      for (int k = 0; k < 32; ++k) {
+    if (window.length >= kMinPoll) {
+      do {
+        for (int k = 0; k < 64; ++k) {
 #if defined(__x86_64__) || defined(__i386__)
-        __builtin_ia32_pause();
+          __builtin_ia32_pause();
 #endif
-        if (ready())
-          return;
-      }
-      if (polls % 8 == 0 && std::chrono::steady_clock::now() - start > kPollBeforeSleep)
-        break;
-      sched_yield();
-      if (ready())
-        return;
+          if (ready()) {
+            window.met();
+            return;
+          }
+        }
+      } while (std::chrono::steady_clock::now() - start < window.length);
     }
     for (;;) {
       uint32_t seen = value.load();
       sleepers.fetch_add(1);
       if (ready()) {
         sleepers.fetch_sub(1);
-        return;
+        break;
       }
-      value.wait(seen);
+      futexWait(value, seen);
       sleepers.fetch_sub(1);
       if (ready())
-        return;
+        break;
     }
+    // A wait that a full window would have met widens it again (a window shrunk under load
+    // recovers when the load goes).
+    if (std::chrono::steady_clock::now() - start <= kMaxPoll)
+      window.met();
+    else
+      window.slept();
   }
 
   void wake() {
     if (sleepers.load() > 0)
-      value.notify_all();
+      futexWakeAll(value);
   }
 };
 
@@ -74,6 +105,7 @@ struct Team {
   void *closure = nullptr;
   uint64_t nChunks = 0;
   bool quit = false;
+  PollWindow posterWindow; // thread 0's, for the end of its loops
 
   // Thread `member`'s contiguous share of the chunks, as OpenMP's schedule(static) gives it.
   void runShare(int member) {
@@ -92,13 +124,14 @@ struct Team {
     start.wake();
     runShare(0);
     const uint32_t workers = static_cast<uint32_t>(size - 1);
-    finished.waitUntil([&] { return finished.value.load() == workers; });
+    finished.waitUntil(posterWindow, [&] { return finished.value.load() == workers; });
   }
 
   void serve(int member) {
     uint32_t done = 0;
+    PollWindow window;
     for (;;) {
-      start.waitUntil([&] { return start.value.load() != done; });
+      start.waitUntil(window, [&] { return start.value.load() != done; });
       done = start.value.load();
       if (quit)
         return;
@@ -123,7 +156,7 @@ thread_local bool teamWorker = false;     // set on threads 1.. while they serve
 void parallelForChunks(uint64_t nChunks, int threads, void (*task)(void *, uint64_t),
                        void *closure) {
   int64_t n = static_cast<int64_t>(nChunks);
-  if (postingTeam && n > 1) {
+  if (postingTeam && n > 1 && threads != 1) {
     postingTeam->post(task, closure, nChunks);
     return;
   }
