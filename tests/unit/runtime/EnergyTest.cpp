@@ -149,6 +149,34 @@ TEST(Energy, StickingShearSpringsThatOpenAreBookedAsDissipation) {
   EXPECT_LT(std::fabs(linearResidual), 3e-3);
 }
 
+// A wall moving at constant speed into a linear ball: the force is linear in x - x_w, so
+// leapfrog's kinetic and strain change by exactly the trapezoid work over each step, and the
+// only residual left is the wall work's rectangle F^n v_w dt against that trapezoid: minus
+// half the last step's wall work (the sum telescopes; docs/physics.md, "Wall work").
+// Measured: equal to 2e-14 of the scale at every step of the contact, while the residual
+// itself is up to 4.8e-2 of the scale (a short, violent push: 4 J of 320 J at step 40).
+TEST(Energy, MovingWallWorkIsAheadByHalfItsLastStep) {
+  World w;
+  runOnOneThread(w);
+  ASSERT_EQ(w.createWall(0, 0.0, 10.0, 0.0, -10.0, 1e7, 1e7, 0.0), Status::Ok);
+  ASSERT_EQ(w.setWallVelocity(0, 2.0, 0.0), Status::Ok);
+  addBall(w, 0.5, 0.0, 0.5, linear(2500.0, 1e7, 1e7)); // touching, no force at step 0
+  ASSERT_EQ(w.setTimeStep(1e-4), Status::Ok);
+  double wallWork = 0.0, largest = 0.0;
+  for (int step = 0; step < 200; ++step) { // the contact lasts about 440 steps
+    ASSERT_EQ(w.cycle(1), Status::Ok) << w.lastError();
+    const EnergyLedger &l = w.ledger();
+    double lastStep = l.wallWork - wallWork;
+    wallWork = l.wallWork;
+    if (step < 10)
+      continue;
+    ASSERT_GT(lastStep, 0.0);
+    EXPECT_NEAR(l.residual(), -0.5 * lastStep, 1e-12 * l.scale()) << "step " << step;
+    largest = std::fmax(largest, std::fabs(l.residual()) / l.scale());
+  }
+  EXPECT_GT(largest, 1e-2);
+}
+
 TEST(Energy, FrictionAndDampingDissipate) {
   World w;
   boxOfBalls(w, linear(2500.0, 1e9, 1e9, 0.3, 0.4), 12, 8);
