@@ -3,6 +3,8 @@
 #ifndef VBOX_INTEGRATE_INSTABILITYGUARD_H
 #define VBOX_INTEGRATE_INSTABILITYGUARD_H
 
+#include "stability/ContactDepthLimits.h"
+
 #include <cstdint>
 #include <set>
 #include <string>
@@ -18,14 +20,6 @@ inline constexpr int64_t kGuardKineticGrowth = 3;  ///< energy created from noth
 inline constexpr int64_t kGuardOverlapStep = 4;    ///< deep, closing fast, DT above its local limit
 inline constexpr int64_t kGuardOverlapCrossing = 5; ///< the smaller centre reaches the other body
 
-/// A contact is deep past half the smaller radius (wall: the ball's radius); it is closing
-/// fast when its overlap grows by more than a twentieth of that radius in one step (the
-/// kernel's trigger). When the overlap plus one step's closing reaches a full radius, the
-/// smaller ball's centre reaches the other ball's surface within the step (a wall's line: it
-/// passes the one-sided wall next): no contact law means anything there, whatever the load.
-inline constexpr double kDeepOverlapRatio = 0.5;
-inline constexpr double kFastClosingRatio = 0.05;
-inline constexpr double kCrossingOverlapRatio = 1.0;
 
 /// One contact as the guard sees it after a step: overlap and closing per step over the smaller
 /// radius, DT, and `localLimit`, the guaranteed stable step of the particles it joins from their

@@ -11,6 +11,7 @@
 #include "contact/LinearSpring.h"
 #include "contact/ShearSpring.h"
 #include "kernels/BranchFree.h"
+#include "stability/ContactDepthLimits.h"
 #include "vbox_kernel.h"
 
 #include <math.h>
@@ -86,7 +87,7 @@ inline double smaller(double a, double b) { return a < b ? a : b; }
 // G = 2.9 GPa spheres) reaches U = R/2 quasi-statically, closing by 1e-4 R per step, while a
 // diverging contact or an impact too fast to resolve closes by a sizeable part of R per step.
 inline bool runawayOverlap(double overlap, double closing, double rMin) {
-  return overlap > 0.5 * rMin && closing > 0.05 * rMin;
+  return overlap > kDeepOverlapRatio * rMin && closing > kFastClosingRatio * rMin;
 }
 
 // The lowest particle index wins (pairs before walls for the same particle): the report

@@ -59,11 +59,11 @@ GenCollapse genCollapse(const SceneInput& pile, const GenRegion& region, double 
   }
   c.closingRatio = c.speed * dt / c.minRadius;
   double allowed =
-      std::max(kGuardClosingRatio, kCollapseMarginShare * std::max(0.0, 1.0 - c.overlapRatio));
+      std::max(kFastClosingRatio, kCollapseMarginShare * std::max(0.0, 1.0 - c.overlapRatio));
   c.resolvedStep = allowed * c.minRadius / c.speed;
   if (c.closingRatio <= allowed)
     return c;
-  c.verdict = c.overlapRatio + c.closingRatio >= 1.0 ? Verdict::Refused : Verdict::Warned;
+  c.verdict = c.overlapRatio + c.closingRatio >= kCrossingOverlapRatio ? Verdict::Refused : Verdict::Warned;
   return c;
 }
 

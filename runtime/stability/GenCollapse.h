@@ -12,6 +12,7 @@
 // advance v·DT within the margin the impact leaves.
 #pragma once
 
+#include "stability/ContactDepthLimits.h"
 #include "stability/CriticalTimeStep.h"
 
 #include <cmath>
@@ -31,11 +32,6 @@ inline constexpr double kRsaJammingFraction = 0.5470735;
 /// pushing from behind; at half the margin the run survives, at the full margin it stops.
 inline constexpr double kCollapseMarginShare = 0.5;
 
-/// The instability guard's fast-closing trigger (kFastClosingRatio in
-/// runtime/integrate/InstabilityGuard.h, which this library cannot include): it judges a deep
-/// contact only while it closes by more than this fraction of the smaller radius per step, so
-/// a slower collapse is never stopped, whatever its depth.
-inline constexpr double kGuardClosingRatio = 0.05;
 
 /// A GEN command as the checker knows it before the run.
 struct GenRegion {
@@ -64,7 +60,7 @@ struct GenCollapse {
   double closingRatio = 0.0;  // speed·dt / smallest radius
   double minRadius = 0.0;     // m
   double resolvedStep = 0.0;  // s, the largest DT whose step stays within the margin share
-                              // or within kGuardClosingRatio
+                              // or within kFastClosingRatio
   bool fallComplete = false;  // the time given covers the top's whole fall
   Verdict verdict = Verdict::Stable;
 };
@@ -72,7 +68,7 @@ struct GenCollapse {
 /// The collapse of `region` made of `kinds` (one per listed radius, each with its material;
 /// `pile` gives the mass convention, the Hertz wall option is not used: the partner is a ball)
 /// under |g| = pile.load.gravity onto a pile of pile.load.packing, at time step dt.
-/// With the step's advance above kGuardClosingRatio: refused when Johnson's depth plus one
+/// With the step's advance above kFastClosingRatio: refused when Johnson's depth plus one
 /// step's advance reaches a full radius (the guard surely stops it), warned when the step takes
 /// more than kCollapseMarginShare of the margin; stable otherwise or without gravity. `fallTime` (s since the pack began to fall, at the end
 /// of the run judged) caps the speed at g(1−α)·fallTime: a short first CYC ends before the top
