@@ -68,7 +68,9 @@ struct vboxc_program {
   uint64_t stepBarEvery = 1000;
   std::unique_ptr<vbox::progress::StepBar> bar;
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
-  uint64_t firstStep = 0;     // the step the program started from (after RES, the checkpoint's)
+  uint64_t stepsRun = 0;      // steps completed by this process (an instability rolls the
+                              // world back to its last good state, not this count)
+  double lastStepTime = 0;    // s, simulated time after the last completed step
   uint64_t particleSteps = 0; // sum over steps run of the particles present
   double dtMin = INFINITY, dtMax = 0, dtLast = 0; // DT over the steps run (SET FRAC varies it)
   std::string stopReason;
@@ -322,6 +324,8 @@ int writeDistanceOutputs(RunInProgress &run) {
 /// The step observer: counts the step and handles what is due at it; true stops the run.
 bool observeStep(RunInProgress &run) {
   vboxc_program *p = run.p;
+  ++p->stepsRun;
+  p->lastStepTime = vbox_time(p->world);
   p->particleSteps += vbox_particle_count(p->world);
   p->dtLast = vbox_time_step(p->world);
   p->dtMin = std::min(p->dtMin, p->dtLast);
@@ -546,9 +550,13 @@ int vboxc_end(vboxc_program *p, int status) {
   vbox::progress::RunSummary s;
   s.script = p->script;
   s.particles = vbox_particle_count(p->world);
-  s.steps = vbox_step(p->world) - p->firstStep;
+  s.steps = p->stepsRun;
   s.particleSteps = p->particleSteps;
-  s.simulatedTime = vbox_time(p->world);
+  s.simulatedTime = p->stepsRun ? p->lastStepTime : vbox_time(p->world);
+  if (status == VBOX_ERR_INSTABILITY) {
+    s.restored = true;
+    s.restoredStep = vbox_step(p->world);
+  }
   if (p->dtMax > 0) {
     s.dtMin = p->dtMin;
     s.dtMax = p->dtMax;
@@ -844,7 +852,6 @@ int vboxc_restore(vboxc_program *p, uint32_t line, const char *path, uint32_t co
   p->box[1] = box[2];
   p->box[2] = box[1];
   p->box[3] = box[3];
-  p->firstStep = world.step();
   if (!p->quiet && (features & compiledOff) != 0)
     std::fprintf(stderr, "%s:%u: note: the checkpoint uses features this program was compiled without "
                          "(bits 0x%llx); its runs use the generic kernels\n",

@@ -34,6 +34,9 @@ std::string formatSummary(const RunSummary &s) {
   row("particles", num("%llu", static_cast<unsigned long long>(s.particles)) +
                        (s.removedParticles ? num("   (%llu left the box)", static_cast<unsigned long long>(s.removedParticles)) : ""));
   row("steps", num("%llu", static_cast<unsigned long long>(s.steps)) + num("   (simulated %g s)", s.simulatedTime));
+  if (s.restored)
+    row("last good state", num("step %llu, restored and saved; particles, bonds and energy residual are of it",
+                               static_cast<unsigned long long>(s.restoredStep)));
   if (s.dtMax > 0)
     row("time step", s.dtMin == s.dtMax ? num("%g s", s.dtLast)
                                         : num("last %g s", s.dtLast) + num(", min %g", s.dtMin) + num(", max %g", s.dtMax));
@@ -63,6 +66,8 @@ std::string summaryJson(const RunSummary &s) {
   j["steps"] = s.steps;
   j["particle_steps"] = s.particleSteps ? s.particleSteps : s.particles * s.steps;
   j["simulated_time_s"] = s.simulatedTime;
+  if (s.restored)
+    j["restored_step"] = s.restoredStep;
   j["time_step_min_s"] = s.dtMin;
   j["time_step_max_s"] = s.dtMax;
   j["time_step_last_s"] = s.dtLast;

@@ -28,6 +28,10 @@ struct RunSummary {
   std::uint64_t deepestStep = 0, deepestId = 0;
   int exitCode = 0;                   ///< TEAM.md: 0 done, 3 instability, 4 I/O; a stop by signal is 0 after its SAV
   std::string stopReason;             ///< "" when the script ran to STOP, else why it stopped
+  /// After an instability the engine restores the last good state (saved as a checkpoint):
+  /// its step, and true; particles, bonds and the energy residual are then of that state.
+  bool restored = false;
+  std::uint64_t restoredStep = 0;
 
   double particleStepsPerSecond() const;
 };

@@ -105,6 +105,22 @@ TEST(RunSummary, StoppedRunSaysWhy) {
   EXPECT_FALSE(writeSummaryJson(s, "/nonexistent/summary.json").ok());
 }
 
+TEST(RunSummary, InstabilityStopNamesTheRestoredStateAndTheStepsRun) {
+  RunSummary s; // tests/stability/linear_stiff_at.py: the guard stops step 876 of 2000
+  s.stopReason = "instability";
+  s.exitCode = 3;
+  s.steps = 875;
+  s.restored = true;
+  s.restoredStep = 0;
+  const std::string text = formatSummary(s);
+  EXPECT_NE(text.find("steps              875"), std::string::npos);
+  EXPECT_NE(text.find("last good state    step 0, restored and saved"), std::string::npos);
+  EXPECT_EQ(nlohmann::json::parse(summaryJson(s)).value("restored_step", 99), 0);
+  s.restored = false;
+  EXPECT_EQ(formatSummary(s).find("last good state"), std::string::npos);
+  EXPECT_FALSE(nlohmann::json::parse(summaryJson(s)).contains("restored_step"));
+}
+
 TEST(RunSummary, ResidualAboveATenthIsFlaggedAsUntrustworthy) {
   RunSummary s;
   s.energyResidual = 0.87; // the 2000 m/s wall of tests/stability/fast_wall.py at DT 1e-3
