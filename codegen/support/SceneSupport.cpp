@@ -447,7 +447,7 @@ void useKernels(vboxc_program *p, uint32_t line, const vboxc_kernel_plan *plan) 
   vbox_set_step_kernels(p->world, ~plan->offFeatures, plan->forces, plan->integrate);
 }
 
-/// The engine's one-time warning (a physically deep contact), on stderr with the script name.
+/// The engine's one-time warnings (a physically deep contact, a wall crossing), on stderr with the script name.
 void printEngineWarning(void *user, const char *message) {
   std::fprintf(stderr, "%s: warning: %s\n", static_cast<vboxc_program *>(user)->script.c_str(), message);
 }
@@ -578,6 +578,7 @@ int vboxc_end(vboxc_program *p, int status) {
   s.deepestOverlap = deep.deepestRatio;
   s.deepestStep = deep.deepestStep;
   s.deepestId = deep.deepestId;
+  s.wallCrossings = vbox_wall_crossings_get(p->world);
   s.exitCode = status;
   s.stopReason = !p->stopReason.empty() ? p->stopReason
                  : status == VBOX_ERR_INSTABILITY ? "instability"

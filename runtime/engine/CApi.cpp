@@ -244,6 +244,8 @@ void vbox_deep_overlaps_get(const vbox_world *w, vbox_deep_overlaps *out) {
   out->largestStepRatio = r.largestStepRatio;
 }
 
+uint64_t vbox_wall_crossings_get(const vbox_world *w) { return w->world.wallCrossings(); }
+
 void vbox_particles_view(const vbox_world *w, vbox_particle_view *out) {
   const vbox::ParticleStore &p = w->world.particles();
   out->n = p.size();

@@ -885,6 +885,34 @@ Status World::trackDeepContacts(bool triggered) {
   return Status::Ok;
 }
 
+// Wall crossings (issue 6): the one-sided wall pushes only from its left, so a wall that
+// drives a particle's centre past its line in one step loses it silently. Only the contacts
+// from the active side seen before the integration are checked after it (none: no cost).
+void World::noteWallTouches() {
+  wallTouches_.clear();
+  const std::vector<WallSegment> &segs = walls_.segments();
+  const std::size_t n = p_.size();
+  for (uint32_t i = 0; i < n; ++i)
+    for (uint32_t e = list_.wallOffset[i]; e < list_.wallOffset[i + 1]; ++e) {
+      double nx, ny;
+      if (wallOverlap(i, segs[list_.wallIndex[e]], &nx, &ny) > 0.0)
+        wallTouches_.emplace_back(i, list_.wallIndex[e]);
+    }
+}
+
+void World::countWallCrossings() {
+  const std::vector<WallSegment> &segs = walls_.segments();
+  for (const auto &[i, wi] : wallTouches_) {
+    const WallSegment &w = segs[wi];
+    double rx = p_.x[i] - w.x1, ry = p_.y[i] - w.y1;
+    double along = rx * w.ex + ry * w.ey;
+    if (!(-rx * w.ey + ry * w.ex < 0.0) || along < 0.0 || along > w.len)
+      continue;
+    if (wallCrossings_++ == 0 && warningHook_)
+      warningHook_(wallCrossingWarning(step_, p_.id[i], walls_.ids()[wi], params_.dt));
+  }
+}
+
 Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
                        vbox_chunk_kernel integrate) {
   if (listDirty_)
@@ -958,10 +986,12 @@ Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
     }
   if (Status s = trackDeepContacts(deepTriggered); s != Status::Ok)
     return s;
+  noteWallTouches();
   run(integrate);
   walls_.advance(params_.dt);
   ++step_;
   time_ += params_.dt;
+  countWallCrossings();
 
   for (uint64_t c = 0; c < nChunks; ++c)
     if (chunkStatus_[2 * c] != VBOX_GUARD_OK)

@@ -151,6 +151,9 @@ public:
   bool editedSinceStep() const { return edited_; }
   /// Contacts past R/2 closing fast that the guard judged physical, and the deepest overlap.
   const DeepOverlapReport &deepOverlaps() const { return deepLog_.report(); }
+  /// Wall crossings so far: a particle touching a wall from its active side at the start of a
+  /// step and behind the wall's line, within the segment, at its end (docs/physics.md).
+  uint64_t wallCrossings() const { return wallCrossings_; }
 
   ParticleStore &particles() { return p_; }
   const ParticleStore &particles() const { return p_; }
@@ -195,6 +198,8 @@ private:
   /// kernels saw it): judge every contact past R/2 (while `triggered` by the force kernel or
   /// within kDeepTrackingSteps of the last fast-closing one): stop or count it.
   Status trackDeepContacts(bool triggered);
+  void noteWallTouches();
+  void countWallCrossings();
   /// Each particle's k_tran and k_rot from its current contacts (PHYSICS §9); particles
   /// without contacts count one like contact at their own weight. Needs current lists.
   std::vector<stability::StiffnessSum> stiffnessSums() const;
@@ -234,6 +239,9 @@ private:
   uint64_t kineticGrowthSteps_ = 0;
   uint64_t deepTracking_ = 0; ///< steps of deep-contact tracking left
   DeepOverlapLog deepLog_;
+  uint64_t wallCrossings_ = 0;
+  /// (particle, wall index) contacts from the active side at the start of the current step.
+  std::vector<std::pair<uint32_t, uint32_t>> wallTouches_;
   std::function<void(const std::string &)> warningHook_;
 
   uint32_t specialisedFeatures_ = 0;

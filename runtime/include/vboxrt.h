@@ -150,6 +150,9 @@ uint64_t vbox_step(const vbox_world *w);
 double vbox_time(const vbox_world *w);
 void vbox_energy_get(const vbox_world *w, vbox_energy *out);
 void vbox_deep_overlaps_get(const vbox_world *w, vbox_deep_overlaps *out);
+/* Wall crossings so far (docs/physics.md "Instability guard"): steps in which a particle went
+ * from touching a wall on its active side to behind the wall's line, within the segment. */
+uint64_t vbox_wall_crossings_get(const vbox_world *w);
 void vbox_particles_view(const vbox_world *w, vbox_particle_view *out);
 /* The config the next cycle would use (features, uniform material). */
 void vbox_kernel_config_get(const vbox_world *w, vbox_kernel_config *out);
@@ -161,7 +164,7 @@ void vbox_set_step_kernels(vbox_world *w, uint32_t supported, vbox_chunk_kernel 
 typedef void (*vbox_world_hook)(void *user, vbox_world *w);
 void vbox_set_instability_hook(vbox_world *w, vbox_world_hook hook, void *user);
 /* Called once with a warning text (no "warning:" prefix, no newline) at the first physically
- * deep contact of the run. */
+ * deep contact of the run, and once at the first wall crossing. */
 typedef void (*vbox_message_hook)(void *user, const char *message);
 void vbox_set_warning_hook(vbox_world *w, vbox_message_hook hook, void *user);
 

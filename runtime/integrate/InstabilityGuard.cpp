@@ -50,6 +50,18 @@ std::string deepOverlapWarning(uint64_t step, uint64_t id, const DeepContact &c)
   return buf;
 }
 
+std::string wallCrossingWarning(uint64_t step, uint64_t id, int64_t wall, double dt) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "step %llu: particle id %llu passed through wall %lld: it touched the wall's "
+                "active side and one step later (DT = %g s) its centre is behind the wall, where "
+                "the one-sided wall no longer pushes it, so it is lost to the push; the run goes "
+                "on and its summary counts such wall crossings: lower DT or slow the wall",
+                static_cast<unsigned long long>(step), static_cast<unsigned long long>(id),
+                static_cast<long long>(wall), dt);
+  return buf;
+}
+
 std::string deepOverlapSummary(const DeepOverlapReport &r) {
   if (r.contacts == 0)
     return "";

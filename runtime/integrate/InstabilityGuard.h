@@ -72,6 +72,10 @@ private:
 /// The one-time warning at the first physically deep contact, with advice.
 std::string deepOverlapWarning(uint64_t step, uint64_t id, const DeepContact &c);
 
+/// The one-time warning at the first wall crossing: particle `id` went from touching wall
+/// `wall` on its active side to behind its line in one step (at DT `dt`).
+std::string wallCrossingWarning(uint64_t step, uint64_t id, int64_t wall, double dt);
+
 /// The end-of-run line (empty without deep contacts), e.g. "312 contacts past R/2, deepest
 /// 0.62 R at step 640 (particle id 15214), DT at most 0.70 of their local limit".
 std::string deepOverlapSummary(const DeepOverlapReport &r);

@@ -56,6 +56,10 @@ std::string formatSummary(const RunSummary &s) {
                              num("deepest %.2f R ", s.deepestOverlap) +
                              num("at step %llu ", static_cast<unsigned long long>(s.deepestStep)) +
                              num("(particle id %llu)", static_cast<unsigned long long>(s.deepestId)));
+  if (s.wallCrossings)
+    row("wall crossings", num("%llu   (particles driven through a wall: the run is not trustworthy; lower DT "
+                              "or slow the wall)",
+                              static_cast<unsigned long long>(s.wallCrossings)));
   return out;
 }
 
@@ -82,6 +86,7 @@ std::string summaryJson(const RunSummary &s) {
   j["deepest_overlap_ratio"] = s.deepestOverlap;
   j["deepest_overlap_step"] = s.deepestStep;
   j["deepest_overlap_id"] = s.deepestId;
+  j["wall_crossings"] = s.wallCrossings;
   j["exit_code"] = s.exitCode;
   j["stop_reason"] = s.stopReason;
   return j.dump(2) + "\n";

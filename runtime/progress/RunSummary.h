@@ -26,6 +26,7 @@ struct RunSummary {
   std::uint64_t deepContacts = 0;
   double deepestOverlap = 0;
   std::uint64_t deepestStep = 0, deepestId = 0;
+  std::uint64_t wallCrossings = 0; ///< particles a wall drove through itself (vbox_wall_crossings_get)
   int exitCode = 0;                   ///< TEAM.md: 0 done, 3 instability, 4 I/O; a stop by signal is 0 after its SAV
   std::string stopReason;             ///< "" when the script ran to STOP, else why it stopped
   /// After an instability the engine restores the last good state (saved as a checkpoint):
@@ -45,12 +46,14 @@ struct RunSummary {
 ///   energy residual    3.1e-04
 ///   deep overlaps      312 contacts past R/2, deepest 0.62 R at step 640 (particle id 15214)
 ///                      (only when there are some)
+///   wall crossings     16   (particles driven through a wall: lower DT or slow the wall)
+///                      (only when there are some)
 std::string formatSummary(const RunSummary &summary);
 
 /// The same as JSON (keys: script, particles, steps, particle_steps, simulated_time_s,
 /// wall_time_s, threads, particle_steps_per_s, bonds_intact, bonds_broken, removed_particles,
 /// energy_residual, deep_contacts, deepest_overlap_ratio, deepest_overlap_step,
-/// deepest_overlap_id, exit_code, stop_reason), written atomically.
+/// deepest_overlap_id, wall_crossings, exit_code, stop_reason), written atomically.
 std::string summaryJson(const RunSummary &summary);
 io::IoStatus writeSummaryJson(const RunSummary &summary, const std::string &path);
 

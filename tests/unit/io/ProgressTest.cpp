@@ -121,6 +121,15 @@ TEST(RunSummary, InstabilityStopNamesTheRestoredStateAndTheStepsRun) {
   EXPECT_FALSE(nlohmann::json::parse(summaryJson(s)).contains("restored_step"));
 }
 
+TEST(RunSummary, WallCrossingsAreARowAndAKeyOnlyWhenThereAreSome) {
+  RunSummary s;
+  EXPECT_EQ(formatSummary(s).find("wall crossings"), std::string::npos);
+  EXPECT_EQ(nlohmann::json::parse(summaryJson(s))["wall_crossings"], 0);
+  s.wallCrossings = 16; // CApi.FastWallCrossingsAreCountedAndWarnedOnce at 2000 m/s
+  EXPECT_NE(formatSummary(s).find("wall crossings     16   (particles driven through a wall"), std::string::npos);
+  EXPECT_EQ(nlohmann::json::parse(summaryJson(s))["wall_crossings"], 16);
+}
+
 TEST(RunSummary, ResidualAboveATenthIsFlaggedAsUntrustworthy) {
   RunSummary s;
   s.energyResidual = 0.87; // the 2000 m/s wall of tests/stability/fast_wall.py at DT 1e-3

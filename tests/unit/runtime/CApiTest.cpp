@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -145,6 +146,87 @@ TEST(CApi, SpecialisedKernelsOnlyWhenTheyCoverTheFeatures) {
   ASSERT_EQ(vbox_cycle(w, 10), VBOX_OK);
   EXPECT_EQ(calls, 10);
   vbox_destroy(w);
+}
+
+// Issue 6: a wall fast enough to drive a particle's centre past its line in one step loses
+// the particle silently (the one-sided wall does not push from behind). The push of
+// tests/stability/fast_wall*.py on a smaller pile: 4 hexagonal rows of 15 of the manual's 60 m
+// Hertz spheres (DAMP 0.4, no friction) on a floor between walls 1 (x = 10) and 2 (x = 2000),
+// settled 500 steps at DT 0.05, then wall 1 pushed 500 m at `speed` with DT 1e-3, on
+// `threads` threads.
+struct FastWallPush {
+  uint64_t crossings = 0, behindWall = 0;
+  std::vector<std::string> warnings;
+  std::vector<double> x, y;
+};
+
+FastWallPush fastWallPush(double speed, int threads) {
+  vbox_world *w = vbox_create();
+  const vbox_material m{2500.0, 0.0, 0.4, 0.0, 0.0, 2.9e9, 0.2, VBOX_MODEL_HERTZ}; // DAMP 0.4, no friction
+  EXPECT_EQ(vbox_set_default_material(w, &m), VBOX_OK);
+  EXPECT_EQ(vbox_set_box(w, 0.0, 0.0, 2100.0, 1500.0), VBOX_OK);
+  EXPECT_EQ(vbox_set_param(w, VBOX_PARAM_DISK, 0.0), VBOX_OK);
+  EXPECT_EQ(vbox_set_param(w, VBOX_PARAM_THREADS, threads), VBOX_OK);
+  EXPECT_EQ(vbox_set_param(w, VBOX_PARAM_GRAVITY_Y, -9.8), VBOX_OK);
+  EXPECT_EQ(vbox_wall_create(w, 0, 0.0, 10.0, 2000.0, 10.0, 0.0, 0.0, 0.0), VBOX_OK);
+  EXPECT_EQ(vbox_wall_create(w, 1, 10.0, 1000.0, 10.0, 10.0, 0.0, 0.0, 0.0), VBOX_OK);
+  EXPECT_EQ(vbox_wall_create(w, 2, 2000.0, 10.0, 2000.0, 1000.0, 0.0, 0.0, 0.0), VBOX_OK);
+  for (int row = 0; row < 4; ++row)
+    for (int k = 0; k < 15; ++k)
+      EXPECT_EQ(vbox_add_particle(w, 71.0 + 121.0 * k + 60.5 * (row % 2), 71.0 + 105.0 * row, 60.0, -1,
+                                  nullptr),
+                VBOX_OK);
+  FastWallPush r;
+  vbox_set_warning_hook(
+      w, [](void *user, const char *msg) { static_cast<FastWallPush *>(user)->warnings.push_back(msg); }, &r);
+  EXPECT_EQ(vbox_set_param(w, VBOX_PARAM_DT, 0.05), VBOX_OK);
+  EXPECT_EQ(vbox_cycle(w, 500), VBOX_OK) << vbox_last_error(w);
+  EXPECT_EQ(vbox_wall_crossings_get(w), 0u);
+  EXPECT_EQ(vbox_set_param(w, VBOX_PARAM_DT, 1e-3), VBOX_OK);
+  EXPECT_EQ(vbox_wall_set_velocity(w, 1, speed, 0.0), VBOX_OK);
+  EXPECT_EQ(vbox_run_wall_distance(w, 1, 500.0, 0), VBOX_OK) << vbox_last_error(w);
+  r.crossings = vbox_wall_crossings_get(w);
+  vbox_particle_view v;
+  vbox_particles_view(w, &v);
+  r.x.assign(v.x, v.x + v.n);
+  r.y.assign(v.y, v.y + v.n);
+  for (double x : r.x)
+    r.behindWall += x <= 510.0 ? 1 : 0; // wall 1 now at x = 510
+  vbox_destroy(w);
+  return r;
+}
+
+std::size_t crossingWarnings(const FastWallPush &r) {
+  std::size_t n = 0;
+  for (const std::string &m : r.warnings)
+    if (m.find("passed through wall") != std::string::npos) {
+      ++n;
+      EXPECT_NE(m.find("lower DT or slow the wall"), std::string::npos) << m;
+    }
+  return n;
+}
+
+TEST(CApi, FastWallCrossingsAreCountedAndWarnedOnce) {
+  // 2000 m/s: 2 m per step, the wall outruns the spheres' contact response.
+  FastWallPush fast = fastWallPush(2000.0, 1);
+  EXPECT_EQ(fast.crossings, 16u);
+  EXPECT_EQ(fast.behindWall, fast.crossings); // every particle behind went through the wall
+  EXPECT_EQ(crossingWarnings(fast), 1u);
+  EXPECT_NE(fast.warnings.back().find("passed through wall 1"), std::string::npos);
+  // The check only observes: 2 threads, same crossings and the same bits.
+  FastWallPush two = fastWallPush(2000.0, 2);
+  EXPECT_EQ(two.crossings, fast.crossings);
+  EXPECT_EQ(two.x, fast.x);
+  EXPECT_EQ(two.y, fast.y);
+  // fast_wall_250.py's speed: a few still go through.
+  FastWallPush medium = fastWallPush(250.0, 1);
+  EXPECT_EQ(medium.crossings, 3u);
+  EXPECT_EQ(medium.behindWall, medium.crossings);
+  // fast_wall_warned.py's 200 m/s: pushed, none through, no crossing warning.
+  FastWallPush slow = fastWallPush(200.0, 1);
+  EXPECT_EQ(slow.crossings, 0u);
+  EXPECT_EQ(slow.behindWall, 0u);
+  EXPECT_EQ(crossingWarnings(slow), 0u);
 }
 
 } // namespace

@@ -85,6 +85,7 @@ TEST(Wall, MovingWallPushesBall) {
   EXPECT_GT(w.particles().x[at(w, b)], 2.0);
   EXPECT_GT(w.particles().vx[at(w, b)], 2.0 - 1e-9); // elastic kick at least the wall speed
   EXPECT_GT(w.ledger().wallWork, 0.0);
+  EXPECT_EQ(w.wallCrossings(), 0u); // pushed, not passed through
 }
 
 TEST(Wall, ParticlesLeavingBoxAreRemovedAndCounted) {
