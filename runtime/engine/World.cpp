@@ -886,31 +886,36 @@ Status World::trackDeepContacts(bool triggered) {
 }
 
 // Wall crossings (issue 6): the one-sided wall pushes only from its left, so a wall that
-// drives a particle's centre past its line in one step loses it silently. Only the contacts
-// from the active side seen before the integration are checked after it (none: no cost).
-void World::noteWallTouches() {
-  wallTouches_.clear();
-  const std::vector<WallSegment> &segs = walls_.segments();
-  const std::size_t n = p_.size();
-  for (uint32_t i = 0; i < n; ++i)
-    for (uint32_t e = list_.wallOffset[i]; e < list_.wallOffset[i + 1]; ++e) {
-      double nx, ny;
-      if (wallOverlap(i, segs[list_.wallIndex[e]], &nx, &ny) > 0.0)
-        wallTouches_.emplace_back(i, list_.wallIndex[e]);
-    }
-}
-
+// drives a particle's centre past its line in one step loses it silently. After the step, a
+// wall candidate whose centre is behind the line within the segment (rare: no sqrt, no cost
+// otherwise) is a crossing if at the step's start (x - v DT, the wall's nodes - v_w DT) it
+// touched the wall from its active side.
 void World::countWallCrossings() {
   const std::vector<WallSegment> &segs = walls_.segments();
-  for (const auto &[i, wi] : wallTouches_) {
-    const WallSegment &w = segs[wi];
-    double rx = p_.x[i] - w.x1, ry = p_.y[i] - w.y1;
-    double along = rx * w.ex + ry * w.ey;
-    if (!(-rx * w.ey + ry * w.ex < 0.0) || along < 0.0 || along > w.len)
-      continue;
-    if (wallCrossings_++ == 0 && warningHook_)
-      warningHook_(wallCrossingWarning(step_, p_.id[i], walls_.ids()[wi], params_.dt));
-  }
+  const std::size_t n = p_.size();
+  const double dt = params_.dt;
+  for (uint32_t i = 0; i < n; ++i)
+    for (uint32_t e = list_.wallOffset[i]; e < list_.wallOffset[i + 1]; ++e) {
+      const WallSegment &w = segs[list_.wallIndex[e]];
+      double rx = p_.x[i] - w.x1, ry = p_.y[i] - w.y1;
+      if (!(-rx * w.ey + ry * w.ex < 0.0))
+        continue;
+      double along = rx * w.ex + ry * w.ey;
+      if (along < 0.0 || along > w.len)
+        continue;
+      WallSegment before = w;
+      before.x1 -= w.vx * dt;
+      before.y1 -= w.vy * dt;
+      double bx = p_.x[i] - p_.vx[i] * dt - before.x1, by = p_.y[i] - p_.vy[i] * dt - before.y1;
+      if (!(-bx * w.ey + by * w.ex > 0.0))
+        continue; // behind already: not this step's crossing
+      double tau = std::clamp(bx * w.ex + by * w.ey, 0.0, w.len);
+      double dx = bx - tau * w.ex, dy = by - tau * w.ey;
+      if (dx * dx + dy * dy >= p_.radius[i] * p_.radius[i])
+        continue; // it did not touch the wall
+      if (wallCrossings_++ == 0 && warningHook_)
+        warningHook_(wallCrossingWarning(step_, p_.id[i], walls_.ids()[list_.wallIndex[e]], dt));
+    }
 }
 
 Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
@@ -986,7 +991,6 @@ Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
     }
   if (Status s = trackDeepContacts(deepTriggered); s != Status::Ok)
     return s;
-  noteWallTouches();
   run(integrate);
   walls_.advance(params_.dt);
   ++step_;

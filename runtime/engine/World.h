@@ -198,7 +198,6 @@ private:
   /// kernels saw it): judge every contact past R/2 (while `triggered` by the force kernel or
   /// within kDeepTrackingSteps of the last fast-closing one): stop or count it.
   Status trackDeepContacts(bool triggered);
-  void noteWallTouches();
   void countWallCrossings();
   /// Each particle's k_tran and k_rot from its current contacts (PHYSICS §9); particles
   /// without contacts count one like contact at their own weight. Needs current lists.
@@ -240,8 +239,6 @@ private:
   uint64_t deepTracking_ = 0; ///< steps of deep-contact tracking left
   DeepOverlapLog deepLog_;
   uint64_t wallCrossings_ = 0;
-  /// (particle, wall index) contacts from the active side at the start of the current step.
-  std::vector<std::pair<uint32_t, uint32_t>> wallTouches_;
   std::function<void(const std::string &)> warningHook_;
 
   uint32_t specialisedFeatures_ = 0;
