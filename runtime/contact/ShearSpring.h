@@ -15,19 +15,23 @@ inline double shearWork(double fsOld, double fsNew, double dUs) { return -0.5 * 
 
 /// Coulomb limit |F_s| <= mu F_n (§4): the trial force is clipped to mu F_n sign(F_s).
 /// *slipWork receives the energy dissipated by the slip part of dUs (§10): the shear work
-/// over the slip displacement dUs - dU_elastic.
+/// over the slip displacement dUs - dU_elastic. slipWork may be null where the caller books
+/// the shear work otherwise (Hertz-Mindlin: the whole work, shearWork), saving a division.
 inline double coulombSlip(double fsOld, double fsTrial, double ks, double dUs, double mu,
                           double fn, double *slipWork) {
   double limit = mu * fn;
   if (fabs(fsTrial) <= limit) {
-    *slipWork = 0.0;
+    if (slipWork)
+      *slipWork = 0.0;
     return fsTrial;
   }
   // limit >= 0 here, so fsTrial != 0: its sign is a sign-bit copy, not a branch (a sliding
   // pack's shear forces change sign at random between contacts).
   double fsNew = copysign(limit, fsTrial);
-  double dUelastic = ks > 0.0 ? (fsOld - fsNew) / ks : dUs;
-  *slipWork = shearWork(fsOld, fsNew, dUs - dUelastic);
+  if (slipWork) {
+    double dUelastic = ks > 0.0 ? (fsOld - fsNew) / ks : dUs;
+    *slipWork = shearWork(fsOld, fsNew, dUs - dUelastic);
+  }
   return fsNew;
 }
 

@@ -182,7 +182,7 @@ inline void pairForce(const KernelConfig *cfg, KernelView *v, const UniformHertz
         }
       }
     } else {
-      fs = coulombSlip(v->pairFs[k], fsTrial, ks, dUs, mu, fn, &slip);
+      fs = coulombSlip(v->pairFs[k], fsTrial, ks, dUs, mu, fn, hertz ? nullptr : &slip);
     }
     if (cfg->features & VBOX_FEAT_LEDGER) {
       if (hertz) {
@@ -300,7 +300,8 @@ inline void wallForce(const KernelConfig *cfg, KernelView *v, const UniformHertz
     strain = kn > 0.0 ? 0.5 * c.fn * c.fn / kn : 0.0;
   }
   double slip = 0.0, fsOld = v->wallFs[e];
-  double fs = coulombSlip(fsOld, shearIncrement(fsOld, c.ks, dUs), c.ks, dUs, mu, c.fn, &slip);
+  double fs = coulombSlip(fsOld, shearIncrement(fsOld, c.ks, dUs), c.ks, dUs, mu, c.fn,
+                          hertz ? nullptr : &slip);
   v->wallFs[e] = fs;
   double fx = c.fn * nx + fs * sx, fy = c.fn * ny + fs * sy;
   v->wallFx[e] = fx;
