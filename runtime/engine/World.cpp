@@ -35,6 +35,20 @@ constexpr uint64_t kDeepTrackingSteps = 50;
 
 bool finite(double v) { return std::isfinite(v); }
 
+/// Overlap of a ball (centre x, y, radius r) with wall segment w from its active side (<= 0:
+/// no contact), and the unit normal from the wall to the ball.
+double segmentOverlap(double x, double y, double r, const WallSegment &w, double *nx, double *ny) {
+  double rx = x - w.x1, ry = y - w.y1;
+  if (-rx * w.ey + ry * w.ex <= 0.0)
+    return 0.0; // the passive side: the wall never pushes from there
+  double tau = std::clamp(rx * w.ex + ry * w.ey, 0.0, w.len);
+  double dx = rx - tau * w.ex, dy = ry - tau * w.ey;
+  double d = std::sqrt(dx * dx + dy * dy);
+  *nx = d > 0.0 ? dx / d : -w.ey;
+  *ny = d > 0.0 ? dy / d : w.ex;
+  return r - d;
+}
+
 BondState freshBond(uint32_t a, uint32_t b, uint32_t kind) {
   BondState s{};
   s.a = a;
@@ -249,15 +263,7 @@ Status World::setTimeFraction(double frac) {
 }
 
 double World::wallOverlap(std::size_t i, const WallSegment &w, double *nx, double *ny) const {
-  double rx = p_.x[i] - w.x1, ry = p_.y[i] - w.y1;
-  if (-rx * w.ey + ry * w.ex <= 0.0)
-    return 0.0; // the passive side: the wall never pushes from there
-  double tau = std::clamp(rx * w.ex + ry * w.ey, 0.0, w.len);
-  double dx = rx - tau * w.ex, dy = ry - tau * w.ey;
-  double d = std::sqrt(dx * dx + dy * dy);
-  *nx = d > 0.0 ? dx / d : -w.ey;
-  *ny = d > 0.0 ? dy / d : w.ex;
-  return p_.radius[i] - d;
+  return segmentOverlap(p_.x[i], p_.y[i], p_.radius[i], w, nx, ny);
 }
 
 // The springs of each contact come from stability::ballBallSprings / ballWallSprings, the
@@ -889,7 +895,7 @@ Status World::trackDeepContacts(bool triggered) {
 // drives a particle's centre past its line in one step loses it silently. After the step, a
 // wall candidate whose centre is behind the line within the segment (rare: no sqrt, no cost
 // otherwise) is a crossing if at the step's start (x - v DT, the wall's nodes - v_w DT) it
-// touched the wall from its active side.
+// touched the wall from its active side (wallOverlap's test there).
 void World::countWallCrossings() {
   const std::vector<WallSegment> &segs = walls_.segments();
   const std::size_t n = p_.size();
@@ -906,13 +912,10 @@ void World::countWallCrossings() {
       WallSegment before = w;
       before.x1 -= w.vx * dt;
       before.y1 -= w.vy * dt;
-      double bx = p_.x[i] - p_.vx[i] * dt - before.x1, by = p_.y[i] - p_.vy[i] * dt - before.y1;
-      if (!(-bx * w.ey + by * w.ex > 0.0))
-        continue; // behind already: not this step's crossing
-      double tau = std::clamp(bx * w.ex + by * w.ey, 0.0, w.len);
-      double dx = bx - tau * w.ex, dy = by - tau * w.ey;
-      if (dx * dx + dy * dy >= p_.radius[i] * p_.radius[i])
-        continue; // it did not touch the wall
+      double nx, ny;
+      if (!(segmentOverlap(p_.x[i] - p_.vx[i] * dt, p_.y[i] - p_.vy[i] * dt, p_.radius[i], before,
+                           &nx, &ny) > 0.0))
+        continue; // behind already, or not touching: not this step's crossing
       if (wallCrossings_++ == 0 && warningHook_)
         warningHook_(wallCrossingWarning(step_, p_.id[i], walls_.ids()[list_.wallIndex[e]], dt));
     }
