@@ -160,7 +160,7 @@ void parallelForChunks(uint64_t nChunks, int threads, void (*task)(void *, uint6
     postingTeam->post(task, closure, nChunks);
     return;
   }
-  if (threads == 1 || n <= 1 || postingTeam || teamWorker) {
+  if (threads == 1 || n <= 1 || teamWorker) {
     for (int64_t c = 0; c < n; ++c)
       task(closure, static_cast<uint64_t>(c));
     return;
