@@ -25,9 +25,12 @@ double collapseDrop(double height, double placedFraction, double settledFraction
   return height * (1.0 - placedFraction / settledFraction);
 }
 
+double fallingAcceleration(double gravity, double damp) {
+  return std::fabs(gravity) * (1.0 - std::clamp(damp, 0.0, 1.0));
+}
+
 double collapseSpeed(double gravity, double damp, double drop) {
-  double effective = std::fabs(gravity) * (1.0 - std::clamp(damp, 0.0, 1.0));
-  return std::sqrt(2.0 * effective * std::max(0.0, drop));
+  return std::sqrt(2.0 * fallingAcceleration(gravity, damp) * std::max(0.0, drop));
 }
 
 GenCollapse genCollapse(const SceneInput& pile, const GenRegion& region, double dt,
@@ -43,7 +46,7 @@ GenCollapse genCollapse(const SceneInput& pile, const GenRegion& region, double 
       c.minRadius = std::min(c.minRadius, k.radius);
   }
   c.speed = collapseSpeed(pile.load.gravity, damp, c.drop);
-  double reached = std::fabs(pile.load.gravity) * (1.0 - std::min(damp, 1.0)) * fallTime;
+  double reached = fallingAcceleration(pile.load.gravity, damp) * fallTime;
   c.fallComplete = !(reached < c.speed);
   c.speed = std::min(c.speed, reached);
   if (!(c.speed > 0.0) || !std::isfinite(c.minRadius))

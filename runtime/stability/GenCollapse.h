@@ -49,6 +49,9 @@ double generatedFraction(const GenRegion& region);
 /// 0 when GEN already packs at least as densely as the settled pack.
 double collapseDrop(double height, double placedFraction, double settledFraction);
 
+/// Acceleration of a particle falling under gravity g with local damping α: |g|·(1−α).
+double fallingAcceleration(double gravity, double damp);
+
 /// Speed after falling `drop` under gravity g with local damping α: √(2·g·(1−α)·drop).
 double collapseSpeed(double gravity, double damp, double drop);
 
