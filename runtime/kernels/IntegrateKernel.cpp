@@ -12,33 +12,137 @@ namespace {
 
 using namespace vbox;
 
-// This chunk's ledger sums, kept in registers and written once at the end.
-struct Sums {
-  double prescribed = 0.0, kinetic = 0.0, damping = 0.0, gravity = 0.0;
+// The update runs over blocks of kBlock particles in two loops: an element-wise one (no
+// sums carried from particle to particle, so g++ and clang vectorise it), which keeps each
+// particle's ledger terms, and one that adds them to kLanes lane sums: particle begin + t
+// adds to lane t % kLanes, and the lanes are added in lane order at the end. The summation
+// order is written here, not left to a vectoriser (which may not reorder FP sums without
+// fast-math), so the reference path and the clang bitcode give the same bits.
+constexpr uint64_t kLanes = 8;
+constexpr uint64_t kBlock = 256;
+
+// The fix flags of the particles of one block, widened, and their ledger terms.
+struct BlockTerms {
+  uint64_t fixFlags[kBlock];
+  double prescribed[kBlock], kinetic[kBlock], damping[kBlock], gravity[kBlock];
+  double disp2[kBlock];
 };
 
 // Advance one degree of freedom: damping from the total force F and v^{n-1/2}, then
-// v^{n+1/2} = v + (F + F_d) dt/M for a free DOF (dtOverM = dt/M, one division per body);
-// a fixed DOF keeps its velocity and the prescribed motion does the work -F v dt.
-// Returns v^{n+1/2}.
-inline double advance(const KernelConfig *cfg, bool fixed, double alpha, double force,
-                      double velocity, double inertia, double dtOverM, Sums &sums) {
-  if (fixed) {
-    if (cfg->features & VBOX_FEAT_LEDGER) {
-      sums.prescribed -= force * velocity * cfg->dt;
-      sums.kinetic += 0.5 * inertia * velocity * velocity;
-    }
-    return velocity;
-  }
+// v^{n+1/2} = v + (F + F_d) dt/M for a free DOF (dtOverM = dt/M); a fixed DOF keeps its
+// velocity and the prescribed motion does the work -F v dt. Selects instead of a branch, so
+// the loop vectorises: a zero term leaves the sum it is added to exactly as it is, and a
+// fixed DOF's kinetic term 1/2 I v v is the free formula with v^{n+1/2} = v.
+// fixBit is the DOF's VBOX_FIX_* bit of the particle's flags (non-zero: fixed).
+// Returns v^{n+1/2}; the DOF's ledger terms go to prescribed, kinetic and dampingWork.
+inline double advance(const KernelConfig *cfg, uint64_t fixBit, double alpha, double force,
+                      double velocity, double inertia, double dtOverM, double &prescribed,
+                      double &kinetic, double &dampingWork) {
+  bool fixed = fixBit != 0;
   double damping = 0.0;
   if (cfg->features & VBOX_FEAT_DAMPING)
     damping = localDampingForce(alpha, force, velocity);
-  double next = velocity + (force + damping) * dtOverM;
-  if (cfg->features & VBOX_FEAT_LEDGER) {
-    sums.damping -= damping * 0.5 * (velocity + next) * cfg->dt;
-    sums.kinetic += 0.5 * inertia * velocity * next;
-  }
+  double next = fixed ? velocity : velocity + (force + damping) * dtOverM;
+  prescribed = fixed ? -(force * velocity * cfg->dt) : 0.0;
+  dampingWork = fixed ? 0.0 : -(damping * 0.5 * (velocity + next) * cfg->dt);
+  kinetic = 0.5 * inertia * velocity * next;
   return next;
+}
+
+// Gravity, damping and the leapfrog update of the particles [b, b + count); their ledger
+// terms go to t[0, count). The arrays are restrict-qualified: the view's arrays never
+// overlap, and without the promise a vectoriser needs a run-time check per pair of arrays.
+// The config comes by value: loads from it then cannot alias the stores.
+// Returns non-zero when a particle's new position or spin is not finite.
+inline unsigned updateBlock(const KernelConfig config, uint64_t b, uint64_t count,
+                            double *__restrict px, double *__restrict py,
+                            double *__restrict pvx, double *__restrict pvy,
+                            double *__restrict pspin, double *__restrict pfx,
+                            double *__restrict pfy, const double *__restrict pmoment,
+                            const double *__restrict pmass, const double *__restrict pinertia,
+                            const double *__restrict pdamp, const uint8_t *__restrict pfix,
+                            const double *__restrict px0, const double *__restrict py0,
+                            BlockTerms &__restrict t) {
+  const KernelConfig *cfg = &config;
+  // The flags widened to 64 bits first: a byte in the loop below would make g++ pick 32
+  // particles per vector iteration (one byte vector), which spills.
+  for (uint64_t k = 0; k < count; ++k)
+    t.fixFlags[k] = (cfg->features & VBOX_FEAT_FIXITIES) ? pfix[b + k] : 0u;
+  unsigned notFinite = 0u;
+  for (uint64_t k = 0; k < count; ++k) {
+    uint64_t i = b + k;
+    double fx = pfx[i], fy = pfy[i], m = pmoment[i];
+    double mass = pmass[i];
+    double gravity = 0.0;
+    if (cfg->features & VBOX_FEAT_GRAVITY) {
+      fx += mass * cfg->gx;
+      fy += mass * cfg->gy;
+      gravity = -(mass * (cfg->gx * px[i] + cfg->gy * py[i]));
+    }
+    pfx[i] = fx;
+    pfy[i] = fy;
+
+    uint64_t fix = t.fixFlags[k];
+    // An unconditional load (the array has n entries) and a select: g++ does not vectorise
+    // a load under a condition here.
+    double dampI = pdamp[i];
+    double alpha = (cfg->features & VBOX_FEAT_UNIFORM_MATERIAL) ? cfg->damp : dampI;
+    double inertia = pinertia[i];
+    double dtOverMass = cfg->dt / mass, dtOverInertia = cfg->dt / inertia;
+    double presX, kinX, dampX, presY, kinY, dampY, presW, kinW, dampW;
+    double vx = advance(cfg, fix & VBOX_FIX_X, alpha, fx, pvx[i], mass, dtOverMass, presX,
+                        kinX, dampX);
+    double vy = advance(cfg, fix & VBOX_FIX_Y, alpha, fy, pvy[i], mass, dtOverMass, presY,
+                        kinY, dampY);
+    double w = advance(cfg, fix & VBOX_FIX_SPIN, alpha, m, pspin[i], inertia, dtOverInertia,
+                       presW, kinW, dampW);
+    double x = px[i] + vx * cfg->dt;
+    double y = py[i] + vy * cfg->dt;
+    pvx[i] = vx;
+    pvy[i] = vy;
+    pspin[i] = w;
+    px[i] = x;
+    py[i] = y;
+    double ddx = x - px0[i], ddy = y - py0[i];
+    t.disp2[k] = ddx * ddx + ddy * ddy;
+    t.prescribed[k] = (presX + presY) + presW;
+    t.kinetic[k] = (kinX + kinY) + kinW;
+    t.damping[k] = (dampX + dampY) + dampW;
+    t.gravity[k] = gravity;
+    // x - x == 0 fails exactly for NaN and Inf; one test covers position and velocity.
+    notFinite |= !((x - x == 0.0) & (y - y == 0.0) & (w - w == 0.0));
+  }
+  return notFinite;
+}
+
+// This chunk's ledger sums and largest squared displacement, per lane.
+struct LaneSums {
+  double prescribed[kLanes], kinetic[kLanes], damping[kLanes], gravity[kLanes];
+  double maxDisp2[kLanes];
+};
+
+// Adds the block's terms to the lanes: term k to lane k % kLanes (kBlock is a multiple of
+// kLanes, so that is the particle's lane in the chunk).
+inline void addToLanes(const KernelConfig *cfg, const BlockTerms &t, uint64_t count,
+                       LaneSums &s) {
+  for (uint64_t k = 0; k < count; ++k) {
+    uint64_t l = k % kLanes;
+    if (cfg->features & VBOX_FEAT_LEDGER) {
+      s.prescribed[l] += t.prescribed[k];
+      s.kinetic[l] += t.kinetic[k];
+      s.damping[l] += t.damping[k];
+      s.gravity[l] += t.gravity[k];
+    }
+    s.maxDisp2[l] = t.disp2[k] > s.maxDisp2[l] ? t.disp2[k] : s.maxDisp2[l];
+  }
+}
+
+// The sum of the lanes in lane order.
+inline double laneTotal(const double (&lanes)[kLanes]) {
+  double total = lanes[0];
+  for (uint64_t l = 1; l < kLanes; ++l)
+    total += lanes[l];
+  return total;
 }
 
 } // namespace
@@ -52,9 +156,6 @@ extern "C" void vbox_kernel_integrate(const vbox_kernel_config *config, vbox_ker
   KernelView *v = &localView;
   uint64_t chunk = begin / cfg->chunkSize;
   double *ledger = v->chunkLedger + chunk * VBOX_LEDGER_SLOTS;
-  bool uniform = (cfg->features & VBOX_FEAT_UNIFORM_MATERIAL) != 0;
-  double maxDisp2 = ledger[VBOX_LEDGER_MAX_DISP2];
-  Sums sums;
   // The incoming pairs onto each particle's own-side sum, in pair order: one segmented sum
   // over the chunk's flat incoming range (entry q belongs to particle inOwner[q]), which
   // starts from the particle's own sum at its first entry without a branch.
@@ -69,48 +170,38 @@ extern "C" void vbox_kernel_integrate(const vbox_kernel_config *config, vbox_ker
     v->fy[j] = gy;
     v->moment[j] = gm;
   }
-  for (uint64_t i = begin; i < end; ++i) {
-    double fx = v->fx[i], fy = v->fy[i], m = v->moment[i];
-    double mass = v->mass[i];
-    if (cfg->features & VBOX_FEAT_GRAVITY) {
-      fx += mass * cfg->gx;
-      fy += mass * cfg->gy;
-      if (cfg->features & VBOX_FEAT_LEDGER)
-        sums.gravity -= mass * (cfg->gx * v->x[i] + cfg->gy * v->y[i]);
-    }
-    v->fx[i] = fx;
-    v->fy[i] = fy;
-    v->moment[i] = m;
 
-    unsigned fix = (cfg->features & VBOX_FEAT_FIXITIES) ? v->fixFlags[i] : 0u;
-    double alpha = uniform ? cfg->damp : v->damp[i];
-    double dtOverMass = cfg->dt / mass, dtOverInertia = cfg->dt / v->inertia[i];
-    double vx = advance(cfg, fix & VBOX_FIX_X, alpha, fx, v->vx[i], mass, dtOverMass, sums);
-    double vy = advance(cfg, fix & VBOX_FIX_Y, alpha, fy, v->vy[i], mass, dtOverMass, sums);
-    double w = advance(cfg, fix & VBOX_FIX_SPIN, alpha, m, v->spin[i], v->inertia[i],
-                       dtOverInertia, sums);
-    double x = v->x[i] + vx * cfg->dt;
-    double y = v->y[i] + vy * cfg->dt;
-    v->vx[i] = vx;
-    v->vy[i] = vy;
-    v->spin[i] = w;
-    v->x[i] = x;
-    v->y[i] = y;
-    double ddx = x - v->x0[i], ddy = y - v->y0[i];
-    double disp2 = ddx * ddx + ddy * ddy;
-    maxDisp2 = disp2 > maxDisp2 ? disp2 : maxDisp2;
-    // x - x == 0 fails exactly for NaN and Inf; one test covers position and velocity.
-    if (!(x - x == 0.0 && y - y == 0.0 && w - w == 0.0)) {
-      int64_t *s = v->chunkStatus + 2 * chunk;
-      if (s[0] == VBOX_GUARD_OK) {
-        s[0] = VBOX_GUARD_NOT_FINITE;
-        s[1] = (int64_t)i;
+  LaneSums s;
+  for (uint64_t l = 0; l < kLanes; ++l) {
+    s.prescribed[l] = s.kinetic[l] = s.damping[l] = s.gravity[l] = 0.0;
+    s.maxDisp2[l] = ledger[VBOX_LEDGER_MAX_DISP2];
+  }
+  unsigned notFinite = 0u;
+  BlockTerms terms;
+  for (uint64_t b = begin; b < end; b += kBlock) {
+    uint64_t count = end - b < kBlock ? end - b : kBlock;
+    notFinite |= updateBlock(*cfg, b, count, v->x, v->y, v->vx, v->vy, v->spin, v->fx, v->fy,
+                             v->moment, v->mass, v->inertia, v->damp, v->fixFlags, v->x0,
+                             v->y0, terms);
+    addToLanes(cfg, terms, count, s);
+  }
+
+  double maxDisp2 = s.maxDisp2[0];
+  for (uint64_t l = 0; l < kLanes; ++l)
+    maxDisp2 = s.maxDisp2[l] > maxDisp2 ? s.maxDisp2[l] : maxDisp2;
+  // The guard names the lowest such particle: found again only when one exists.
+  if (notFinite) {
+    int64_t *status = v->chunkStatus + 2 * chunk;
+    for (uint64_t p = begin; p < end && status[0] == VBOX_GUARD_OK; ++p)
+      if (!(v->x[p] - v->x[p] == 0.0 && v->y[p] - v->y[p] == 0.0 &&
+            v->spin[p] - v->spin[p] == 0.0)) {
+        status[0] = VBOX_GUARD_NOT_FINITE;
+        status[1] = (int64_t)p;
       }
-    }
   }
   ledger[VBOX_LEDGER_MAX_DISP2] = maxDisp2;
-  ledger[VBOX_LEDGER_PRESCRIBED] += sums.prescribed;
-  ledger[VBOX_LEDGER_KINETIC] += sums.kinetic;
-  ledger[VBOX_LEDGER_DAMPING] += sums.damping;
-  ledger[VBOX_LEDGER_GRAVITY] += sums.gravity;
+  ledger[VBOX_LEDGER_PRESCRIBED] += laneTotal(s.prescribed);
+  ledger[VBOX_LEDGER_KINETIC] += laneTotal(s.kinetic);
+  ledger[VBOX_LEDGER_DAMPING] += laneTotal(s.damping);
+  ledger[VBOX_LEDGER_GRAVITY] += laneTotal(s.gravity);
 }
