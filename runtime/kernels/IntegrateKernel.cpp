@@ -3,7 +3,6 @@
 // local damping and the leapfrog update of PHYSICS.md §2.1 steps 3-5, §2.3, §6.
 // Same kernel rules as ContactForceKernel.cpp.
 #include "contact/LocalDamping.h"
-#include "kernels/BranchFree.h"
 #include "vbox_kernel.h"
 
 #include <math.h>
@@ -11,6 +10,26 @@
 namespace {
 
 using namespace vbox;
+
+// The incoming pairs (body B) onto each particle's own-side sum, in pair order.
+inline void gatherIncoming(const uint32_t *__restrict inOffset, const uint32_t *__restrict inPair,
+                           const double *__restrict pairFx, const double *__restrict pairFy,
+                           const double *__restrict pairMb, double *__restrict fx,
+                           double *__restrict fy, double *__restrict moment, uint64_t begin,
+                           uint64_t end) {
+  for (uint64_t j = begin; j < end; ++j) {
+    double gx = fx[j], gy = fy[j], gm = moment[j];
+    for (uint32_t q = inOffset[j], qEnd = inOffset[j + 1]; q < qEnd; ++q) {
+      uint32_t k = inPair[q];
+      gx += pairFx[k];
+      gy += pairFy[k];
+      gm += pairMb[k];
+    }
+    fx[j] = gx;
+    fy[j] = gy;
+    moment[j] = gm;
+  }
+}
 
 // The update runs over blocks of kBlock particles in two loops: an element-wise one (no
 // sums carried from particle to particle, so g++ and clang vectorise it), which keeps each
@@ -156,20 +175,8 @@ extern "C" void vbox_kernel_integrate(const vbox_kernel_config *config, vbox_ker
   KernelView *v = &localView;
   uint64_t chunk = begin / cfg->chunkSize;
   double *ledger = v->chunkLedger + chunk * VBOX_LEDGER_SLOTS;
-  // The incoming pairs onto each particle's own-side sum, in pair order: one segmented sum
-  // over the chunk's flat incoming range (entry q belongs to particle inOwner[q]), which
-  // starts from the particle's own sum at its first entry without a branch.
-  double gx = 0.0, gy = 0.0, gm = 0.0;
-  for (uint32_t q = v->inOffset[begin], qEnd = v->inOffset[end]; q < qEnd; ++q) {
-    uint32_t j = v->inOwner[q], k = v->inPair[q];
-    bool first = q == v->inOffset[j];
-    gx = selectBits(first, v->fx[j], gx) + v->pairFx[k];
-    gy = selectBits(first, v->fy[j], gy) + v->pairFy[k];
-    gm = selectBits(first, v->moment[j], gm) + v->pairMb[k];
-    v->fx[j] = gx;
-    v->fy[j] = gy;
-    v->moment[j] = gm;
-  }
+  gatherIncoming(v->inOffset, v->inPair, v->pairFx, v->pairFy, v->pairMb, v->fx, v->fy,
+                 v->moment, begin, end);
 
   LaneSums s;
   for (uint64_t l = 0; l < kLanes; ++l) {
