@@ -141,19 +141,22 @@ struct LaneSums {
 };
 
 // Adds the block's terms to the lanes: term k to lane k % kLanes (kBlock is a multiple of
-// kLanes, so that is the particle's lane in the chunk).
-inline void addToLanes(const KernelConfig *cfg, const BlockTerms &t, uint64_t count,
-                       LaneSums &s) {
-  for (uint64_t k = 0; k < count; ++k) {
-    uint64_t l = k % kLanes;
-    if (cfg->features & VBOX_FEAT_LEDGER) {
-      s.prescribed[l] += t.prescribed[k];
-      s.kinetic[l] += t.kinetic[k];
-      s.damping[l] += t.damping[k];
-      s.gravity[l] += t.gravity[k];
+// kLanes, so that is the particle's lane in the chunk). The terms past count are first set to
+// -0.0, which leaves every sum and maximum as it is, so the loop takes whole groups of kLanes
+// and vectorises.
+inline void addToLanes(const KernelConfig *cfg, BlockTerms &t, uint64_t count, LaneSums &s) {
+  for (uint64_t k = count; k % kLanes != 0; ++k)
+    t.prescribed[k] = t.kinetic[k] = t.damping[k] = t.gravity[k] = t.disp2[k] = -0.0;
+  for (uint64_t k = 0; k < count; k += kLanes)
+    for (uint64_t l = 0; l < kLanes; ++l) {
+      if (cfg->features & VBOX_FEAT_LEDGER) {
+        s.prescribed[l] += t.prescribed[k + l];
+        s.kinetic[l] += t.kinetic[k + l];
+        s.damping[l] += t.damping[k + l];
+        s.gravity[l] += t.gravity[k + l];
+      }
+      s.maxDisp2[l] = t.disp2[k + l] > s.maxDisp2[l] ? t.disp2[k + l] : s.maxDisp2[l];
     }
-    s.maxDisp2[l] = t.disp2[k] > s.maxDisp2[l] ? t.disp2[k] : s.maxDisp2[l];
-  }
 }
 
 // The sum of the lanes in lane order.
