@@ -100,9 +100,15 @@ inline void flagStatus(KernelView *v, uint64_t chunk, int64_t code, uint64_t par
   }
 }
 
+// What pair k adds to its row's particle (body A): the opposite of the force on j, and its
+// moment on A. The caller sums these along the row; only B's side is stored.
+struct OwnSide {
+  double fx, fy, m;
+};
+
 // Ball-ball pair k of row i (A = i, B = j; n from A to B, s = (-n_y, n_x), §3.1, §3.3-§3.4).
-inline void pairForce(const KernelConfig *cfg, KernelView *v, const UniformHertz &uh,
-                      uint64_t chunk, uint64_t i, uint32_t k, Sums &sums) {
+inline OwnSide pairForce(const KernelConfig *cfg, KernelView *v, const UniformHertz &uh,
+                         uint64_t chunk, uint64_t i, uint32_t k, Sums &sums) {
   uint32_t j = v->pairJ[k];
   double rA = v->radius[i], rB = v->radius[j];
   double dx = v->x[j] - v->x[i], dy = v->y[j] - v->y[i];
@@ -127,9 +133,8 @@ inline void pairForce(const KernelConfig *cfg, KernelView *v, const UniformHertz
     v->pairFs[k] = 0.0;
     v->pairFx[k] = 0.0;
     v->pairFy[k] = 0.0;
-    v->pairMa[k] = 0.0;
     v->pairMb[k] = 0.0;
-    return;
+    return {0.0, 0.0, 0.0};
   }
   double d = sqrt(d2);
   // One division gives both 1/d and 1/(RA + RB) (for the Hertz radius R~).
@@ -221,10 +226,11 @@ inline void pairForce(const KernelConfig *cfg, KernelView *v, const UniformHertz
   sums.contactStrain += strain;
   sums.slip += slip;
 
-  v->pairFx[k] = fn * nx + fs * sx;
-  v->pairFy[k] = fn * ny + fs * sy;
-  v->pairMa[k] = -leverA * fs - bondMoment;
+  double fx = fn * nx + fs * sx, fy = fn * ny + fs * sy;
+  v->pairFx[k] = fx;
+  v->pairFy[k] = fy;
   v->pairMb[k] = -leverB * fs + bondMoment;
+  return {fx, fy, -leverA * fs - bondMoment};
 }
 
 // Ball-wall entry e of particle p (wall = body A, ball = body B, §3.2).
@@ -333,26 +339,24 @@ extern "C" void vbox_kernel_contact_forces(const vbox_kernel_config *config,
   double *ledger = v->chunkLedger + chunk * VBOX_LEDGER_SLOTS;
   const UniformHertz uh = uniformHertz(cfg);
   Sums sums;
-  // Every pair of the chunk in one flat loop (pair k belongs to row pairI[k]): a loop per
-  // row of 1-6 pairs would end at unpredictable places.
-  const uint32_t kBegin = v->pairOffset[begin], kEnd = v->pairOffset[end];
-  for (uint32_t k = kBegin; k < kEnd; ++k)
-    pairForce(cfg, v, uh, chunk, v->pairI[k], k, sums);
   // Each particle's own side, in a fixed order: its row as body A, then its walls; the
-  // integrate kernel adds the incoming pairs (body B) after it. The row sums are one
-  // segmented sum over the flat range, restarted from 0 after each row's last pair without
-  // a branch (rows without pairs keep the 0 written first).
+  // integrate kernel adds the incoming pairs (body B) after it. Rows without pairs keep the
+  // 0 written first.
   for (uint64_t i = begin; i < end; ++i) {
     v->fx[i] = 0.0;
     v->fy[i] = 0.0;
     v->moment[i] = 0.0;
   }
+  // Every pair of the chunk in one flat loop (pair k belongs to row pairI[k]): a loop per
+  // row of 1-6 pairs would end at unpredictable places. The row sums ride along as one
+  // segmented sum, restarted from 0 after each row's last pair without a branch.
   double fx = 0.0, fy = 0.0, m = 0.0;
-  for (uint32_t k = kBegin; k < kEnd; ++k) {
+  for (uint32_t k = v->pairOffset[begin], kEnd = v->pairOffset[end]; k < kEnd; ++k) {
     uint32_t i = v->pairI[k];
-    fx -= v->pairFx[k];
-    fy -= v->pairFy[k];
-    m += v->pairMa[k];
+    OwnSide own = pairForce(cfg, v, uh, chunk, i, k, sums);
+    fx -= own.fx;
+    fy -= own.fy;
+    m += own.m;
     v->fx[i] = fx;
     v->fy[i] = fy;
     v->moment[i] = m;
