@@ -959,7 +959,6 @@ Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
   v.pairBond = list_.pairBond.data();
   v.pairFx = list_.pairFx.data();
   v.pairFy = list_.pairFy.data();
-  v.pairMa = list_.pairMa.data();
   v.pairMb = list_.pairMb.data();
   v.inOffset = list_.inOffset.data();
   v.inPair = list_.inPair.data();

@@ -112,7 +112,7 @@ typedef struct vbox_kernel_view {
   double *pairFs;                          /* shear-force history, N */
   const int32_t *pairBond;                 /* bond index or -1 */
   double *pairFx, *pairFy;                 /* force on the row's partner j (body B) */
-  double *pairMa, *pairMb;                 /* moment added to i (A) and to j (B) */
+  double *pairMb;                          /* moment added to j (B); A's side is summed in the kernel */
   const uint32_t *inOffset, *inPair;       /* per particle j: the pair entries with pairJ == j */
 
   vbox_bond *bonds;

@@ -110,7 +110,7 @@ Checkpoint captureWorld(const World &world, const std::array<std::uint64_t, 4> &
     pairs.add("j", list.pairJ);
     pairs.add("bond", list.pairBond);
     for (auto [name, v] : {std::pair{"fs", &list.pairFs}, std::pair{"fx", &list.pairFx}, std::pair{"fy", &list.pairFy},
-                           std::pair{"ma", &list.pairMa}, std::pair{"mb", &list.pairMb}})
+                           std::pair{"mb", &list.pairMb}})
       if (v->size() == list.pairJ.size())
         pairs.add(name, *v);
     c.tables.push_back(std::move(pairs));
@@ -293,8 +293,7 @@ IoStatus restoreLists(const Checkpoint &c, const std::string &path, std::size_t 
   if (!s.ok())
     return s;
   // The last step's forces (what HIST of a wall's force reads at the restored step).
-  for (auto [name, v] : {std::pair{"fx", &l.pairFx}, std::pair{"fy", &l.pairFy}, std::pair{"ma", &l.pairMa},
-                         std::pair{"mb", &l.pairMb}})
+  for (auto [name, v] : {std::pair{"fx", &l.pairFx}, std::pair{"fy", &l.pairFy}, std::pair{"mb", &l.pairMb}})
     if (pairs->has(name) && !(s = pairs->get(name, *v, path)).ok())
       return s;
   for (auto [name, v] : {std::pair{"fx", &l.wallFx}, std::pair{"fy", &l.wallFy}, std::pair{"m", &l.wallM}})

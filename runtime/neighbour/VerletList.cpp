@@ -186,7 +186,7 @@ void VerletList::build(const ParticleStore &p, const Walls &walls,
 // from the offsets.
 void VerletList::finishLists(std::size_t n, int threads) {
   const std::size_t nPairs = pairJ.size(), nWall = wallIndex.size();
-  for (std::vector<double> *a : {&pairFx, &pairFy, &pairMa, &pairMb})
+  for (std::vector<double> *a : {&pairFx, &pairFy, &pairMb})
     a->resize(nPairs);
   for (std::vector<double> *a : {&wallFx, &wallFy, &wallM})
     a->resize(nWall);
@@ -205,7 +205,6 @@ void VerletList::finishLists(std::size_t n, int threads) {
     std::size_t b = first(r), e = first(r + 1);
     std::fill(pairFx.begin() + pairOffset[b], pairFx.begin() + pairOffset[e], 0.0);
     std::fill(pairFy.begin() + pairOffset[b], pairFy.begin() + pairOffset[e], 0.0);
-    std::fill(pairMa.begin() + pairOffset[b], pairMa.begin() + pairOffset[e], 0.0);
     std::fill(pairMb.begin() + pairOffset[b], pairMb.begin() + pairOffset[e], 0.0);
     std::fill(wallFx.begin() + wallOffset[b], wallFx.begin() + wallOffset[e], 0.0);
     std::fill(wallFy.begin() + wallOffset[b], wallFy.begin() + wallOffset[e], 0.0);
@@ -275,12 +274,12 @@ bool VerletList::completeRestore(std::size_t n, std::size_t nBonds, std::size_t 
     return false;
   }
   // The last step's forces, when saved, survive (HIST of a wall's force at the restored step).
-  std::vector<double> *forces[] = {&pairFx, &pairFy, &pairMa, &pairMb, &wallFx, &wallFy, &wallM};
-  std::vector<double> saved[7];
-  for (int k = 0; k < 7; ++k)
+  std::vector<double> *forces[] = {&pairFx, &pairFy, &pairMb, &wallFx, &wallFy, &wallM};
+  std::vector<double> saved[6];
+  for (int k = 0; k < 6; ++k)
     saved[k] = std::move(*forces[k]);
   finishLists(n, 1);
-  for (int k = 0; k < 7; ++k)
+  for (int k = 0; k < 6; ++k)
     if (saved[k].size() == forces[k]->size())
       *forces[k] = std::move(saved[k]);
   builds_ = builds;

@@ -25,7 +25,7 @@ public:
   /// Owners of the entries (row i of pair k, particle j of incoming entry q), for the
   /// kernels' flat loops; derived from the offsets like the transpose.
   std::vector<uint32_t> pairI, inOwner;
-  std::vector<double> pairFs, pairFx, pairFy, pairMa, pairMb;
+  std::vector<double> pairFs, pairFx, pairFy, pairMb;
   std::vector<int32_t> pairBond;
   std::vector<uint32_t> wallOffset, wallIndex;
   std::vector<double> wallFs, wallFx, wallFy, wallM;
