@@ -32,6 +32,7 @@ add_library(vboxrt_engine OBJECT
   integrate/EnergyLedger.cpp
   integrate/InstabilityGuard.cpp
   engine/World.cpp
+  engine/BondTable.cpp
   engine/OutputsApi.cpp
   engine/CApi.cpp)
 target_include_directories(vboxrt_engine PUBLIC

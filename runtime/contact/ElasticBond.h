@@ -20,30 +20,38 @@ inline void elasticBondSection(bool slab, double rbar, double *area, double *ine
   }
 }
 
-/// Fill the springs of bond b between radii rA, rB (§8.2): kn = Eb/(RA+RB), ks = Gb/(RA+RB),
-/// normal kn A, shear ks A, bending kn I; rbar = min(RA, RB) (lambda = 1).
-inline void elasticBondSprings(vbox_bond *b, bool slab, double rA, double rB, double eb,
-                               double gb) {
-  b->rbar = rA < rB ? rA : rB;
-  elasticBondSection(slab, b->rbar, &b->area, &b->inertia);
-  double knBar = eb / (rA + rB);
-  double ksBar = gb / (rA + rB);
-  b->knA = knBar * b->area;
-  b->ksA = ksBar * b->area;
-  b->knI = knBar * b->inertia;
+/// The compliances 1/knA, 1/ksA, 1/knI of bond b (0 for a zero spring), kept for the strain
+/// energy so that the step needs no division.
+inline void elasticBondCompliances(vbox_bond *b) {
   b->cn = b->knA > 0.0 ? 1.0 / b->knA : 0.0;
   b->cs = b->ksA > 0.0 ? 1.0 / b->ksA : 0.0;
   b->cb = b->knI > 0.0 ? 1.0 / b->knI : 0.0;
 }
 
-/// Strengths sigma_c, tau_c (Pa) of bond b, also kept as forces over its section so that the
-/// breakage test needs no division: sigma_max >= sigma_c  <=>  -Fn + |M| A Rb / I >= sigma_c A.
-inline void elasticBondStrengths(vbox_bond *b, double sigc, double tauc) {
-  b->sigc = sigc;
-  b->tauc = tauc;
-  b->fnLimit = sigc * b->area;
-  b->fsLimit = tauc * b->area;
-  b->bendArm = b->area * b->rbar / b->inertia;
+/// Fill the springs of bond b (section in its cold record c) between radii rA, rB (§8.2):
+/// kn = Eb/(RA+RB), ks = Gb/(RA+RB), normal kn A, shear ks A, bending kn I; rbar = min(RA, RB)
+/// (lambda = 1).
+inline void elasticBondSprings(vbox_bond *b, vbox_bond_cold *c, bool slab, double rA, double rB,
+                               double eb, double gb) {
+  c->rbar = rA < rB ? rA : rB;
+  elasticBondSection(slab, c->rbar, &c->area, &c->inertia);
+  double knBar = eb / (rA + rB);
+  double ksBar = gb / (rA + rB);
+  b->knA = knBar * c->area;
+  b->ksA = ksBar * c->area;
+  b->knI = knBar * c->inertia;
+  elasticBondCompliances(b);
+}
+
+/// Strengths sigma_c, tau_c (Pa) of bond b (kept in its cold record c), also kept as forces
+/// over its section so that the breakage test needs no division:
+/// sigma_max >= sigma_c  <=>  -Fn + |M| A Rb / I >= sigma_c A.
+inline void elasticBondStrengths(vbox_bond *b, vbox_bond_cold *c, double sigc, double tauc) {
+  c->sigc = sigc;
+  c->tauc = tauc;
+  b->fnLimit = sigc * c->area;
+  b->fsLimit = tauc * c->area;
+  b->bendArm = c->area * c->rbar / c->inertia;
 }
 
 /// Strain energy 1/2 [Fn^2/(kn A) + Fs^2/(ks A) + M^2/(kn I)] (§10), with the compliances

@@ -19,7 +19,7 @@ namespace vbox {
 struct World::GoodState {
   ParticleStore p;
   Walls walls;
-  std::vector<BondState> bonds;
+  BondTable bonds;
   VerletList list;
   EnergyLedger ledger;
   uint64_t step = 0, removed = 0;
@@ -47,14 +47,6 @@ double segmentOverlap(double x, double y, double r, const WallSegment &w, double
   *nx = d > 0.0 ? dx / d : -w.ey;
   *ny = d > 0.0 ? dy / d : w.ex;
   return r - d;
-}
-
-BondState freshBond(uint32_t a, uint32_t b, uint32_t kind) {
-  BondState s{};
-  s.a = a;
-  s.b = b;
-  s.kind = kind;
-  return s;
 }
 
 uint64_t spreadBits(uint32_t v) {
@@ -290,7 +282,7 @@ std::vector<stability::StiffnessSum> World::stiffnessSums() const {
       double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i];
       double u = p_.radius[i] + p_.radius[j] - std::sqrt(dx * dx + dy * dy);
       int32_t b = list_.pairBond[k];
-      const BondState *bond = b >= 0 && !bonds_[b].broken ? &bonds_[b] : nullptr;
+      const BondState *bond = b >= 0 && !bonds_.hot[b].broken ? &bonds_.hot[b] : nullptr;
       if (u <= 0.0 && !bond)
         continue;
       stability::PackBond packBond;
@@ -410,24 +402,8 @@ Status World::setBondSection(int slab) {
 
 // --- bonds -------------------------------------------------------------------------------
 
-void World::sortBonds() {
-  std::sort(bonds_.begin(), bonds_.end(), [](const BondState &l, const BondState &r) {
-    return l.a != r.a ? l.a < r.a : l.b < r.b;
-  });
-}
-
-int64_t World::findBond(uint32_t a, uint32_t b) const {
-  auto it = std::lower_bound(bonds_.begin(), bonds_.end(), std::make_pair(a, b),
-                             [](const BondState &l, const std::pair<uint32_t, uint32_t> &k) {
-                               return l.a != k.first ? l.a < k.first : l.b < k.second;
-                             });
-  if (it != bonds_.end() && it->a == a && it->b == b)
-    return it - bonds_.begin();
-  return -1;
-}
-
 // The one-sided creation rule of PHYSICS §7.2: bond A-B iff d <= (RA + RB) rext + tolerate,
-// both balls selected, ball-ball only. make(bond, isNew) fills the parameters.
+// both balls selected, ball-ball only. make(hot, cold) fills the parameters.
 template <typename MakeBond>
 Status World::createBonds(const Selection &sel, double tolerate, double rext, MakeBond &&make) {
   if (!finite(tolerate) || tolerate < 0.0 || !finite(rext) || rext <= 0.0)
@@ -440,7 +416,7 @@ Status World::createBonds(const Selection &sel, double tolerate, double rext, Ma
   }
   CellGrid grid;
   grid.build(p_.x.data(), p_.y.data(), p_.size(), 2.0 * rMax * rext + tolerate);
-  std::vector<BondState> fresh;
+  BondTable fresh;
   for (uint32_t i = 0; i < p_.size(); ++i) {
     if (!in[i])
       continue;
@@ -455,24 +431,17 @@ Status World::createBonds(const Selection &sel, double tolerate, double rext, Ma
           double reach = (p_.radius[i] + p_.radius[j]) * rext + tolerate;
           if (dx * dx + dy * dy > reach * reach)
             continue;
-          int64_t b = findBond(i, j);
-          if (b >= 0) {
-            Status s = make(bonds_[b], false);
-            if (s != Status::Ok)
-              return s;
-          } else {
-            BondState nb{};
-            nb.a = i;
-            nb.b = j;
-            Status s = make(nb, true);
-            if (s != Status::Ok)
-              return s;
-            fresh.push_back(nb);
-          }
+          int64_t b = bonds_.find(i, j);
+          if (b < 0)
+            fresh.append(i, j);
+          Status s = b >= 0 ? make(bonds_.hot[b], bonds_.cold[b])
+                            : make(fresh.hot.back(), fresh.cold.back());
+          if (s != Status::Ok)
+            return s;
         }
   }
-  bonds_.insert(bonds_.end(), fresh.begin(), fresh.end());
-  sortBonds();
+  bonds_.append(fresh);
+  bonds_.sortByEnds();
   listDirty_ = true;
   markEdited();
   return Status::Ok;
@@ -482,14 +451,13 @@ Status World::createContactBonds(const Selection &sel, double fnc, double fsc, d
                                  double rext) {
   if (!finite(fnc) || !finite(fsc) || fnc < 0.0 || fsc < 0.0)
     return fail(Status::InvalidInput, "N_BOND and S_BOND must be finite forces >= 0 N");
-  return createBonds(sel, tolerate, rext, [&](BondState &b, bool) {
-    if (p_.model[b.a] == VBOX_MODEL_HERTZ || p_.model[b.b] == VBOX_MODEL_HERTZ)
+  return createBonds(sel, tolerate, rext, [&](BondState &b, BondCold &c) {
+    if (p_.model[c.a] == VBOX_MODEL_HERTZ || p_.model[c.b] == VBOX_MODEL_HERTZ)
       return fail(Status::InvalidInput,
                   "contact bonds (N_BOND/S_BOND) need the linear model; the Hertz model "
                   "carries no tension (PHYSICS.md 5.4): use EBMOD/GBMOD elastic bonds");
-    if (b.kind != VBOX_BOND_CONTACT || b.broken) {
-      b = freshBond(b.a, b.b, VBOX_BOND_CONTACT);
-    }
+    if (b.kind != VBOX_BOND_CONTACT || b.broken)
+      resetBond(b, c, VBOX_BOND_CONTACT);
     b.fnc = fnc;
     b.fsc = fsc;
     return Status::Ok;
@@ -506,12 +474,11 @@ Status World::createElasticBonds(const Selection &sel, double eb, double gb, dou
   if (setFric && (!finite(fric) || fric < 0.0))
     return fail(Status::InvalidInput, "FRIC must be >= 0");
   bool slab = params_.bondSlab < 0 ? params_.disk : params_.bondSlab == 1;
-  Status s = createBonds(sel, tolerate, rext, [&](BondState &b, bool) {
-    if (b.kind != VBOX_BOND_ELASTIC || b.broken) {
-      b = freshBond(b.a, b.b, VBOX_BOND_ELASTIC);
-    }
-    elasticBondSprings(&b, slab, p_.radius[b.a], p_.radius[b.b], eb, gb);
-    elasticBondStrengths(&b, sigc, tauc);
+  Status s = createBonds(sel, tolerate, rext, [&](BondState &b, BondCold &c) {
+    if (b.kind != VBOX_BOND_ELASTIC || b.broken)
+      resetBond(b, c, VBOX_BOND_ELASTIC);
+    elasticBondSprings(&b, &c, slab, p_.radius[c.a], p_.radius[c.b], eb, gb);
+    elasticBondStrengths(&b, &c, sigc, tauc);
     return Status::Ok;
   });
   if (s == Status::Ok && setFric)
@@ -524,19 +491,18 @@ Status World::breakBonds(const Selection &sel) {
   std::vector<uint8_t> in(p_.size(), 0);
   for (uint32_t i : sel)
     in[i] = 1;
-  for (BondState &b : bonds_)
-    if (!b.broken && in[b.a] && in[b.b]) {
+  for (std::size_t k = 0; k < bonds_.size(); ++k) {
+    BondState &b = bonds_.hot[k];
+    if (!b.broken && in[bonds_.cold[k].a] && in[bonds_.cold[k].b]) {
       b.broken = 1;
       b.fn = b.fs = b.m = 0.0;
     }
+  }
   markEdited();
   return Status::Ok;
 }
 
-uint64_t World::intactBondCount() const {
-  return static_cast<uint64_t>(
-      std::count_if(bonds_.begin(), bonds_.end(), [](const BondState &b) { return !b.broken; }));
-}
+uint64_t World::intactBondCount() const { return bonds_.intactCount(); }
 
 double World::top(const Selection *sel) const {
   double best = 0.0;
@@ -579,7 +545,7 @@ uint32_t World::features() const {
   }
   if (uniform)
     f |= VBOX_FEAT_UNIFORM_MATERIAL;
-  for (const BondState &b : bonds_)
+  for (const BondState &b : bonds_.hot)
     if (!b.broken)
       f |= b.kind == VBOX_BOND_CONTACT ? VBOX_FEAT_CONTACT_BONDS : VBOX_FEAT_ELASTIC_BONDS;
   return f;
@@ -655,22 +621,7 @@ void World::applyOrder(const std::vector<uint32_t> &order) {
     oldToNew[order[k]] = static_cast<int64_t>(k);
   p_.reorder(order);
   list_.remap(oldToNew, order.size());
-  std::vector<BondState> kept;
-  kept.reserve(bonds_.size());
-  for (BondState b : bonds_) {
-    int64_t a = oldToNew[b.a], c = oldToNew[b.b];
-    if (a < 0 || c < 0)
-      continue;
-    if (a > c) {
-      std::swap(a, c);
-      b.m = -b.m; // the moment acts on B and its reaction on A (PHYSICS §3.4)
-    }
-    b.a = static_cast<uint32_t>(a);
-    b.b = static_cast<uint32_t>(c);
-    kept.push_back(b);
-  }
-  bonds_.swap(kept);
-  sortBonds();
+  bonds_.remap(oldToNew);
   listDirty_ = true;
 }
 
@@ -749,13 +700,8 @@ Status World::restore(WorldState s) {
     if (w.partner1 >= static_cast<int32_t>(segs.size()) ||
         w.partner2 >= static_cast<int32_t>(segs.size()) || !(w.len > 0.0))
       return fail(Status::InvalidInput, "checkpoint: a wall is corrupted");
-  for (std::size_t b = 0; b < s.bonds.size(); ++b) {
-    const BondState &bond = s.bonds[b];
-    if (bond.a >= bond.b || bond.b >= n ||
-        (b > 0 && (s.bonds[b - 1].a > bond.a ||
-                   (s.bonds[b - 1].a == bond.a && s.bonds[b - 1].b >= bond.b))))
-      return fail(Status::InvalidInput, "checkpoint: the bond table is not sorted pairs a < b");
-  }
+  if (!s.bonds.consistentFor(n))
+    return fail(Status::InvalidInput, "checkpoint: the bond table is not sorted pairs a < b");
   bool haveLists = !s.lists.pairOffset.empty();
   if (haveLists && !s.lists.completeRestore(n, s.bonds.size(), segs.size(), s.listBuilds))
     return fail(Status::InvalidInput, "checkpoint: the neighbour lists do not match the particles");
@@ -963,7 +909,7 @@ Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
   v.pairMb = list_.pairMb.data();
   v.inOffset = list_.inOffset.data();
   v.inPair = list_.inPair.data();
-  v.bonds = bonds_.data();
+  v.bonds = bonds_.hot.data();
   v.nBonds = bonds_.size();
   v.walls = walls_.segments().data();
   v.nWalls = static_cast<uint32_t>(walls_.size());

@@ -3,6 +3,7 @@
 #ifndef VBOX_ENGINE_WORLD_H
 #define VBOX_ENGINE_WORLD_H
 
+#include "engine/BondTable.h"
 #include "integrate/EnergyLedger.h"
 #include "integrate/InstabilityGuard.h"
 #include "neighbour/VerletList.h"
@@ -56,7 +57,7 @@ enum MaterialField : uint32_t {
 struct WorldState {
   ParticleStore particles; ///< groups and next id included
   Walls walls;
-  std::vector<BondState> bonds;
+  BondTable bonds;
   VerletList lists;
   uint64_t listBuilds = 0;
   WorldParams params;
@@ -159,7 +160,7 @@ public:
   const ParticleStore &particles() const { return p_; }
   Walls &walls() { return walls_; }
   const Walls &walls() const { return walls_; }
-  const std::vector<BondState> &bonds() const { return bonds_; }
+  const BondTable &bonds() const { return bonds_; }
   const VerletList &neighbours() const { return list_; }
   const WorldParams &params() const { return params_; }
   const ExecutionPlan &plan() const { return plan_; }
@@ -210,14 +211,12 @@ private:
   void markEdited() { edited_ = true; }
   void saveGood();
   void restoreGood();
-  void sortBonds();
-  int64_t findBond(uint32_t a, uint32_t b) const;
   template <typename MakeBond>
   Status createBonds(const Selection &sel, double tolerate, double rext, MakeBond &&make);
 
   ParticleStore p_;
   Walls walls_;
-  std::vector<BondState> bonds_;
+  BondTable bonds_;
   VerletList list_;
   WorldParams params_;
   ExecutionPlan plan_;

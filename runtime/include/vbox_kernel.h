@@ -80,21 +80,36 @@ typedef struct vbox_wall_segment {
   int32_t partner2;        /* index of another wall sharing node P2, or -1 */
 } vbox_wall_segment;
 
-/* One bond between particles a < b (indices into the store at the current ordering). */
+/* A bond is two records with the same index (docs/performance.md "Bond hot/cold split"):
+ * vbox_bond, what the step reads and writes for every intact bond (104 bytes, streamed in pair
+ * order; a contact bond's fields are its first 24), and vbox_bond_cold, what the step never
+ * reads. A bond is one kind, so the contact bond's strengths share their slots with the elastic
+ * bond's limits: both are the bond's tensile and shear strengths as forces. */
 typedef struct vbox_bond {
-  uint32_t a, b;
   uint32_t kind;           /* VBOX_BOND_* */
   uint32_t broken;         /* 0 intact, 1 broken */
-  double fnc, fsc;         /* contact bond strengths, N (§7) */
+  union {
+    double fnc;            /* contact bond: tensile strength N_BOND, N (§7) */
+    double fnLimit;        /* elastic bond: sigc A, N */
+  };
+  union {
+    double fsc;            /* contact bond: shear strength S_BOND, N (§7) */
+    double fsLimit;        /* elastic bond: tauc A, N */
+  };
+  double bendArm;          /* A rbar / I, 1/m: moment to equivalent normal force */
   double knA, ksA, knI;    /* elastic bond springs: N/m, N/m, N m/rad (§8.2) */
+  double fn, fs, m;        /* elastic bond force (compression positive), shear force, moment */
+  double cn, cs, cb;       /* compliances 1/knA, 1/ksA, 1/knI (0 for a zero spring), for energy */
+} vbox_bond;
+
+/* The rest of bond k: its particles a < b (indices into the store at the current ordering)
+ * and the section and strengths an elastic bond was made from. */
+typedef struct vbox_bond_cold {
+  uint32_t a, b;
   double area, inertia;    /* cross-section A (m^2) and I (m^4) */
   double rbar;             /* bond radius, m */
   double sigc, tauc;       /* tensile and shear strength, Pa */
-  double fn, fs, m;        /* elastic bond force (compression positive), shear force, moment */
-  double cn, cs, cb;       /* compliances 1/knA, 1/ksA, 1/knI (0 for a zero spring), for energy */
-  double fnLimit, fsLimit; /* sigc A and tauc A, N: the strengths as forces */
-  double bendArm;          /* A rbar / I, 1/m: moment to equivalent normal force */
-} vbox_bond;
+} vbox_bond_cold;
 
 /* Raw views of the engine state for one cycle. Arrays indexed by particle have n entries,
  * pair arrays have pairOffset[n] entries, wall-contact arrays wallOffset[n] entries. */
@@ -151,6 +166,7 @@ using KernelConfig = ::vbox_kernel_config;
 using KernelView = ::vbox_kernel_view;
 using WallSegment = ::vbox_wall_segment;
 using BondState = ::vbox_bond;
+using BondCold = ::vbox_bond_cold;
 } // namespace vbox
 #endif
 

@@ -29,6 +29,37 @@ struct ByteColumn {
 constexpr ByteColumn kParticleBytes[] = {
     {"model", &ParticleStore::model}, {"colour", &ParticleStore::colour}, {"fixFlags", &ParticleStore::fixFlags}};
 
+/// A column of the bond table: a field of the step's record (hot) or of the cold one.
+/// `contactOnly` marks the contact strengths, whose slots an elastic bond uses for its limits;
+/// the file keeps 0 there for an elastic bond, whose limits restore derives (restoreBonds).
+template <typename T> struct BondColumn {
+  const char *name;
+  T BondState::*hot;
+  T BondCold::*cold;
+  bool contactOnly;
+};
+constexpr BondColumn<std::uint32_t> kBondInts[] = {{"a", nullptr, &BondCold::a, false},
+                                                   {"b", nullptr, &BondCold::b, false},
+                                                   {"kind", &BondState::kind, nullptr, false},
+                                                   {"broken", &BondState::broken, nullptr, false}};
+constexpr BondColumn<double> kBondDoubles[] = {
+    {"fnc", &BondState::fnc, nullptr, true},          {"fsc", &BondState::fsc, nullptr, true},
+    {"knA", &BondState::knA, nullptr, false},         {"ksA", &BondState::ksA, nullptr, false},
+    {"knI", &BondState::knI, nullptr, false},         {"area", nullptr, &BondCold::area, false},
+    {"inertia", nullptr, &BondCold::inertia, false},  {"rbar", nullptr, &BondCold::rbar, false},
+    {"sigc", nullptr, &BondCold::sigc, false},        {"tauc", nullptr, &BondCold::tauc, false},
+    {"fn", &BondState::fn, nullptr, false},           {"fs", &BondState::fs, nullptr, false},
+    {"m", &BondState::m, nullptr, false}};
+
+template <typename T> T &bondField(const BondColumn<T> &c, BondTable &t, size_t k) {
+  return c.hot ? t.hot[k].*c.hot : t.cold[k].*c.cold;
+}
+template <typename T> T bondValue(const BondColumn<T> &c, const BondTable &t, size_t k) {
+  if (c.contactOnly && t.hot[k].kind != VBOX_BOND_CONTACT)
+    return T{};
+  return c.hot ? t.hot[k].*c.hot : t.cold[k].*c.cold;
+}
+
 template <typename T, typename Get> std::vector<T> column(size_t n, Get get) {
   std::vector<T> v(n);
   for (size_t i = 0; i < n; ++i)
@@ -83,20 +114,12 @@ Checkpoint captureWorld(const World &world, const std::array<std::uint64_t, 4> &
   w.add("built_y1", walls.builtY1());
   c.tables.push_back(std::move(w));
 
-  const std::vector<BondState> &bonds = world.bonds();
+  const BondTable &bonds = world.bonds();
   SavTable b(kSavBonds, bonds.size());
-  const std::pair<const char *, std::uint32_t vbox_bond::*> bondInts[] = {
-      {"a", &vbox_bond::a}, {"b", &vbox_bond::b}, {"kind", &vbox_bond::kind}, {"broken", &vbox_bond::broken}};
-  for (const auto &[name, member] : bondInts)
-    b.add(name, column<std::uint32_t>(bonds.size(), [&](size_t k) { return bonds[k].*member; }));
-  const std::pair<const char *, double vbox_bond::*> bondDoubles[] = {
-      {"fnc", &vbox_bond::fnc},   {"fsc", &vbox_bond::fsc},   {"knA", &vbox_bond::knA},
-      {"ksA", &vbox_bond::ksA},   {"knI", &vbox_bond::knI},   {"area", &vbox_bond::area},
-      {"inertia", &vbox_bond::inertia}, {"rbar", &vbox_bond::rbar}, {"sigc", &vbox_bond::sigc},
-      {"tauc", &vbox_bond::tauc}, {"fn", &vbox_bond::fn},     {"fs", &vbox_bond::fs},
-      {"m", &vbox_bond::m}};
-  for (const auto &[name, member] : bondDoubles)
-    b.add(name, column<double>(bonds.size(), [&](size_t k) { return bonds[k].*member; }));
+  for (const BondColumn<std::uint32_t> &col : kBondInts)
+    b.add(col.name, column<std::uint32_t>(bonds.size(), [&](size_t k) { return bondValue(col, bonds, k); }));
+  for (const BondColumn<double> &col : kBondDoubles)
+    b.add(col.name, column<double>(bonds.size(), [&](size_t k) { return bondValue(col, bonds, k); }));
   c.tables.push_back(std::move(b));
 
   // The list in CSR form is rebuilt from positions; what must survive is keyed by pair.
@@ -235,39 +258,32 @@ IoStatus restoreWalls(const Checkpoint &c, const std::string &path, Walls &walls
 
 /// The bonds of a checkpoint, with the values the engine derives at creation recomputed by its
 /// own formulas (contact/ElasticBond.h).
-IoStatus restoreBonds(const Checkpoint &c, const std::string &path, std::vector<BondState> &bonds) {
+IoStatus restoreBonds(const Checkpoint &c, const std::string &path, BondTable &bonds) {
   const SavTable *t = c.table(kSavBonds);
   if (!t)
     return IoStatus::failure(path, "the checkpoint has no bond table");
-  bonds.assign(t->rows(), BondState{});
-  const std::pair<const char *, std::uint32_t vbox_bond::*> ints[] = {
-      {"a", &vbox_bond::a}, {"b", &vbox_bond::b}, {"kind", &vbox_bond::kind}, {"broken", &vbox_bond::broken}};
+  bonds.hot.assign(t->rows(), BondState{});
+  bonds.cold.assign(t->rows(), BondCold{});
   std::vector<std::uint32_t> u;
-  for (const auto &[name, member] : ints) {
-    if (IoStatus s = t->get(name, u, path); !s.ok())
+  for (const BondColumn<std::uint32_t> &col : kBondInts) {
+    if (IoStatus s = t->get(col.name, u, path); !s.ok())
       return s;
     for (std::size_t k = 0; k < bonds.size(); ++k)
-      bonds[k].*member = u[k];
+      bondField(col, bonds, k) = u[k];
   }
-  const std::pair<const char *, double vbox_bond::*> doubles[] = {
-      {"fnc", &vbox_bond::fnc}, {"fsc", &vbox_bond::fsc}, {"knA", &vbox_bond::knA}, {"ksA", &vbox_bond::ksA},
-      {"knI", &vbox_bond::knI}, {"area", &vbox_bond::area}, {"inertia", &vbox_bond::inertia},
-      {"rbar", &vbox_bond::rbar}, {"sigc", &vbox_bond::sigc}, {"tauc", &vbox_bond::tauc},
-      {"fn", &vbox_bond::fn}, {"fs", &vbox_bond::fs}, {"m", &vbox_bond::m}};
   std::vector<double> d;
-  for (const auto &[name, member] : doubles) {
-    if (IoStatus s = t->get(name, d, path); !s.ok())
+  for (const BondColumn<double> &col : kBondDoubles) {
+    if (IoStatus s = t->get(col.name, d, path); !s.ok())
       return s;
     for (std::size_t k = 0; k < bonds.size(); ++k)
-      bonds[k].*member = d[k];
+      bondField(col, bonds, k) = d[k];
   }
-  for (BondState &b : bonds) {
-    if (b.kind != VBOX_BOND_ELASTIC)
+  for (std::size_t k = 0; k < bonds.size(); ++k) {
+    BondState &h = bonds.hot[k];
+    if (h.kind != VBOX_BOND_ELASTIC)
       continue;
-    b.cn = b.knA > 0.0 ? 1.0 / b.knA : 0.0;
-    b.cs = b.ksA > 0.0 ? 1.0 / b.ksA : 0.0;
-    b.cb = b.knI > 0.0 ? 1.0 / b.knI : 0.0;
-    elasticBondStrengths(&b, b.sigc, b.tauc);
+    elasticBondCompliances(&h);
+    elasticBondStrengths(&h, &bonds.cold[k], bonds.cold[k].sigc, bonds.cold[k].tauc);
   }
   return IoStatus::success();
 }

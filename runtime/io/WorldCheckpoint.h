@@ -16,7 +16,7 @@ namespace vbox::io {
 /// Table names.
 inline constexpr const char *kSavParticles = "particles";      ///< one row per particle, store order
 inline constexpr const char *kSavWalls = "walls";              ///< one row per wall, creation order
-inline constexpr const char *kSavBonds = "bonds";              ///< one row per vbox_bond
+inline constexpr const char *kSavBonds = "bonds";              ///< one row per bond (its vbox_bond and vbox_bond_cold)
 inline constexpr const char *kSavPairs = "pairs";              ///< neighbour-list rows with shear history
 inline constexpr const char *kSavWallContacts = "wall_contacts"; ///< ball-wall entries with shear history
 inline constexpr const char *kSavWallColours = "wall_colours"; ///< WALL ... COLOR of the script, by wall id
@@ -26,7 +26,7 @@ using WallColours = std::vector<std::pair<std::int32_t, std::int32_t>>;
 
 /// The checkpoint of `world` now: particles (every ParticleStore array and the positions at the
 /// last list build), walls (nodes, velocity, material, partners, travelled distance, displacement
-/// by velocity, nodes at the last list build), bonds (every vbox_bond field), the neighbour list
+/// by velocity, nodes at the last list build), bonds (every field of both bond records), the neighbour list
 /// (pairs i < j with bond index, shear force and last forces; ball-wall entries with theirs), and
 /// the values step, time, dt, gravity, frac, disk, Hertz wall mode, bond section, box, removed
 /// count, next id, list builds, lists due for a rebuild, state edited since the last step and

@@ -40,10 +40,10 @@ WorldFrame::WorldFrame(const World &world, std::span<const std::pair<std::int32_
     walls_.push_back(w);
   }
   std::vector<double> fn = bondNormalForces(world);
-  const std::vector<BondState> &bonds = world.bonds();
+  const BondTable &bonds = world.bonds();
   bonds_.reserve(bonds.size());
   for (size_t k = 0; k < bonds.size(); ++k)
-    bonds_.push_back(BondLink{bonds[k].a, bonds[k].b, bonds[k].broken == 0, fn[k]});
+    bonds_.push_back(BondLink{bonds.cold[k].a, bonds.cold[k].b, bonds.hot[k].broken == 0, fn[k]});
 
   frame_.step = world.step();
   frame_.time = world.time();

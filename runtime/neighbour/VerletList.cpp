@@ -1,6 +1,7 @@
 // Verlet list build (cell grid search, bonded pairs, walls, history merge) and history re-keying.
 #include "neighbour/VerletList.h"
 
+#include "engine/BondTable.h"
 #include "engine/ParallelFor.h"
 #include "particles/ParticleStore.h"
 #include "particles/Walls.h"
@@ -30,9 +31,8 @@ double segmentDistance(const WallSegment &w, double px, double py, double *side)
 
 } // namespace
 
-void VerletList::build(const ParticleStore &p, const Walls &walls,
-                       const std::vector<BondState> &bonds, double skin, uint64_t chunkSize,
-                       int threads) {
+void VerletList::build(const ParticleStore &p, const Walls &walls, const BondTable &bonds,
+                       double skin, uint64_t chunkSize, int threads) {
   const std::size_t n = p.size();
   double rMax = 0.0;
   for (double r : p.radius)
@@ -40,17 +40,17 @@ void VerletList::build(const ParticleStore &p, const Walls &walls,
   grid_.build(p.x.data(), p.y.data(), n, 2.0 * rMax + skin);
 
   std::vector<uint32_t> bondStart(n + 1, 0);
-  for (const BondState &b : bonds)
-    if (!b.broken)
-      ++bondStart[b.a + 1];
+  for (std::size_t b = 0; b < bonds.size(); ++b)
+    if (!bonds.hot[b].broken)
+      ++bondStart[bonds.cold[b].a + 1];
   for (std::size_t i = 1; i <= n; ++i)
     bondStart[i] += bondStart[i - 1];
   std::vector<uint32_t> bondOf(bondStart[n]);
   {
     std::vector<uint32_t> fill(bondStart.begin(), bondStart.end() - 1);
     for (std::size_t b = 0; b < bonds.size(); ++b)
-      if (!bonds[b].broken)
-        bondOf[fill[bonds[b].a]++] = static_cast<uint32_t>(b);
+      if (!bonds.hot[b].broken)
+        bondOf[fill[bonds.cold[b].a]++] = static_cast<uint32_t>(b);
   }
 
   // The old lists, in the current indexing, supply the history.
@@ -102,7 +102,7 @@ void VerletList::build(const ParticleStore &p, const Walls &walls,
         cand.resize(found);
       }
       for (uint32_t q = bondStart[i]; q < bondStart[i + 1]; ++q)
-        cand.emplace_back(bonds[bondOf[q]].b, static_cast<int32_t>(bondOf[q]));
+        cand.emplace_back(bonds.cold[bondOf[q]].b, static_cast<int32_t>(bondOf[q]));
       // Sort by partner; a bonded duplicate (bond index >= 0) sorts after its plain twin.
       // Insertion sort: rows are short and, with Morton-ordered cells, nearly sorted.
       for (std::size_t q = 1; q < cand.size(); ++q)

@@ -13,6 +13,7 @@ namespace vbox {
 
 class ParticleStore;
 class Walls;
+struct BondTable;
 
 /// Contact history invariant: the shear force of pair (i, j), i < j, and of ball-wall entry
 /// (i, wall) is keyed by the pair, not by its slot. A rebuild merges the old rows into the
@@ -34,8 +35,8 @@ public:
   /// Build the lists for the current positions: pairs within R_i + R_j + skin, every intact
   /// bonded pair whatever its distance, walls within R + skin. `bonds` must be sorted by
   /// (a, b). Parallel over fixed chunks of `chunkSize` particles.
-  void build(const ParticleStore &p, const Walls &walls, const std::vector<BondState> &bonds,
-             double skin, uint64_t chunkSize, int threads);
+  void build(const ParticleStore &p, const Walls &walls, const BondTable &bonds, double skin,
+             uint64_t chunkSize, int threads);
 
   /// Re-key the history after particles moved from index old to oldToNew[old] (-1: deleted).
   /// The next call must be build().

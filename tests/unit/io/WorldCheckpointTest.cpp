@@ -78,7 +78,7 @@ TEST(WorldCheckpoint, EveryArrayAndValueSurvivesTheBytes) {
   EXPECT_TRUE(someHistory);
   std::vector<std::uint32_t> a;
   ASSERT_TRUE(d.table(io::kSavBonds)->get("a", a, "pile.sav").ok());
-  EXPECT_EQ(a[0], w.bonds()[0].a);
+  EXPECT_EQ(a[0], w.bonds().cold[0].a);
   std::vector<double> travelled;
   ASSERT_TRUE(d.table(io::kSavWalls)->get("travelled", travelled, "pile.sav").ok());
   double nextId = 0, initial = 0;

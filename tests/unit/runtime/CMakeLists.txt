@@ -7,6 +7,7 @@ endforeach()
 
 # The DEM engine (runtime/): PHYSICS.md §12 validation cases, lists, determinism.
 add_executable(vboxrt_engine_tests
+  BondTableTest.cpp
   CApiTest.cpp
   ContactBondTest.cpp
   DeterminismTest.cpp

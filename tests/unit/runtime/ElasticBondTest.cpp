@@ -29,8 +29,8 @@ struct BondedPair {
   uint64_t stepsUntilBroken(double *lastFn = nullptr, double *lastFs = nullptr) {
     uint64_t k = 0;
     while (w.intactBondCount() == 1 && k < 100000) {
-      if (lastFn) *lastFn = w.bonds()[0].fn;
-      if (lastFs) *lastFs = w.bonds()[0].fs;
+      if (lastFn) *lastFn = w.bonds().hot[0].fn;
+      if (lastFs) *lastFs = w.bonds().hot[0].fs;
       EXPECT_EQ(w.cycle(1), Status::Ok);
       ++k;
     }
@@ -40,13 +40,14 @@ struct BondedPair {
 
 TEST(ElasticBond, StiffnessV9) {
   vbox_bond b{};
-  elasticBondSprings(&b, true, kR, kR, kEb, kEb);
-  EXPECT_NEAR(b.knA / b.area, 1.428571e6, 1.0);
-  EXPECT_DOUBLE_EQ(b.area, 140.0);
+  vbox_bond_cold c{};
+  elasticBondSprings(&b, &c, true, kR, kR, kEb, kEb);
+  EXPECT_NEAR(b.knA / c.area, 1.428571e6, 1.0);
+  EXPECT_DOUBLE_EQ(c.area, 140.0);
   EXPECT_NEAR(b.knA, 2.0e8, 1e-3);
   EXPECT_NEAR(b.knI, 3.266667e11, 1e5);
-  elasticBondSprings(&b, false, kR, kR, kEb, kEb);
-  EXPECT_NEAR(b.area, 1.539380e4, 0.1);
+  elasticBondSprings(&b, &c, false, kR, kR, kEb, kEb);
+  EXPECT_NEAR(c.area, 1.539380e4, 0.1);
   EXPECT_NEAR(b.knA, 2.199115e10, 1e4);
   EXPECT_NEAR(b.knI, 2.693916e13, 1e7);
 }

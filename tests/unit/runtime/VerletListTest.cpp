@@ -1,5 +1,6 @@
 // VerletList: pairs within the skin, bonded pairs at any distance, the incoming transpose, and
 // shear history that follows its pair through rebuilds and particle reordering.
+#include "engine/BondTable.h"
 #include "neighbour/VerletList.h"
 #include "particles/ParticleStore.h"
 #include "particles/Walls.h"
@@ -25,10 +26,9 @@ TEST(VerletList, PairsBondsAndTranspose) {
   p.add(5.0, 0.0, 0.5, m, -1, true);  // 2: far, but bonded to 0
   p.add(2.1, 0.0, 0.5, m, -1, true);  // 3: within the skin of 1
   Walls walls;
-  std::vector<BondState> bonds(1);
-  bonds[0].a = 0;
-  bonds[0].b = 2;
-  bonds[0].kind = VBOX_BOND_ELASTIC;
+  BondTable bonds;
+  bonds.append(0, 2);
+  bonds.hot[0].kind = VBOX_BOND_ELASTIC;
   VerletList l;
   l.build(p, walls, bonds, 0.1, 2, 2);
   ASSERT_EQ(l.pairCount(), 3u);
