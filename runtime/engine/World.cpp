@@ -705,13 +705,20 @@ void World::resortMorton() {
 void World::removeOutsideBox() {
   if (!hasBox_)
     return;
-  std::vector<uint32_t> keep;
-  keep.reserve(p_.size());
+  auto inside = [&](uint32_t i) {
+    return p_.x[i] >= box_[0] && p_.x[i] <= box_[2] && p_.y[i] >= box_[1] && p_.y[i] <= box_[3];
+  };
+  // Every list build asks, and the answer is nearly always "none outside": count first.
+  std::size_t in = 0;
   for (uint32_t i = 0; i < p_.size(); ++i)
-    if (p_.x[i] >= box_[0] && p_.x[i] <= box_[2] && p_.y[i] >= box_[1] && p_.y[i] <= box_[3])
-      keep.push_back(i);
-  if (keep.size() == p_.size())
+    in += inside(i);
+  if (in == p_.size())
     return;
+  std::vector<uint32_t> keep;
+  keep.reserve(in);
+  for (uint32_t i = 0; i < p_.size(); ++i)
+    if (inside(i))
+      keep.push_back(i);
   removed_ += p_.size() - keep.size();
   applyOrder(keep);
   markEdited();
@@ -898,27 +905,28 @@ Status World::trackDeepContacts(bool triggered) {
 // touched the wall from its active side (wallOverlap's test there).
 void World::countWallCrossings() {
   const std::vector<WallSegment> &segs = walls_.segments();
-  const std::size_t n = p_.size();
   const double dt = params_.dt;
-  for (uint32_t i = 0; i < n; ++i)
-    for (uint32_t e = list_.wallOffset[i]; e < list_.wallOffset[i + 1]; ++e) {
-      const WallSegment &w = segs[list_.wallIndex[e]];
-      double rx = p_.x[i] - w.x1, ry = p_.y[i] - w.y1;
-      if (!(-rx * w.ey + ry * w.ex < 0.0))
-        continue;
-      double along = rx * w.ex + ry * w.ey;
-      if (along < 0.0 || along > w.len)
-        continue;
-      WallSegment before = w;
-      before.x1 -= w.vx * dt;
-      before.y1 -= w.vy * dt;
-      double nx, ny;
-      if (!(segmentOverlap(p_.x[i] - p_.vx[i] * dt, p_.y[i] - p_.vy[i] * dt, p_.radius[i], before,
-                           &nx, &ny) > 0.0))
-        continue; // behind already, or not touching: not this step's crossing
-      if (wallCrossings_++ == 0 && warningHook_)
-        warningHook_(wallCrossingWarning(step_, p_.id[i], walls_.ids()[list_.wallIndex[e]], dt));
-    }
+  // The entries in list order (ascending particle, then wall), so the first crossing
+  // reported is the same as in a walk over the particles' rows.
+  for (std::size_t e = 0; e < list_.wallIndex.size(); ++e) {
+    const uint32_t i = list_.wallI[e];
+    const WallSegment &w = segs[list_.wallIndex[e]];
+    double rx = p_.x[i] - w.x1, ry = p_.y[i] - w.y1;
+    if (!(-rx * w.ey + ry * w.ex < 0.0))
+      continue;
+    double along = rx * w.ex + ry * w.ey;
+    if (along < 0.0 || along > w.len)
+      continue;
+    WallSegment before = w;
+    before.x1 -= w.vx * dt;
+    before.y1 -= w.vy * dt;
+    double nx, ny;
+    if (!(segmentOverlap(p_.x[i] - p_.vx[i] * dt, p_.y[i] - p_.vy[i] * dt, p_.radius[i], before,
+                         &nx, &ny) > 0.0))
+      continue; // behind already, or not touching: not this step's crossing
+    if (wallCrossings_++ == 0 && warningHook_)
+      warningHook_(wallCrossingWarning(step_, p_.id[i], walls_.ids()[list_.wallIndex[e]], dt));
+  }
 }
 
 Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,

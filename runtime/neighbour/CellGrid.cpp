@@ -1,18 +1,7 @@
 // Uniform cell grid: bounding box, counting sort of particles into cells.
 #include "neighbour/CellGrid.h"
 
-#include <algorithm>
-#include <cmath>
-
 namespace vbox {
-
-int64_t CellGrid::cellX(double x) const {
-  return std::clamp<int64_t>(static_cast<int64_t>(std::floor((x - x0_) / cell_)), 0, nx_ - 1);
-}
-
-int64_t CellGrid::cellY(double y) const {
-  return std::clamp<int64_t>(static_cast<int64_t>(std::floor((y - y0_) / cell_)), 0, ny_ - 1);
-}
 
 void CellGrid::build(const double *x, const double *y, std::size_t n, double minCell) {
   double xmin = 0.0, xmax = 0.0, ymin = 0.0, ymax = 0.0;
@@ -38,17 +27,17 @@ void CellGrid::build(const double *x, const double *y, std::size_t n, double min
   nx_ = static_cast<int64_t>(std::floor((xmax - xmin) / cell_)) + 1;
   ny_ = static_cast<int64_t>(std::floor((ymax - ymin) / cell_)) + 1;
   start_.assign(static_cast<std::size_t>(nx_ * ny_ + 1), 0);
-  std::vector<uint32_t> cellOf(n);
+  cellOf_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    cellOf[i] = static_cast<uint32_t>(cellY(y[i]) * nx_ + cellX(x[i]));
-    ++start_[cellOf[i] + 1];
+    cellOf_[i] = static_cast<uint32_t>(cellY(y[i]) * nx_ + cellX(x[i]));
+    ++start_[cellOf_[i] + 1];
   }
   for (std::size_t c = 1; c < start_.size(); ++c)
     start_[c] += start_[c - 1];
   items_.resize(n);
-  std::vector<uint32_t> fill(start_.begin(), start_.end() - 1);
+  fill_.assign(start_.begin(), start_.end() - 1);
   for (std::size_t i = 0; i < n; ++i)
-    items_[fill[cellOf[i]]++] = static_cast<uint32_t>(i);
+    items_[fill_[cellOf_[i]]++] = static_cast<uint32_t>(i);
 }
 
 } // namespace vbox

@@ -2,6 +2,8 @@
 #ifndef VBOX_NEIGHBOUR_CELLGRID_H
 #define VBOX_NEIGHBOUR_CELLGRID_H
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -17,17 +19,25 @@ public:
 
   int64_t nx() const { return nx_; }
   int64_t ny() const { return ny_; }
-  int64_t cellX(double x) const;
-  int64_t cellY(double y) const;
+  int64_t cellX(double x) const {
+    return std::clamp<int64_t>(static_cast<int64_t>(std::floor((x - x0_) / cell_)), 0, nx_ - 1);
+  }
+  int64_t cellY(double y) const {
+    return std::clamp<int64_t>(static_cast<int64_t>(std::floor((y - y0_) / cell_)), 0, ny_ - 1);
+  }
   /// Particles of cell (cx, cy), which must be inside the grid.
-  const uint32_t *begin(int64_t cx, int64_t cy) const { return items_.data() + start_[cy * nx_ + cx]; }
-  const uint32_t *end(int64_t cx, int64_t cy) const { return items_.data() + start_[cy * nx_ + cx + 1]; }
+  const uint32_t *begin(int64_t cx, int64_t cy) const { return items_.data() + first(cx, cy); }
+  const uint32_t *end(int64_t cx, int64_t cy) const { return items_.data() + first(cx + 1, cy); }
+  /// All particles, cell after cell (row-major cells); cell (cx, cy) starts at first(cx, cy).
+  const std::vector<uint32_t> &items() const { return items_; }
+  std::size_t first(int64_t cx, int64_t cy) const { return start_[cy * nx_ + cx]; }
   double cellSize() const { return cell_; }
 
 private:
   double x0_ = 0.0, y0_ = 0.0, cell_ = 1.0;
   int64_t nx_ = 1, ny_ = 1;
   std::vector<uint32_t> start_, items_;
+  std::vector<uint32_t> cellOf_, fill_; // build's scratch, kept for the next build
 };
 
 } // namespace vbox

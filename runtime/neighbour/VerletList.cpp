@@ -13,19 +13,40 @@ namespace vbox {
 
 namespace {
 
-struct ChunkRows {
-  std::vector<uint32_t> count, j, wallCount, wall;
-  std::vector<double> fs, wallFs;
-  std::vector<int32_t> bond;
-};
-
-// Distance from (px, py) to the segment and the signed side of the wall's left normal.
-double segmentDistance(const WallSegment &w, double px, double py, double *side) {
+// Squared distance from (px, py) to the segment and the signed side of the wall's left normal.
+double segmentDistance2(const WallSegment &w, double px, double py, double *side) {
   double rx = px - w.x1, ry = py - w.y1;
   double tau = std::clamp(rx * w.ex + ry * w.ey, 0.0, w.len);
   *side = -rx * w.ey + ry * w.ex;
   double dx = rx - tau * w.ex, dy = ry - tau * w.ey;
-  return std::sqrt(dx * dx + dy * dy);
+  return dx * dx + dy * dy;
+}
+
+// Sort a short, nearly sorted row of partners (insertion sort).
+void sortPartners(uint32_t *v, std::size_t count) {
+  for (std::size_t q = 1; q < count; ++q) {
+    uint32_t x = v[q];
+    std::size_t r = q;
+    for (; r > 0 && v[r - 1] > x; --r)
+      v[r] = v[r - 1];
+    v[r] = x;
+  }
+}
+
+// Append to `near` the particles j > i among the grid items [begin, end) (coordinates in
+// item order) whose centres lie closer to i's than R_i + R_j + skin; returns the new count.
+// Branch-free append (write always, advance for a neighbour): the test is a coin flip for
+// the branch predictor.
+std::size_t collectNear(const uint32_t *__restrict id, const double *__restrict cx,
+                        const double *__restrict cy, const double *__restrict cr,
+                        std::size_t begin, std::size_t end, uint32_t i, double xi, double yi,
+                        double ri, double skin, uint32_t *__restrict near, std::size_t found) {
+  for (std::size_t q = begin; q < end; ++q) {
+    double dx = cx[q] - xi, dy = cy[q] - yi, cut = ri + cr[q] + skin;
+    near[found] = id[q];
+    found += (id[q] > i) & (dx * dx + dy * dy < cut * cut);
+  }
+  return found;
 }
 
 } // namespace
@@ -38,102 +59,115 @@ void VerletList::build(const ParticleStore &p, const Walls &walls,
   for (double r : p.radius)
     rMax = std::max(rMax, r);
   grid_.build(p.x.data(), p.y.data(), n, 2.0 * rMax + skin);
+  // The search reads the candidates' coordinates in the grid's item order: one stream.
+  Scratch &s = scratch_;
+  const std::vector<uint32_t> &items = grid_.items();
+  s.cellX.resize(n);
+  s.cellY.resize(n);
+  s.cellR.resize(n);
+  for (std::size_t q = 0; q < n; ++q) {
+    s.cellX[q] = p.x[items[q]];
+    s.cellY[q] = p.y[items[q]];
+    s.cellR[q] = p.radius[items[q]];
+  }
 
-  std::vector<uint32_t> bondStart(n + 1, 0);
+  // Intact bonds by first particle: partners ascending (bonds are sorted by (a, b)).
+  s.bondStart.assign(n + 1, 0);
   for (const BondState &b : bonds)
     if (!b.broken)
-      ++bondStart[b.a + 1];
+      ++s.bondStart[b.a + 1];
   for (std::size_t i = 1; i <= n; ++i)
-    bondStart[i] += bondStart[i - 1];
-  std::vector<uint32_t> bondOf(bondStart[n]);
-  {
-    std::vector<uint32_t> fill(bondStart.begin(), bondStart.end() - 1);
-    for (std::size_t b = 0; b < bonds.size(); ++b)
-      if (!bonds[b].broken)
-        bondOf[fill[bonds[b].a]++] = static_cast<uint32_t>(b);
-  }
+    s.bondStart[i] += s.bondStart[i - 1];
+  s.bondPartner.resize(s.bondStart[n]);
+  s.bondIndex.resize(s.bondStart[n]);
+  for (std::size_t b = 0, q = 0; b < bonds.size(); ++b)
+    if (!bonds[b].broken) {
+      s.bondPartner[q] = bonds[b].b;
+      s.bondIndex[q++] = static_cast<int32_t>(b);
+    }
 
-  // The old lists, in the current indexing, supply the history.
-  std::vector<uint32_t> oldOffset, oldJ, oldWallOffset, oldWall;
-  std::vector<double> oldFs, oldWallFs;
-  if (pairOffset.size() == n + 1) {
-    oldOffset.swap(pairOffset);
-    oldJ.swap(pairJ);
-    oldFs.swap(pairFs);
-  }
-  if (wallOffset.size() == n + 1) {
-    oldWallOffset.swap(wallOffset);
-    oldWall.swap(wallIndex);
-    oldWallFs.swap(wallFs);
-  }
-  const bool hasOld = !oldOffset.empty(), hasOldWall = !oldWallOffset.empty();
+  // The old lists, in the current indexing, supply the history; the new ones reuse the
+  // buffers of the build before.
+  pairOffset.swap(s.oldOffset);
+  pairJ.swap(s.oldJ);
+  pairFs.swap(s.oldFs);
+  wallOffset.swap(s.oldWallOffset);
+  wallIndex.swap(s.oldWall);
+  wallFs.swap(s.oldWallFs);
+  const bool hasOld = s.oldOffset.size() == n + 1, hasOldWall = s.oldWallOffset.size() == n + 1;
   const std::vector<WallSegment> &segs = walls.segments();
 
   uint64_t nChunks = (n + chunkSize - 1) / chunkSize;
-  std::vector<ChunkRows> rows(nChunks);
+  s.rows.resize(nChunks);
   parallelFor(nChunks, threads, [&](uint64_t c) {
-    ChunkRows &out = rows[c];
+    Scratch::ChunkRows &out = s.rows[c];
     std::size_t begin = c * chunkSize, end = std::min<std::size_t>(n, begin + chunkSize);
-    out.count.reserve(end - begin);
-    out.wallCount.reserve(end - begin);
-    out.j.reserve(8 * (end - begin));
-    out.fs.reserve(8 * (end - begin));
-    out.bond.reserve(8 * (end - begin));
-    std::vector<std::pair<uint32_t, int32_t>> cand;
+    for (std::vector<uint32_t> *v : {&out.count, &out.j, &out.wallCount, &out.wall})
+      v->clear();
+    out.fs.clear();
+    out.wallFs.clear();
+    out.bond.clear();
     const double *px = p.x.data(), *py = p.y.data(), *pr = p.radius.data();
+    const uint32_t *oldOffset = s.oldOffset.data(), *oldJ = s.oldJ.data();
+    const double *oldFs = s.oldFs.data();
     for (std::size_t i = begin; i < end; ++i) {
-      cand.clear();
       double xi = px[i], yi = py[i], ri = pr[i];
       int64_t cx = grid_.cellX(xi), cy = grid_.cellY(yi);
       int64_t gx0 = std::max<int64_t>(0, cx - 1), gx1 = std::min(grid_.nx() - 1, cx + 1);
-      for (int64_t gy = std::max<int64_t>(0, cy - 1); gy <= std::min(grid_.ny() - 1, cy + 1); ++gy) {
-        // The three cells of a grid row are adjacent in the grid's item array: one range.
-        // Branch-free append (write always, advance for a neighbour): the test is a coin
-        // flip for the branch predictor.
-        const uint32_t *it = grid_.begin(gx0, gy), *e = grid_.end(gx1, gy);
-        std::size_t found = cand.size();
-        cand.resize(found + static_cast<std::size_t>(e - it));
-        for (; it != e; ++it) {
-          uint32_t j = *it;
-          double dx = px[j] - xi, dy = py[j] - yi, cut = ri + pr[j] + skin;
-          cand[found] = {j, -1};
-          found += (j > i) & (dx * dx + dy * dy < cut * cut);
-        }
-        cand.resize(found);
-      }
-      for (uint32_t q = bondStart[i]; q < bondStart[i + 1]; ++q)
-        cand.emplace_back(bonds[bondOf[q]].b, static_cast<int32_t>(bondOf[q]));
-      // Sort by partner; a bonded duplicate (bond index >= 0) sorts after its plain twin.
-      // Insertion sort: rows are short and, with Morton-ordered cells, nearly sorted.
-      for (std::size_t q = 1; q < cand.size(); ++q)
-        for (std::size_t r = q; r > 0 && cand[r] < cand[r - 1]; --r)
-          std::swap(cand[r], cand[r - 1]);
+      int64_t gy0 = std::max<int64_t>(0, cy - 1), gy1 = std::min(grid_.ny() - 1, cy + 1);
+      // The three cells of a grid row are adjacent in the grid's item array: one range.
+      std::size_t span = 0;
+      for (int64_t gy = gy0; gy <= gy1; ++gy)
+        span += grid_.first(gx1 + 1, gy) - grid_.first(gx0, gy);
+      if (out.near.size() < span)
+        out.near.resize(span);
+      uint32_t *near = out.near.data();
+      std::size_t found = 0;
+      for (int64_t gy = gy0; gy <= gy1; ++gy)
+        found = collectNear(items.data(), s.cellX.data(), s.cellY.data(), s.cellR.data(),
+                            grid_.first(gx0, gy), grid_.first(gx1 + 1, gy),
+                            static_cast<uint32_t>(i), xi, yi, ri, skin, near, found);
+      sortPartners(near, found);
+
+      // Merge the neighbours with the bonded partners (both ascending); a bonded neighbour
+      // is one entry with its bond. The old row supplies each pair's history.
+      uint32_t q = 0, bq = s.bondStart[i], bEnd = s.bondStart[i + 1];
       uint32_t o = hasOld ? oldOffset[i] : 0, oEnd = hasOld ? oldOffset[i + 1] : 0;
       uint32_t count = 0;
-      for (std::size_t q = 0; q < cand.size(); ++q) {
-        if (q + 1 < cand.size() && cand[q + 1].first == cand[q].first)
-          continue;
-        uint32_t j = cand[q].first;
+      while (q < found || bq < bEnd) {
+        uint32_t j;
+        int32_t bond = -1;
+        if (bq < bEnd && (q == found || s.bondPartner[bq] <= near[q])) {
+          j = s.bondPartner[bq];
+          bond = s.bondIndex[bq++];
+          q += q < found && near[q] == j;
+        } else {
+          j = near[q++];
+        }
         while (o < oEnd && oldJ[o] < j)
           ++o;
         out.j.push_back(j);
-        out.bond.push_back(cand[q].second);
+        out.bond.push_back(bond);
         out.fs.push_back(o < oEnd && oldJ[o] == j ? oldFs[o] : 0.0);
         ++count;
       }
       out.count.push_back(count);
 
-      uint32_t wo = hasOldWall ? oldWallOffset[i] : 0, woEnd = hasOldWall ? oldWallOffset[i + 1] : 0;
+      uint32_t wo = hasOldWall ? s.oldWallOffset[i] : 0, woEnd = hasOldWall ? s.oldWallOffset[i + 1] : 0;
       uint32_t wallCount = 0;
+      const double reach = ri + skin;
+      // A candidate is within reach of the wall: sqrt(d2) < reach. The squared test with a
+      // margin far above the rounding rejects the far walls without the square root.
+      const double farAway = reach * reach * (1.0 + 1e-9);
       for (std::size_t w = 0; w < segs.size(); ++w) {
         double side;
-        double dist = segmentDistance(segs[w], xi, yi, &side);
-        if (dist >= ri + skin || side <= -skin)
+        double d2 = segmentDistance2(segs[w], xi, yi, &side);
+        if (d2 > farAway || side <= -skin || std::sqrt(d2) >= reach)
           continue;
-        while (wo < woEnd && oldWall[wo] < w)
+        while (wo < woEnd && s.oldWall[wo] < w)
           ++wo;
         out.wall.push_back(static_cast<uint32_t>(w));
-        out.wallFs.push_back(wo < woEnd && oldWall[wo] == w ? oldWallFs[wo] : 0.0);
+        out.wallFs.push_back(wo < woEnd && s.oldWall[wo] == w ? s.oldWallFs[wo] : 0.0);
         ++wallCount;
       }
       out.wallCount.push_back(wallCount);
@@ -143,8 +177,8 @@ void VerletList::build(const ParticleStore &p, const Walls &walls,
   // Concatenate the chunks: offsets by a prefix over chunks, copies in parallel.
   std::vector<std::size_t> pairBase(nChunks + 1, 0), wallBase(nChunks + 1, 0);
   for (uint64_t c = 0; c < nChunks; ++c) {
-    pairBase[c + 1] = pairBase[c] + rows[c].j.size();
-    wallBase[c + 1] = wallBase[c] + rows[c].wall.size();
+    pairBase[c + 1] = pairBase[c] + s.rows[c].j.size();
+    wallBase[c + 1] = wallBase[c] + s.rows[c].wall.size();
   }
   const std::size_t nPairs = pairBase[nChunks], nWall = wallBase[nChunks];
   pairOffset.resize(n + 1);
@@ -156,7 +190,7 @@ void VerletList::build(const ParticleStore &p, const Walls &walls,
   wallIndex.resize(nWall);
   wallFs.resize(nWall);
   parallelFor(nChunks, threads, [&](uint64_t c) {
-    const ChunkRows &r = rows[c];
+    const Scratch::ChunkRows &r = s.rows[c];
     std::size_t i = c * chunkSize;
     uint32_t po = static_cast<uint32_t>(pairBase[c]), wo = static_cast<uint32_t>(wallBase[c]);
     for (std::size_t q = 0; q < r.count.size(); ++q, ++i) {
@@ -182,8 +216,8 @@ void VerletList::build(const ParticleStore &p, const Walls &walls,
 // in parallel: the rows are cut into `runs` contiguous runs; each run counts its partners
 // privately, a scan over j turns the counts into each run's first slot per j, and each run
 // scatters its pairs in order. The slots come out in ascending k for any number of runs, so
-// the transpose does not depend on the thread count. The owners pairI and inOwner follow
-// from the offsets.
+// the transpose does not depend on the thread count. The owners pairI, inOwner and wallI
+// follow from the offsets.
 void VerletList::finishLists(std::size_t n, int threads) {
   const std::size_t nPairs = pairJ.size(), nWall = wallIndex.size();
   for (std::vector<double> *a : {&pairFx, &pairFy, &pairMa, &pairMb})
@@ -193,13 +227,15 @@ void VerletList::finishLists(std::size_t n, int threads) {
   inPair.resize(nPairs);
   inOwner.resize(nPairs);
   pairI.resize(nPairs);
+  wallI.resize(nWall);
   inOffset.resize(n + 1);
   inOffset[0] = 0;
   const std::size_t runs = std::clamp<std::size_t>(
       static_cast<std::size_t>(threads > 0 ? threads : defaultThreadCount()), 1,
       std::max<std::size_t>(n, 1));
   auto first = [&](std::size_t r) { return n * r / runs; };
-  std::vector<std::vector<uint32_t>> slot(runs);
+  std::vector<std::vector<uint32_t>> &slot = scratch_.slot;
+  slot.resize(runs);
   std::vector<uint32_t> runTotal(runs + 1, 0);
   parallelFor(runs, threads, [&](uint64_t r) {
     std::size_t b = first(r), e = first(r + 1);
@@ -210,15 +246,19 @@ void VerletList::finishLists(std::size_t n, int threads) {
     std::fill(wallFx.begin() + wallOffset[b], wallFx.begin() + wallOffset[e], 0.0);
     std::fill(wallFy.begin() + wallOffset[b], wallFy.begin() + wallOffset[e], 0.0);
     std::fill(wallM.begin() + wallOffset[b], wallM.begin() + wallOffset[e], 0.0);
-    for (std::size_t i = b; i < e; ++i)
+    for (std::size_t i = b; i < e; ++i) {
       std::fill(pairI.begin() + pairOffset[i], pairI.begin() + pairOffset[i + 1],
                 static_cast<uint32_t>(i));
+      std::fill(wallI.begin() + wallOffset[i], wallI.begin() + wallOffset[i + 1],
+                static_cast<uint32_t>(i));
+    }
     std::vector<uint32_t> &count = slot[r];
     count.assign(n, 0);
     for (uint32_t k = pairOffset[b]; k < pairOffset[e]; ++k)
       ++count[pairJ[k]];
   });
-  // Scan over j, itself split into the same runs: totals per j-range, then the slots.
+  // Scan over j, itself split into the same runs: totals per j-range, then the slots and
+  // the rows' owners.
   parallelFor(runs, threads, [&](uint64_t q) {
     uint32_t sum = 0;
     for (std::size_t j = first(q); j < first(q + 1); ++j)
@@ -231,18 +271,15 @@ void VerletList::finishLists(std::size_t n, int threads) {
   parallelFor(runs, threads, [&](uint64_t q) {
     uint32_t next = runTotal[q];
     for (std::size_t j = first(q); j < first(q + 1); ++j) {
+      uint32_t row = next;
       for (std::size_t r = 0; r < runs; ++r) {
         uint32_t c = slot[r][j];
         slot[r][j] = next;
         next += c;
       }
       inOffset[j + 1] = next;
+      std::fill(inOwner.begin() + row, inOwner.begin() + next, static_cast<uint32_t>(j));
     }
-  });
-  parallelFor(runs, threads, [&](uint64_t q) {
-    for (std::size_t j = first(q); j < first(q + 1); ++j)
-      std::fill(inOwner.begin() + inOffset[j], inOwner.begin() + inOffset[j + 1],
-                static_cast<uint32_t>(j));
   });
   parallelFor(runs, threads, [&](uint64_t r) {
     std::vector<uint32_t> &next = slot[r];

@@ -28,6 +28,8 @@ public:
   std::vector<double> pairFs, pairFx, pairFy, pairMa, pairMb;
   std::vector<int32_t> pairBond;
   std::vector<uint32_t> wallOffset, wallIndex;
+  /// Owner (particle) of wall entry e, derived from wallOffset like pairI.
+  std::vector<uint32_t> wallI;
   std::vector<double> wallFs, wallFx, wallFy, wallM;
   std::vector<double> x0, y0;
 
@@ -55,8 +57,30 @@ public:
   uint64_t builds() const { return builds_; }
 
 private:
+  /// Buffers one build leaves to the next, which reuses their capacity instead of
+  /// allocating (and zeroing) them again. A copy of the lists starts without them.
+  struct Scratch {
+    struct ChunkRows {
+      std::vector<uint32_t> count, j, wallCount, wall, near;
+      std::vector<double> fs, wallFs;
+      std::vector<int32_t> bond;
+    };
+    std::vector<ChunkRows> rows;
+    std::vector<double> cellX, cellY, cellR; // particles' x, y, R in the grid's item order
+    std::vector<uint32_t> bondStart, bondPartner;
+    std::vector<int32_t> bondIndex;
+    std::vector<uint32_t> oldOffset, oldJ, oldWallOffset, oldWall;
+    std::vector<double> oldFs, oldWallFs;
+    std::vector<std::vector<uint32_t>> slot;
+    Scratch() = default;
+    Scratch(const Scratch &) {}
+    Scratch &operator=(const Scratch &) { return *this; }
+    Scratch(Scratch &&) = default;
+    Scratch &operator=(Scratch &&) = default;
+  };
   void finishLists(std::size_t n, int threads);
   CellGrid grid_;
+  Scratch scratch_;
   uint64_t builds_ = 0;
 };
 
