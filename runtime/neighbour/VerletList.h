@@ -13,6 +13,7 @@ namespace vbox {
 
 class ParticleStore;
 class Walls;
+struct BondTable;
 
 /// Contact history invariant: the shear force of pair (i, j), i < j, and of ball-wall entry
 /// (i, wall) is keyed by the pair, not by its slot. A rebuild merges the old rows into the
@@ -25,17 +26,19 @@ public:
   /// Owners of the entries (row i of pair k, particle j of incoming entry q), for the
   /// kernels' flat loops; derived from the offsets like the transpose.
   std::vector<uint32_t> pairI, inOwner;
-  std::vector<double> pairFs, pairFx, pairFy, pairMa, pairMb;
+  std::vector<double> pairFs, pairFx, pairFy, pairMb;
   std::vector<int32_t> pairBond;
   std::vector<uint32_t> wallOffset, wallIndex;
+  /// Owner (particle) of wall entry e, derived from wallOffset like pairI.
+  std::vector<uint32_t> wallI;
   std::vector<double> wallFs, wallFx, wallFy, wallM;
   std::vector<double> x0, y0;
 
   /// Build the lists for the current positions: pairs within R_i + R_j + skin, every intact
   /// bonded pair whatever its distance, walls within R + skin. `bonds` must be sorted by
   /// (a, b). Parallel over fixed chunks of `chunkSize` particles.
-  void build(const ParticleStore &p, const Walls &walls, const std::vector<BondState> &bonds,
-             double skin, uint64_t chunkSize, int threads);
+  void build(const ParticleStore &p, const Walls &walls, const BondTable &bonds, double skin,
+             uint64_t chunkSize, int threads);
 
   /// Re-key the history after particles moved from index old to oldToNew[old] (-1: deleted).
   /// The next call must be build().
@@ -55,8 +58,30 @@ public:
   uint64_t builds() const { return builds_; }
 
 private:
+  /// Buffers one build leaves to the next, which reuses their capacity instead of
+  /// allocating (and zeroing) them again. A copy of the lists starts without them.
+  struct Scratch {
+    struct ChunkRows {
+      std::vector<uint32_t> count, j, wallCount, wall, near;
+      std::vector<double> fs, wallFs;
+      std::vector<int32_t> bond;
+    };
+    std::vector<ChunkRows> rows;
+    std::vector<double> cellX, cellY, cellR; // particles' x, y, R in the grid's item order
+    std::vector<uint32_t> bondStart, bondPartner;
+    std::vector<int32_t> bondIndex;
+    std::vector<uint32_t> oldOffset, oldJ, oldWallOffset, oldWall;
+    std::vector<double> oldFs, oldWallFs;
+    std::vector<std::vector<uint32_t>> slot;
+    Scratch() = default;
+    Scratch(const Scratch &) {}
+    Scratch &operator=(const Scratch &) { return *this; }
+    Scratch(Scratch &&) = default;
+    Scratch &operator=(Scratch &&) = default;
+  };
   void finishLists(std::size_t n, int threads);
   CellGrid grid_;
+  Scratch scratch_;
   uint64_t builds_ = 0;
 };
 
