@@ -106,13 +106,53 @@ struct OwnSide {
   double fx, fy, m;
 };
 
-// Ball-ball pair k of row i (A = i, B = j; n from A to B, s = (-n_y, n_x), §3.1, §3.3-§3.4).
+// The geometry and kinematics of kPairBlock consecutive pairs, computed ahead of their force
+// law in a loop without branches that the compilers vectorise: the square roots and the
+// division of the touching pairs no longer wait behind the previous pair's branches. The
+// not-touching pairs compute them too and ignore them.
+constexpr uint32_t kPairBlock = 16;
+
+struct PairGeometry {
+  double d2[kPairBlock], nx[kPairBlock], ny[kPairBlock], U[kPairBlock];
+  double dU[kPairBlock], dUs[kPairBlock]; // closing and shear displacement over the step
+  double hertzScale[kPairBlock]; // sqrt(2 R~ U), with Hertz contacts only; NaN where U < 0
+};
+
+// Pairs k0 .. k0 + kPairBlock - 1; past kEnd the block repeats pair kEnd - 1, so the loop has a
+// fixed trip count (those slots are never read).
+inline void pairGeometry(const KernelConfig *cfg, const KernelView *v, uint32_t k0,
+                         uint32_t kEnd, PairGeometry &g) {
+  for (uint32_t t = 0; t < kPairBlock; ++t) {
+    uint32_t k = k0 + t < kEnd ? k0 + t : kEnd - 1;
+    uint32_t i = v->pairI[k], j = v->pairJ[k];
+    double rA = v->radius[i], rB = v->radius[j];
+    double dx = v->x[j] - v->x[i], dy = v->y[j] - v->y[i];
+    double d2 = dx * dx + dy * dy;
+    double d = sqrt(d2), rSum = rA + rB;
+    // One division gives both 1/d and 1/(RA + RB) (for the Hertz radius R~).
+    double inv = 1.0 / (d * rSum);
+    double invD = rSum * inv;
+    double nx = dx * invD, ny = dy * invD;
+    double U = rSum - d;
+    double vn = (v->vx[j] - v->vx[i]) * nx + (v->vy[j] - v->vy[i]) * ny;
+    g.d2[t] = d2;
+    g.nx[t] = nx;
+    g.ny[t] = ny;
+    g.U[t] = U;
+    g.dU[t] = -vn * cfg->dt;
+    g.dUs[t] = pairShearStep(v, i, j, -ny, nx, rA - 0.5 * U, rB - 0.5 * U, cfg->dt);
+    if (cfg->features & VBOX_FEAT_HERTZ)
+      g.hertzScale[t] = hertzScale(hertzRadiusBallBall(rA, rB, d * inv), U);
+  }
+}
+
+// Ball-ball pair k of row i (A = i, B = j; n from A to B, s = (-n_y, n_x), §3.1, §3.3-§3.4),
+// slot t of its geometry block.
 inline OwnSide pairForce(const KernelConfig *cfg, KernelView *v, const UniformHertz &uh,
-                         uint64_t chunk, uint64_t i, uint32_t k, Sums &sums) {
+                         uint64_t chunk, uint64_t i, uint32_t k, const PairGeometry &g,
+                         uint32_t t, Sums &sums) {
   uint32_t j = v->pairJ[k];
   double rA = v->radius[i], rB = v->radius[j];
-  double dx = v->x[j] - v->x[i], dy = v->y[j] - v->y[i];
-  double d2 = dx * dx + dy * dy;
   vbox_bond *bond = 0;
   if (cfg->features & (VBOX_FEAT_CONTACT_BONDS | VBOX_FEAT_ELASTIC_BONDS)) {
     int32_t b = v->pairBond[k];
@@ -120,10 +160,11 @@ inline OwnSide pairForce(const KernelConfig *cfg, KernelView *v, const UniformHe
       bond = v->bonds + b;
   }
   double rSum = rA + rB;
-  if (!bond && d2 >= rSum * rSum) {
+  if (!bond && g.d2[t] >= rSum * rSum) {
     if ((cfg->features & VBOX_FEAT_LEDGER) && v->pairFs[k] != 0.0) {
       // Opened within the step: d exceeds R_A + R_B by at most the step's separation, so the
       // contact frame at d = R_A + R_B (levers R_A, R_B) serves without a square root.
+      double dx = v->x[j] - v->x[i], dy = v->y[j] - v->y[i];
       double inv = 1.0 / rSum;
       double dUs = pairShearStep(v, i, j, -dy * inv, dx * inv, rA, rB, cfg->dt);
       Material mA = materialOf(cfg, v, i), mB = materialOf(cfg, v, j);
@@ -136,17 +177,12 @@ inline OwnSide pairForce(const KernelConfig *cfg, KernelView *v, const UniformHe
     v->pairMb[k] = 0.0;
     return {0.0, 0.0, 0.0};
   }
-  double d = sqrt(d2);
-  // One division gives both 1/d and 1/(RA + RB) (for the Hertz radius R~).
-  double inv = 1.0 / (d * rSum);
-  double invD = rSum * inv;
-  double nx = dx * invD, ny = dy * invD;
+  double nx = g.nx[t], ny = g.ny[t];
   double sx = -ny, sy = nx;
-  double U = rSum - d;
+  double U = g.U[t];
   double leverA = rA - 0.5 * U, leverB = rB - 0.5 * U;
-  double vn = (v->vx[j] - v->vx[i]) * nx + (v->vy[j] - v->vy[i]) * ny;
   double dt = cfg->dt;
-  double dU = -vn * dt, dUs = pairShearStep(v, i, j, sx, sy, leverA, leverB, dt);
+  double dU = g.dU[t], dUs = g.dUs[t];
 
   if (runawayOverlap(U, dU, smaller(rA, rB)))
     flagStatus(v, chunk, VBOX_GUARD_OVERLAP, i);
@@ -163,7 +199,7 @@ inline OwnSide pairForce(const KernelConfig *cfg, KernelView *v, const UniformHe
                                 ? uh.ballBall
                                 : hertzCoefficients(0.5 * (mA.shear + mB.shear),
                                                     0.5 * (mA.poiss + mB.poiss));
-      c = hertzMindlin(h, hertzRadiusBallBall(rA, rB, d * inv), U);
+      c = hertzMindlinScaled(h, g.hertzScale[t], U);
     } else {
       c = linearSpring(seriesStiffness(mA.kn, mB.kn), seriesStiffness(mA.ks, mB.ks), U);
     }
@@ -351,19 +387,25 @@ extern "C" void vbox_kernel_contact_forces(const vbox_kernel_config *config,
   // row of 1-6 pairs would end at unpredictable places. The row sums ride along as one
   // segmented sum, restarted from 0 after each row's last pair without a branch.
   double fx = 0.0, fy = 0.0, m = 0.0;
-  for (uint32_t k = v->pairOffset[begin], kEnd = v->pairOffset[end]; k < kEnd; ++k) {
-    uint32_t i = v->pairI[k];
-    OwnSide own = pairForce(cfg, v, uh, chunk, i, k, sums);
-    fx -= own.fx;
-    fy -= own.fy;
-    m += own.m;
-    v->fx[i] = fx;
-    v->fy[i] = fy;
-    v->moment[i] = m;
-    bool rowGoesOn = k + 1 != v->pairOffset[i + 1];
-    fx = selectBits(rowGoesOn, fx, 0.0);
-    fy = selectBits(rowGoesOn, fy, 0.0);
-    m = selectBits(rowGoesOn, m, 0.0);
+  PairGeometry g;
+  const uint32_t kEnd = v->pairOffset[end];
+  for (uint32_t k0 = v->pairOffset[begin]; k0 < kEnd; k0 += kPairBlock) {
+    pairGeometry(cfg, v, k0, kEnd, g);
+    const uint32_t tEnd = kEnd - k0 < kPairBlock ? kEnd - k0 : kPairBlock;
+    for (uint32_t t = 0; t < tEnd; ++t) {
+      uint32_t k = k0 + t, i = v->pairI[k];
+      OwnSide own = pairForce(cfg, v, uh, chunk, i, k, g, t, sums);
+      fx -= own.fx;
+      fy -= own.fy;
+      m += own.m;
+      v->fx[i] = fx;
+      v->fy[i] = fy;
+      v->moment[i] = m;
+      bool rowGoesOn = k + 1 != v->pairOffset[i + 1];
+      fx = selectBits(rowGoesOn, fx, 0.0);
+      fy = selectBits(rowGoesOn, fy, 0.0);
+      m = selectBits(rowGoesOn, m, 0.0);
+    }
   }
   if (cfg->features & VBOX_FEAT_WALLS)
     for (uint64_t i = begin; i < end; ++i)
