@@ -63,13 +63,15 @@ inline double elasticBondStrain(const vbox_bond *b) {
 /// One step (§8.3-§8.4): Fn += kn A dU, Fs -= ks A dUs, M -= kn I dTheta; then break if
 /// sigma_max = -Fn/A + |M| Rb / I >= sigma_c or tau_max = |Fs|/A >= tau_c (>= so zero
 /// strengths break at the first load), both multiplied by A (elasticBondStrengths).
-/// Returns true when the bond broke this step; its forces are then zero.
+/// Returns true when the bond broke this step; its forces are then zero. The test that the
+/// bond carries load comes second: it decides only for a zero strength (an unloaded bond never
+/// reaches a positive limit), so an intact bond's step skips it.
 inline bool elasticBondStep(vbox_bond *b, double dU, double dUs, double dTheta) {
   b->fn += b->knA * dU;
   b->fs -= b->ksA * dUs;
   b->m -= b->knI * dTheta;
-  bool loaded = b->fn != 0.0 || b->fs != 0.0 || b->m != 0.0;
-  if (loaded && (-b->fn + fabs(b->m) * b->bendArm >= b->fnLimit || fabs(b->fs) >= b->fsLimit)) {
+  if ((-b->fn + fabs(b->m) * b->bendArm >= b->fnLimit || fabs(b->fs) >= b->fsLimit) &&
+      (b->fn != 0.0 || b->fs != 0.0 || b->m != 0.0)) {
     b->fn = 0.0;
     b->fs = 0.0;
     b->m = 0.0;
