@@ -37,7 +37,7 @@ void sortPartners(uint32_t *v, std::size_t count) {
 // item order) whose centres lie closer to i's than R_i + R_j + skin; returns the new count.
 // Branch-free append (write always, advance for a neighbour): the test is a coin flip for
 // the branch predictor.
-std::size_t collectNear(const uint32_t *__restrict id, const double *__restrict cx,
+__attribute__((noinline)) std::size_t collectNear(const uint32_t *__restrict id, const double *__restrict cx,
                         const double *__restrict cy, const double *__restrict cr,
                         std::size_t begin, std::size_t end, uint32_t i, double xi, double yi,
                         double ri, double skin, uint32_t *__restrict near, std::size_t found) {
@@ -97,6 +97,7 @@ void VerletList::build(const ParticleStore &p, const Walls &walls,
   const bool hasOld = s.oldOffset.size() == n + 1, hasOldWall = s.oldWallOffset.size() == n + 1;
   const std::vector<WallSegment> &segs = walls.segments();
 
+  const double wallMargin = 2.0 * (rMax + skin);
   uint64_t nChunks = (n + chunkSize - 1) / chunkSize;
   s.rows.resize(nChunks);
   parallelFor(nChunks, threads, [&](uint64_t c) {
@@ -110,6 +111,25 @@ void VerletList::build(const ParticleStore &p, const Walls &walls,
     const double *px = p.x.data(), *py = p.y.data(), *pr = p.radius.data();
     const uint32_t *oldOffset = s.oldOffset.data(), *oldJ = s.oldJ.data();
     const double *oldFs = s.oldFs.data();
+    // The walls that can reach the chunk: its particles' box against each wall's box, with
+    // a margin of twice the largest reach (far above any rounding of the distances). A chunk
+    // with a non-finite coordinate or radius tests every wall, as each particle would.
+    out.walls.clear();
+    double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY;
+    bool finite = std::isfinite(wallMargin);
+    for (std::size_t i = begin; i < end; ++i) {
+      xlo = std::min(xlo, px[i]);
+      xhi = std::max(xhi, px[i]);
+      ylo = std::min(ylo, py[i]);
+      yhi = std::max(yhi, py[i]);
+      finite &= std::isfinite(px[i]) & std::isfinite(py[i]) & std::isfinite(pr[i]);
+    }
+    for (uint32_t w = 0; w < segs.size(); ++w) {
+      const WallSegment &g = segs[w];
+      if (!finite || (std::min(g.x1, g.x2) - wallMargin <= xhi && std::max(g.x1, g.x2) + wallMargin >= xlo &&
+                      std::min(g.y1, g.y2) - wallMargin <= yhi && std::max(g.y1, g.y2) + wallMargin >= ylo))
+        out.walls.push_back(w);
+    }
     for (std::size_t i = begin; i < end; ++i) {
       double xi = px[i], yi = py[i], ri = pr[i];
       int64_t cx = grid_.cellX(xi), cy = grid_.cellY(yi);
@@ -159,14 +179,14 @@ void VerletList::build(const ParticleStore &p, const Walls &walls,
       // A candidate is within reach of the wall: sqrt(d2) < reach. The squared test with a
       // margin far above the rounding rejects the far walls without the square root.
       const double farAway = reach * reach * (1.0 + 1e-9);
-      for (std::size_t w = 0; w < segs.size(); ++w) {
+      for (uint32_t w : out.walls) {
         double side;
         double d2 = segmentDistance2(segs[w], xi, yi, &side);
         if (d2 > farAway || side <= -skin || std::sqrt(d2) >= reach)
           continue;
         while (wo < woEnd && s.oldWall[wo] < w)
           ++wo;
-        out.wall.push_back(static_cast<uint32_t>(w));
+        out.wall.push_back(w);
         out.wallFs.push_back(wo < woEnd && s.oldWall[wo] == w ? s.oldWallFs[wo] : 0.0);
         ++wallCount;
       }

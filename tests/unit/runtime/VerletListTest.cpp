@@ -6,6 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <random>
+
 namespace vbox {
 namespace {
 
@@ -68,6 +73,139 @@ TEST(VerletList, HistorySurvivesRebuildAndReorder) {
   EXPECT_EQ(historyOf(l, 1, 2), 11.0);
   EXPECT_EQ(historyOf(l, 0, 1), 12.0);
   EXPECT_EQ(l.wallFs[l.wallOffset[1]], 42.0);
+}
+
+// The lists the build must give, from their definition by brute force: row i holds every
+// j > i with |x_j - x_i| < R_i + R_j + skin or an intact bond (i, j), ascending, with that
+// bond's index; its wall row every wall w with distance < R_i + skin and side > -skin.
+struct ExpectedLists {
+  std::vector<std::vector<std::pair<uint32_t, int32_t>>> pairs;
+  std::vector<std::vector<uint32_t>> walls;
+};
+
+ExpectedLists bruteForce(const ParticleStore &p, const Walls &walls,
+                         const std::vector<BondState> &bonds, double skin) {
+  const std::size_t n = p.size();
+  ExpectedLists e;
+  e.pairs.resize(n);
+  e.walls.resize(n);
+  for (uint32_t i = 0; i < n; ++i) {
+    for (uint32_t j = i + 1; j < n; ++j) {
+      int32_t bond = -1;
+      for (std::size_t b = 0; b < bonds.size(); ++b)
+        if (!bonds[b].broken && bonds[b].a == i && bonds[b].b == j)
+          bond = static_cast<int32_t>(b);
+      double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], cut = p.radius[i] + p.radius[j] + skin;
+      if (bond >= 0 || dx * dx + dy * dy < cut * cut)
+        e.pairs[i].emplace_back(j, bond);
+    }
+    for (uint32_t w = 0; w < walls.size(); ++w) {
+      const WallSegment &g = walls.segments()[w];
+      double rx = p.x[i] - g.x1, ry = p.y[i] - g.y1;
+      double tau = std::clamp(rx * g.ex + ry * g.ey, 0.0, g.len);
+      double side = -rx * g.ey + ry * g.ex, dx = rx - tau * g.ex, dy = ry - tau * g.ey;
+      if (!(std::sqrt(dx * dx + dy * dy) >= p.radius[i] + skin || side <= -skin))
+        e.walls[i].push_back(w);
+    }
+  }
+  return e;
+}
+
+// Every array of the lists against the brute-force definition, the owners and the transpose
+// against the rows, and the history against `history(i, j)` (0 for a new pair).
+template <typename History>
+void expectLists(const VerletList &l, const ExpectedLists &e, History history) {
+  const std::size_t n = e.pairs.size();
+  ASSERT_EQ(l.pairOffset.size(), n + 1);
+  ASSERT_EQ(l.wallOffset.size(), n + 1);
+  std::vector<uint32_t> incoming(n, 0);
+  for (uint32_t i = 0; i < n; ++i) {
+    ASSERT_EQ(l.pairOffset[i + 1] - l.pairOffset[i], e.pairs[i].size()) << "row " << i;
+    for (uint32_t q = 0; q < e.pairs[i].size(); ++q) {
+      uint32_t k = l.pairOffset[i] + q;
+      EXPECT_EQ(l.pairJ[k], e.pairs[i][q].first);
+      EXPECT_EQ(l.pairBond[k], e.pairs[i][q].second);
+      EXPECT_EQ(l.pairI[k], i);
+      EXPECT_EQ(l.pairFs[k], history(i, l.pairJ[k]));
+      EXPECT_EQ(l.pairFx[k], 0.0);
+      ++incoming[l.pairJ[k]];
+    }
+    ASSERT_EQ(l.wallOffset[i + 1] - l.wallOffset[i], e.walls[i].size()) << "wall row " << i;
+    for (uint32_t q = 0; q < e.walls[i].size(); ++q) {
+      EXPECT_EQ(l.wallIndex[l.wallOffset[i] + q], e.walls[i][q]);
+      EXPECT_EQ(l.wallI[l.wallOffset[i] + q], i);
+    }
+  }
+  for (uint32_t j = 0; j < n; ++j) {
+    ASSERT_EQ(l.inOffset[j + 1] - l.inOffset[j], incoming[j]);
+    for (uint32_t q = l.inOffset[j]; q < l.inOffset[j + 1]; ++q) {
+      EXPECT_EQ(l.pairJ[l.inPair[q]], j);
+      EXPECT_EQ(l.inOwner[q], j);
+      if (q > l.inOffset[j])
+        EXPECT_LT(l.inPair[q - 1], l.inPair[q]);
+    }
+  }
+}
+
+TEST(VerletList, MatchesBruteForceThroughRebuilds) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> pos(0.0, 20.0), rad(0.3, 0.6), step(-0.2, 0.2);
+  ParticleStore p;
+  Material m;
+  m.density = 1.0;
+  // Sorted by x, so that chunks are strips and most of them are out of a wall's reach.
+  std::vector<std::array<double, 3>> balls(400);
+  for (auto &b : balls)
+    b = {pos(rng), pos(rng), rad(rng)};
+  std::sort(balls.begin(), balls.end());
+  for (const auto &b : balls)
+    p.add(b[0], b[1], b[2], m, -1, true);
+  Walls walls;
+  ASSERT_TRUE(walls.create(0, -1.0, 0.5, 21.0, 0.5, 1.0, 1.0, 0.0));   // floor
+  ASSERT_TRUE(walls.create(1, 0.5, 21.0, 0.5, -1.0, 1.0, 1.0, 0.0));   // left side
+  ASSERT_TRUE(walls.create(2, 10.0, 10.0, 14.0, 13.0, 1.0, 1.0, 0.0)); // inclined, inside
+  // Bonds sorted by (a, b): near and far partners, one broken.
+  std::vector<BondState> bonds;
+  for (uint32_t a = 0; a < 400; a += 7)
+    for (uint32_t b : {a + 1, a + 50})
+      if (b < 400) {
+        BondState bond{};
+        bond.a = a;
+        bond.b = b;
+        bond.kind = VBOX_BOND_ELASTIC;
+        bond.broken = (a % 21 == 0) ? 1 : 0;
+        bonds.push_back(bond);
+      }
+  const double skin = 0.15;
+  auto key = [](uint32_t i, uint32_t j) { return 1000.0 * i + j + 0.5; };
+  VerletList l, single;
+  l.build(p, walls, bonds, skin, 32, 2);
+  expectLists(l, bruteForce(p, walls, bonds, skin), [](uint32_t, uint32_t) { return 0.0; });
+  ASSERT_GT(l.pairCount(), 500u);     // 694: rows of about two partners
+  ASSERT_GT(l.wallIndex.size(), 30u); // 44 wall candidates
+  for (int round = 0; round < 3; ++round) {
+    // Every pair gets its key as history, then the particles move and the lists rebuild.
+    std::vector<std::vector<uint32_t>> before(p.size());
+    for (uint32_t i = 0; i < p.size(); ++i)
+      for (uint32_t k = l.pairOffset[i]; k < l.pairOffset[i + 1]; ++k) {
+        l.pairFs[k] = key(i, l.pairJ[k]);
+        before[i].push_back(l.pairJ[k]);
+      }
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      p.x[i] += step(rng);
+      p.y[i] += step(rng);
+    }
+    l.build(p, walls, bonds, skin, 32, 2);
+    expectLists(l, bruteForce(p, walls, bonds, skin), [&](uint32_t i, uint32_t j) {
+      return std::binary_search(before[i].begin(), before[i].end(), j) ? key(i, j) : 0.0;
+    });
+  }
+  // One thread and another chunk size give the same lists.
+  single.build(p, walls, bonds, skin, 1000, 1);
+  EXPECT_EQ(single.pairJ, l.pairJ);
+  EXPECT_EQ(single.pairBond, l.pairBond);
+  EXPECT_EQ(single.inPair, l.inPair);
+  EXPECT_EQ(single.wallIndex, l.wallIndex);
 }
 
 } // namespace
