@@ -1,6 +1,7 @@
 // Verlet list build (cell grid search, bonded pairs, walls, history merge) and history re-keying.
 #include "neighbour/VerletList.h"
 
+#include "engine/BondTable.h"
 #include "engine/ParallelFor.h"
 #include "particles/ParticleStore.h"
 #include "particles/Walls.h"
@@ -51,9 +52,8 @@ __attribute__((noinline)) std::size_t collectNear(const uint32_t *__restrict id,
 
 } // namespace
 
-void VerletList::build(const ParticleStore &p, const Walls &walls,
-                       const std::vector<BondState> &bonds, double skin, uint64_t chunkSize,
-                       int threads) {
+void VerletList::build(const ParticleStore &p, const Walls &walls, const BondTable &bonds,
+                       double skin, uint64_t chunkSize, int threads) {
   const std::size_t n = p.size();
   double rMax = 0.0;
   for (double r : p.radius)
@@ -73,16 +73,16 @@ void VerletList::build(const ParticleStore &p, const Walls &walls,
 
   // Intact bonds by first particle: partners ascending (bonds are sorted by (a, b)).
   s.bondStart.assign(n + 1, 0);
-  for (const BondState &b : bonds)
-    if (!b.broken)
-      ++s.bondStart[b.a + 1];
+  for (std::size_t b = 0; b < bonds.size(); ++b)
+    if (!bonds.hot[b].broken)
+      ++s.bondStart[bonds.cold[b].a + 1];
   for (std::size_t i = 1; i <= n; ++i)
     s.bondStart[i] += s.bondStart[i - 1];
   s.bondPartner.resize(s.bondStart[n]);
   s.bondIndex.resize(s.bondStart[n]);
   for (std::size_t b = 0, q = 0; b < bonds.size(); ++b)
-    if (!bonds[b].broken) {
-      s.bondPartner[q] = bonds[b].b;
+    if (!bonds.hot[b].broken) {
+      s.bondPartner[q] = bonds.cold[b].b;
       s.bondIndex[q++] = static_cast<int32_t>(b);
     }
 
@@ -240,7 +240,7 @@ void VerletList::build(const ParticleStore &p, const Walls &walls,
 // follow from the offsets.
 void VerletList::finishLists(std::size_t n, int threads) {
   const std::size_t nPairs = pairJ.size(), nWall = wallIndex.size();
-  for (std::vector<double> *a : {&pairFx, &pairFy, &pairMa, &pairMb})
+  for (std::vector<double> *a : {&pairFx, &pairFy, &pairMb})
     a->resize(nPairs);
   for (std::vector<double> *a : {&wallFx, &wallFy, &wallM})
     a->resize(nWall);
@@ -261,7 +261,6 @@ void VerletList::finishLists(std::size_t n, int threads) {
     std::size_t b = first(r), e = first(r + 1);
     std::fill(pairFx.begin() + pairOffset[b], pairFx.begin() + pairOffset[e], 0.0);
     std::fill(pairFy.begin() + pairOffset[b], pairFy.begin() + pairOffset[e], 0.0);
-    std::fill(pairMa.begin() + pairOffset[b], pairMa.begin() + pairOffset[e], 0.0);
     std::fill(pairMb.begin() + pairOffset[b], pairMb.begin() + pairOffset[e], 0.0);
     std::fill(wallFx.begin() + wallOffset[b], wallFx.begin() + wallOffset[e], 0.0);
     std::fill(wallFy.begin() + wallOffset[b], wallFy.begin() + wallOffset[e], 0.0);
@@ -332,12 +331,12 @@ bool VerletList::completeRestore(std::size_t n, std::size_t nBonds, std::size_t 
     return false;
   }
   // The last step's forces, when saved, survive (HIST of a wall's force at the restored step).
-  std::vector<double> *forces[] = {&pairFx, &pairFy, &pairMa, &pairMb, &wallFx, &wallFy, &wallM};
-  std::vector<double> saved[7];
-  for (int k = 0; k < 7; ++k)
+  std::vector<double> *forces[] = {&pairFx, &pairFy, &pairMb, &wallFx, &wallFy, &wallM};
+  std::vector<double> saved[6];
+  for (int k = 0; k < 6; ++k)
     saved[k] = std::move(*forces[k]);
   finishLists(n, 1);
-  for (int k = 0; k < 7; ++k)
+  for (int k = 0; k < 6; ++k)
     if (saved[k].size() == forces[k]->size())
       *forces[k] = std::move(saved[k]);
   builds_ = builds;

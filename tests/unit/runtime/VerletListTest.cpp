@@ -1,5 +1,6 @@
 // VerletList: pairs within the skin, bonded pairs at any distance, the incoming transpose, and
 // shear history that follows its pair through rebuilds and particle reordering.
+#include "engine/BondTable.h"
 #include "neighbour/VerletList.h"
 #include "particles/ParticleStore.h"
 #include "particles/Walls.h"
@@ -30,10 +31,9 @@ TEST(VerletList, PairsBondsAndTranspose) {
   p.add(5.0, 0.0, 0.5, m, -1, true);  // 2: far, but bonded to 0
   p.add(2.1, 0.0, 0.5, m, -1, true);  // 3: within the skin of 1
   Walls walls;
-  std::vector<BondState> bonds(1);
-  bonds[0].a = 0;
-  bonds[0].b = 2;
-  bonds[0].kind = VBOX_BOND_ELASTIC;
+  BondTable bonds;
+  bonds.append(0, 2);
+  bonds.hot[0].kind = VBOX_BOND_ELASTIC;
   VerletList l;
   l.build(p, walls, bonds, 0.1, 2, 2);
   ASSERT_EQ(l.pairCount(), 3u);
@@ -84,7 +84,7 @@ struct ExpectedLists {
 };
 
 ExpectedLists bruteForce(const ParticleStore &p, const Walls &walls,
-                         const std::vector<BondState> &bonds, double skin) {
+                         const BondTable &bonds, double skin) {
   const std::size_t n = p.size();
   ExpectedLists e;
   e.pairs.resize(n);
@@ -93,7 +93,7 @@ ExpectedLists bruteForce(const ParticleStore &p, const Walls &walls,
     for (uint32_t j = i + 1; j < n; ++j) {
       int32_t bond = -1;
       for (std::size_t b = 0; b < bonds.size(); ++b)
-        if (!bonds[b].broken && bonds[b].a == i && bonds[b].b == j)
+        if (!bonds.hot[b].broken && bonds.cold[b].a == i && bonds.cold[b].b == j)
           bond = static_cast<int32_t>(b);
       double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], cut = p.radius[i] + p.radius[j] + skin;
       if (bond >= 0 || dx * dx + dy * dy < cut * cut)
@@ -164,17 +164,14 @@ TEST(VerletList, MatchesBruteForceThroughRebuilds) {
   ASSERT_TRUE(walls.create(0, -1.0, 0.5, 21.0, 0.5, 1.0, 1.0, 0.0));   // floor
   ASSERT_TRUE(walls.create(1, 0.5, 21.0, 0.5, -1.0, 1.0, 1.0, 0.0));   // left side
   ASSERT_TRUE(walls.create(2, 10.0, 10.0, 14.0, 13.0, 1.0, 1.0, 0.0)); // inclined, inside
-  // Bonds sorted by (a, b): near and far partners, one broken.
-  std::vector<BondState> bonds;
+  // Bonds sorted by (a, b): near and far partners, those of every third a broken.
+  BondTable bonds;
   for (uint32_t a = 0; a < 400; a += 7)
     for (uint32_t b : {a + 1, a + 50})
       if (b < 400) {
-        BondState bond{};
-        bond.a = a;
-        bond.b = b;
-        bond.kind = VBOX_BOND_ELASTIC;
-        bond.broken = (a % 21 == 0) ? 1 : 0;
-        bonds.push_back(bond);
+        bonds.append(a, b);
+        bonds.hot.back().kind = VBOX_BOND_ELASTIC;
+        bonds.hot.back().broken = (a % 21 == 0) ? 1 : 0;
       }
   const double skin = 0.15;
   auto key = [](uint32_t i, uint32_t j) { return 1000.0 * i + j + 0.5; };
