@@ -236,8 +236,8 @@ void VerletList::build(const ParticleStore &p, const Walls &walls, const BondTab
 // in parallel: the rows are cut into `runs` contiguous runs; each run counts its partners
 // privately, a scan over j turns the counts into each run's first slot per j, and each run
 // scatters its pairs in order. The slots come out in ascending k for any number of runs, so
-// the transpose does not depend on the thread count. The owners pairI, inOwner and wallI
-// follow from the offsets.
+// the transpose does not depend on the thread count. The owners pairI and wallI follow from
+// the offsets, inOwner from the scatter.
 void VerletList::finishLists(std::size_t n, int threads) {
   const std::size_t nPairs = pairJ.size(), nWall = wallIndex.size();
   for (std::vector<double> *a : {&pairFx, &pairFy, &pairMb})
@@ -276,8 +276,7 @@ void VerletList::finishLists(std::size_t n, int threads) {
     for (uint32_t k = pairOffset[b]; k < pairOffset[e]; ++k)
       ++count[pairJ[k]];
   });
-  // Scan over j, itself split into the same runs: totals per j-range, then the slots and
-  // the rows' owners.
+  // Scan over j, itself split into the same runs: totals per j-range, then the slots.
   parallelFor(runs, threads, [&](uint64_t q) {
     uint32_t sum = 0;
     for (std::size_t j = first(q); j < first(q + 1); ++j)
@@ -290,20 +289,21 @@ void VerletList::finishLists(std::size_t n, int threads) {
   parallelFor(runs, threads, [&](uint64_t q) {
     uint32_t next = runTotal[q];
     for (std::size_t j = first(q); j < first(q + 1); ++j) {
-      uint32_t row = next;
       for (std::size_t r = 0; r < runs; ++r) {
         uint32_t c = slot[r][j];
         slot[r][j] = next;
         next += c;
       }
       inOffset[j + 1] = next;
-      std::fill(inOwner.begin() + row, inOwner.begin() + next, static_cast<uint32_t>(j));
     }
   });
   parallelFor(runs, threads, [&](uint64_t r) {
     std::vector<uint32_t> &next = slot[r];
-    for (uint32_t k = pairOffset[first(r)]; k < pairOffset[first(r + 1)]; ++k)
-      inPair[next[pairJ[k]]++] = k;
+    for (uint32_t k = pairOffset[first(r)]; k < pairOffset[first(r + 1)]; ++k) {
+      uint32_t q = next[pairJ[k]]++;
+      inPair[q] = k;
+      inOwner[q] = pairJ[k];
+    }
   });
 }
 
