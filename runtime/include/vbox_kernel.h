@@ -143,9 +143,8 @@ typedef struct vbox_kernel_view {
   double *chunkLedger;                     /* VBOX_LEDGER_SLOTS per chunk */
   int64_t *chunkStatus;                    /* 2 per chunk: guard code, particle index */
 
-  /* Owner of every list entry, so the kernels run flat loops over a chunk's entries: */
+  /* Owner of every pair entry, so the force kernel runs one flat loop over a chunk's pairs: */
   const uint32_t *pairI;                   /* the row i (body A) of pair entry k */
-  const uint32_t *inOwner;                 /* the particle j of incoming entry q */
 } vbox_kernel_view;
 
 typedef void (*vbox_chunk_kernel)(const vbox_kernel_config *cfg, vbox_kernel_view *view,

@@ -237,7 +237,7 @@ void VerletList::build(const ParticleStore &p, const Walls &walls, const BondTab
 // privately, a scan over j turns the counts into each run's first slot per j, and each run
 // scatters its pairs in order. The slots come out in ascending k for any number of runs, so
 // the transpose does not depend on the thread count. The owners pairI and wallI follow from
-// the offsets, inOwner from the scatter.
+// the offsets.
 void VerletList::finishLists(std::size_t n, int threads) {
   const std::size_t nPairs = pairJ.size(), nWall = wallIndex.size();
   for (std::vector<double> *a : {&pairFx, &pairFy, &pairMb})
@@ -245,7 +245,6 @@ void VerletList::finishLists(std::size_t n, int threads) {
   for (std::vector<double> *a : {&wallFx, &wallFy, &wallM})
     a->resize(nWall);
   inPair.resize(nPairs);
-  inOwner.resize(nPairs);
   pairI.resize(nPairs);
   wallI.resize(nWall);
   inOffset.resize(n + 1);
@@ -300,9 +299,7 @@ void VerletList::finishLists(std::size_t n, int threads) {
   parallelFor(runs, threads, [&](uint64_t r) {
     std::vector<uint32_t> &next = slot[r];
     for (uint32_t k = pairOffset[first(r)]; k < pairOffset[first(r + 1)]; ++k) {
-      uint32_t q = next[pairJ[k]]++;
-      inPair[q] = k;
-      inOwner[q] = pairJ[k];
+      inPair[next[pairJ[k]]++] = k;
     }
   });
 }

@@ -23,9 +23,9 @@ struct BondTable;
 class VerletList {
 public:
   std::vector<uint32_t> pairOffset, pairJ, inOffset, inPair;
-  /// Owners of the entries (row i of pair k, particle j of incoming entry q), for the
-  /// kernels' flat loops; derived from the offsets like the transpose.
-  std::vector<uint32_t> pairI, inOwner;
+  /// Owner (row i) of pair entry k, for the force kernel's flat loop; derived from the
+  /// offsets like the transpose.
+  std::vector<uint32_t> pairI;
   std::vector<double> pairFs, pairFx, pairFy, pairMb;
   std::vector<int32_t> pairBond;
   std::vector<uint32_t> wallOffset, wallIndex;

@@ -140,7 +140,6 @@ void expectLists(const VerletList &l, const ExpectedLists &e, History history) {
     ASSERT_EQ(l.inOffset[j + 1] - l.inOffset[j], incoming[j]);
     for (uint32_t q = l.inOffset[j]; q < l.inOffset[j + 1]; ++q) {
       EXPECT_EQ(l.pairJ[l.inPair[q]], j);
-      EXPECT_EQ(l.inOwner[q], j);
       if (q > l.inOffset[j])
         EXPECT_LT(l.inPair[q - 1], l.inPair[q]);
     }
