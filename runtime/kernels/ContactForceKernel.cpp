@@ -247,10 +247,12 @@ inline OwnSide pairForce(const KernelConfig *cfg, KernelView *v, const UniformHe
   double bondMoment = 0.0;
   if ((cfg->features & VBOX_FEAT_ELASTIC_BONDS) && bond && bond->kind == VBOX_BOND_ELASTIC) {
     double dTheta = (v->spin[j] - v->spin[i]) * dt;
-    double before = (cfg->features & VBOX_FEAT_LEDGER) ? elasticBondStrain(bond) : 0.0;
+    // The forces before the step, whose strain a break releases: the strain is taken only
+    // then (the copy's unused fields fold away).
+    const vbox_bond before = *bond;
     if (elasticBondStep(bond, dU, dUs, dTheta)) {
       sums.bondsBroken += 1.0;
-      sums.bondBreak += before;
+      sums.bondBreak += (cfg->features & VBOX_FEAT_LEDGER) ? elasticBondStrain(&before) : 0.0;
     } else {
       fn += bond->fn;
       fs += bond->fs;
