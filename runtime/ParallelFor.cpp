@@ -4,6 +4,7 @@
 
 #include <linux/futex.h>
 #include <omp.h>
+#include <sys/resource.h>
 #include <sys/syscall.h>
 #include <unistd.h>
 
@@ -18,18 +19,42 @@ namespace vbox {
 namespace {
 
 // How long a waiting thread polls before it sleeps, at most. A step's hand-offs (start of a
-// loop, end of a loop) come within a few microseconds on an idle machine; a wait longer than
-// this is a serial phase (list build, output) or a descheduled partner on a loaded machine,
-// where polling only takes the CPU from the others (our partner among them). So each waiter
-// adapts its window (PollWindow): halved after every wait longer than kMaxPoll, doubled after
-// every shorter one. Polling never yields: on a loaded machine a yielded CPU comes
-// back only after the others' time slices (milliseconds), a sleeper is woken at once.
+// loop, end of a loop) come within a few microseconds on an idle machine; a longer wait is a
+// serial phase (list build, output) or a partner that is not running. Where other processes
+// want our CPUs, polling through such a wait only takes the CPU from them (our partner among
+// them), so the cap is kMaxPoll. Where nothing else wants them (a node of our own, a batch
+// job's cores), a partner that is not running is one the hypervisor has paused, and sleeping
+// only adds the wake-up of a halted CPU to the wait: docs/performance.md measured +18-49 % on
+// 2 threads with a 500 us cap on such a VM. So the cap is kQuietMaxPoll while the waiter has
+// not been preempted (no involuntary context switch) since its previous wait. Each waiter
+// adapts its window (PollWindow) under the cap: halved after every wait longer than the cap,
+// doubled after every shorter one. Polling never yields: on a loaded machine a yielded CPU
+// comes back only after the others' time slices (milliseconds), a sleeper is woken at once.
 constexpr std::chrono::nanoseconds kMaxPoll{50000};
+constexpr std::chrono::nanoseconds kQuietMaxPoll{500000};
 constexpr std::chrono::nanoseconds kMinPoll{500};
+
+// Involuntary context switches of the calling thread so far: the kernel preempted it for
+// another runnable thread.
+long preemptions() {
+  rusage usage;
+  getrusage(RUSAGE_THREAD, &usage);
+  return usage.ru_nivcsw;
+}
 
 struct PollWindow {
   std::chrono::nanoseconds length = kMaxPoll;
-  void met() { length = std::min(kMaxPoll, 2 * length + kMinPoll); }
+  std::chrono::nanoseconds cap = kMaxPoll;
+  long preempted = -1; // preemptions() at the end of the previous wait
+  // The cap for the next wait: kQuietMaxPoll unless the thread was preempted since the
+  // previous wait.
+  void updateCap() {
+    long now = preemptions();
+    cap = preempted >= 0 && now == preempted ? kQuietMaxPoll : kMaxPoll;
+    preempted = now;
+    length = std::min(length, cap);
+  }
+  void met() { length = std::min(cap, 2 * length + kMinPoll); }
   void slept() { length /= 2; }
 };
 
@@ -83,10 +108,11 @@ struct WaitWord {
     }
     // A wait that a full window would have met widens it again (a window shrunk under load
     // recovers when the load goes).
-    if (std::chrono::steady_clock::now() - start <= kMaxPoll)
+    if (std::chrono::steady_clock::now() - start <= window.cap)
       window.met();
     else
       window.slept();
+    window.updateCap();
   }
 
   void wake() {
