@@ -298,9 +298,8 @@ void VerletList::finishLists(std::size_t n, int threads) {
   });
   parallelFor(runs, threads, [&](uint64_t r) {
     std::vector<uint32_t> &next = slot[r];
-    for (uint32_t k = pairOffset[first(r)]; k < pairOffset[first(r + 1)]; ++k) {
+    for (uint32_t k = pairOffset[first(r)]; k < pairOffset[first(r + 1)]; ++k)
       inPair[next[pairJ[k]]++] = k;
-    }
   });
 }
 
