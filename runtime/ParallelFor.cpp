@@ -26,7 +26,7 @@ namespace {
 // job's cores), a partner that is not running is one the hypervisor has paused, and sleeping
 // only adds the wake-up of a halted CPU to the wait: docs/performance.md measured +18-49 % on
 // 2 threads with a 500 us cap on such a VM. So the cap is kQuietMaxPoll while the waiter has
-// not been preempted (no involuntary context switch) since its previous wait. Each waiter
+// not been preempted (no involuntary context switch) since its previous wait that slept. Each waiter
 // adapts its window (PollWindow) under the cap: halved after every wait longer than the cap,
 // doubled after every shorter one. Polling never yields: on a loaded machine a yielded CPU
 // comes back only after the others' time slices (milliseconds), a sleeper is woken at once.
@@ -34,20 +34,19 @@ constexpr std::chrono::nanoseconds kMaxPoll{50000};
 constexpr std::chrono::nanoseconds kQuietMaxPoll{500000};
 constexpr std::chrono::nanoseconds kMinPoll{500};
 
-// Involuntary context switches of the calling thread so far: the kernel preempted it for
-// another runnable thread.
+// Involuntary context switches of the calling thread so far (the kernel preempted it for
+// another runnable thread), or -1 if the count is not available.
 long preemptions() {
   rusage usage;
-  getrusage(RUSAGE_THREAD, &usage);
-  return usage.ru_nivcsw;
+  return getrusage(RUSAGE_THREAD, &usage) == 0 ? usage.ru_nivcsw : -1;
 }
 
 struct PollWindow {
   std::chrono::nanoseconds length = kMaxPoll;
   std::chrono::nanoseconds cap = kMaxPoll;
-  long preempted = -1; // preemptions() at the end of the previous wait
-  // The cap for the next wait: kQuietMaxPoll unless the thread was preempted since the
-  // previous wait.
+  long preempted = -1; // preemptions() at the end of the previous wait that slept
+  // The cap for the next wait: kQuietMaxPoll only when the count is known and did not change
+  // since the previous wait that slept.
   void updateCap() {
     long now = preemptions();
     cap = preempted >= 0 && now == preempted ? kQuietMaxPoll : kMaxPoll;
