@@ -4,10 +4,12 @@
 
 namespace vbox {
 
-/// Two springs in series, k = kA kB / (kA + kB) (§4); 0 when both are 0.
+/// Two springs in series, k = kA kB / (kA + kB) (§4); 0 when both are 0. The quotient is taken
+/// either way and then selected, so a vectorised loop needs no branch.
 inline double seriesStiffness(double kA, double kB) {
   double sum = kA + kB;
-  return sum > 0.0 ? kA * kB / sum : 0.0;
+  double k = kA * kB / sum;
+  return sum > 0.0 ? k : 0.0;
 }
 
 /// Normal force and shear stiffness of a contact at overlap U.

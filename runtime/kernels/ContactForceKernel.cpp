@@ -25,9 +25,13 @@ struct Material {
   unsigned model;
 };
 
+inline Material uniformMaterial(const KernelConfig *cfg) {
+  return {cfg->fric, cfg->kn, cfg->ks, cfg->shear, cfg->poiss, cfg->model};
+}
+
 inline Material materialOf(const KernelConfig *cfg, const KernelView *v, uint64_t i) {
   if (cfg->features & VBOX_FEAT_UNIFORM_MATERIAL)
-    return {cfg->fric, cfg->kn, cfg->ks, cfg->shear, cfg->poiss, cfg->model};
+    return uniformMaterial(cfg);
   return {v->fric[i], v->kn[i], v->ks[i], v->shear[i], v->poiss[i], v->model[i]};
 }
 
@@ -67,10 +71,23 @@ inline double wallShearStep(const KernelView *v, uint64_t p, const WallSegment *
 // Energy a shear spring loses when its contact opens with F_s != 0 (§10): the work of the
 // last step's half-kick (the spring force falls from F_s to 0), and for a linear spring its
 // strain 1/2 F_s^2/k_s, which the state form booked; a Hertz spring has only its work.
-inline double releasedShearEnergy(const KernelConfig *cfg, const Material &a, const Material &b,
-                                  double fs, double ks, double dUs) {
+inline double releasedShearEnergy(bool hertz, double fs, double ks, double dUs) {
   double work = shearWork(fs, 0.0, dUs);
-  return useHertz(cfg, a.model, b.model) || !(ks > 0.0) ? work : work + 0.5 * fs * fs / ks;
+  double withStrain = work + 0.5 * fs * fs / ks;
+  return hertz || !(ks > 0.0) ? work : withStrain;
+}
+
+// The ledger's terms of a touching contact carrying fn, fs: its strain energy and, for
+// Hertz-Mindlin, the shear work. Mindlin's k_s follows F_n^(1/3), so its shear spring has no
+// strain energy to book: its work goes to slip (docs/physics.md, energy ledger). A linear
+// contact's slip is the Coulomb slip work, which the caller has.
+// Every quotient is taken and then selected, so the pair block needs no branch.
+inline double contactStrain(bool hertz, double fn, double fs, double U, double kn, double ks) {
+  double normal = 0.5 * fn * fn / kn, shear = 0.5 * fs * fs / ks;
+  double strain = kn > 0.0 ? normal : 0.0;
+  double withShear = strain + shear;
+  strain = ks > 0.0 ? withShear : strain;
+  return hertz ? 0.4 * fn * U : strain;
 }
 
 // This chunk's ledger sums, kept in registers and written once at the end.
@@ -86,8 +103,11 @@ inline double smaller(double a, double b) { return a < b ? a : b; }
 // instability: a slowly loaded Hertz pile (the manual's bonded push, 100-200 MPa on
 // G = 2.9 GPa spheres) reaches U = R/2 quasi-statically, closing by 1e-4 R per step, while a
 // diverging contact or an impact too fast to resolve closes by a sizeable part of R per step.
+// Both compares are made (&, not &&): a compare the compilers would have to speculate is a
+// branch to them, which keeps the pair block from vectorising.
 inline bool runawayOverlap(double overlap, double closing, double rMin) {
-  return overlap > kDeepOverlapRatio * rMin && closing > kFastClosingRatio * rMin;
+  bool deep = overlap > kDeepOverlapRatio * rMin, fast = closing > kFastClosingRatio * rMin;
+  return deep & fast;
 }
 
 // The lowest particle index wins (pairs before walls for the same particle): the report
@@ -106,22 +126,56 @@ struct OwnSide {
   double fx, fy, m;
 };
 
-// The geometry and kinematics of kPairBlock consecutive pairs, computed ahead of their force
-// law in a loop without branches that the compilers vectorise: the square roots and the
-// division of the touching pairs no longer wait behind the previous pair's branches. The
-// not-touching pairs compute them too and ignore them.
+// The geometry, kinematics and contact law of kPairBlock consecutive pairs, computed ahead of
+// their bonds in a loop without branches that the compilers vectorise: the square roots, the
+// division and the force law no longer wait behind the previous pair's branches. Every slot
+// computes every case and selects (not-touching pairs too: a NaN Hertz scale where U < 0 is
+// selected away), with each pair's operations in the scalar order, so the bits are those of a
+// pair-by-pair loop. What an unbonded pair writes is complete here; bonded pairs and the rare
+// events (a runaway overlap, an opened contact that still had shear force) are left to the
+// scalar pass.
 constexpr uint32_t kPairBlock = 16;
 
-struct PairGeometry {
-  double d2[kPairBlock], nx[kPairBlock], ny[kPairBlock], U[kPairBlock];
+struct PairBlock {
+  double nx[kPairBlock], ny[kPairBlock], U[kPairBlock];
   double dU[kPairBlock], dUs[kPairBlock]; // closing and shear displacement over the step
-  double hertzScale[kPairBlock]; // sqrt(2 R~ U), with Hertz contacts only; NaN where U < 0
+  double dTheta[kPairBlock]; // relative rotation over the step, for an elastic bond
+  double leverA[kPairBlock], leverB[kPairBlock], mu[kPairBlock];
+  // The law at U whatever the bond (a contact bond's input): F_n, k_s and the trial F_s.
+  double lawFn[kPairBlock], lawKs[kPairBlock], fsTrial[kPairBlock];
+  // The contact without a contact bond: forces (0 where U <= 0) and ledger terms.
+  double fn[kPairBlock], fs[kPairBlock], strain[kPairBlock], slip[kPairBlock];
+  // What an unbonded pair writes (filled without bonds only): zeros where it does not touch
+  // (d >= R_A + R_B), and the ledger terms to add (-0.0, which adds nothing, where it does not
+  // touch).
+  double outFs[kPairBlock], outFx[kPairBlock], outFy[kPairBlock], outMb[kPairBlock];
+  double outMa[kPairBlock], addStrain[kPairBlock], addSlip[kPairBlock];
+  uint64_t apart[kPairBlock];   // d >= R_A + R_B
+  uint64_t runaway[kPairBlock]; // runawayOverlap
+  uint64_t opened[kPairBlock];  // apart with shear history, the ledger on
 };
 
 // Pairs k0 .. k0 + kPairBlock - 1; past kEnd the block repeats pair kEnd - 1, so the loop has a
-// fixed trip count (those slots are never read).
-inline void pairGeometry(const KernelConfig *cfg, const KernelView *v, uint32_t k0,
-                         uint32_t kEnd, PairGeometry &g) {
+// fixed trip count (those slots are never read). kUniformHertz: one Hertz material for all
+// (the config's), so the material is constant and the linear law absent. kOutputs: the block
+// also fills an unbonded pair's outputs, for the scalar pass to store as they are; without it
+// the scalar pass builds every pair's outputs from the law (pairForceWithBonds). pairRows
+// chooses.
+template <bool kUniformHertz, bool kOutputs>
+__attribute__((always_inline)) inline void pairBlock(const KernelConfig *cfg,
+                                                     const KernelView *v,
+                                                     const UniformHertz &uh, uint32_t k0,
+                                                     uint32_t kEnd, PairBlock &p) {
+  const bool ledgerOn = (cfg->features & VBOX_FEAT_LEDGER) != 0;
+  // Which law each pair takes, widened to 64 bits first: a byte in the loop below would make
+  // g++ pick 32 pairs per vector iteration and give up.
+  uint64_t hertzPair[kPairBlock];
+  if (!kUniformHertz)
+    for (uint32_t t = 0; t < kPairBlock; ++t) {
+      uint32_t k = k0 + t < kEnd ? k0 + t : kEnd - 1;
+      hertzPair[t] = useHertz(cfg, materialOf(cfg, v, v->pairI[k]).model,
+                              materialOf(cfg, v, v->pairJ[k]).model);
+    }
   for (uint32_t t = 0; t < kPairBlock; ++t) {
     uint32_t k = k0 + t < kEnd ? k0 + t : kEnd - 1;
     uint32_t i = v->pairI[k], j = v->pairJ[k];
@@ -134,123 +188,172 @@ inline void pairGeometry(const KernelConfig *cfg, const KernelView *v, uint32_t 
     double invD = rSum * inv;
     double nx = dx * invD, ny = dy * invD;
     double U = rSum - d;
+    double leverA = rA - 0.5 * U, leverB = rB - 0.5 * U;
     double vn = (v->vx[j] - v->vx[i]) * nx + (v->vy[j] - v->vy[i]) * ny;
-    g.d2[t] = d2;
-    g.nx[t] = nx;
-    g.ny[t] = ny;
-    g.U[t] = U;
-    g.dU[t] = -vn * cfg->dt;
-    g.dUs[t] = pairShearStep(v, i, j, -ny, nx, rA - 0.5 * U, rB - 0.5 * U, cfg->dt);
-    if (cfg->features & VBOX_FEAT_HERTZ)
-      g.hertzScale[t] = hertzScale(hertzRadiusBallBall(rA, rB, d * inv), U);
+    double dU = -vn * cfg->dt;
+    double dUs = pairShearStep(v, i, j, -ny, nx, leverA, leverB, cfg->dt);
+
+    Material mA = kUniformHertz ? uniformMaterial(cfg) : materialOf(cfg, v, i);
+    Material mB = kUniformHertz ? uniformMaterial(cfg) : materialOf(cfg, v, j);
+    bool hertz = kUniformHertz || hertzPair[t] != 0;
+    double mu = smaller(mA.fric, mB.fric);
+    double kn = seriesStiffness(mA.kn, mB.kn), ksLinear = seriesStiffness(mA.ks, mB.ks);
+    // Both laws are computed and one selected (no branch; absent features fold away).
+    HertzCoefficients h = uh.ballBall;
+    if (!kUniformHertz && !(cfg->features & VBOX_FEAT_UNIFORM_MATERIAL))
+      h = hertzCoefficients(0.5 * (mA.shear + mB.shear), 0.5 * (mA.poiss + mB.poiss));
+    ContactStiffness cHertz = {0.0, 0.0};
+    if (kUniformHertz || (cfg->features & VBOX_FEAT_HERTZ))
+      cHertz = hertzMindlinScaled(h, hertzScale(hertzRadiusBallBall(rA, rB, d * inv), U), U);
+    ContactStiffness cLinear = linearSpring(kn, ksLinear, U);
+    ContactStiffness c = {hertz ? cHertz.fn : cLinear.fn, hertz ? cHertz.ks : cLinear.ks};
+    double fsOld = v->pairFs[k];
+    double fsTrial = shearIncrement(fsOld, c.ks, dUs);
+    double limit = mu * c.fn;
+    double fsSlid = coulombLimit(fsTrial, limit);
+    // Every term is computed and then selected: a computed arm of a select would be a branch
+    // to the compilers (they do not speculate floating-point operations).
+    double slipLinear = coulombSlipWork(fsOld, fsSlid, c.ks, dUs);
+    slipLinear = fabs(fsTrial) <= limit ? 0.0 : slipLinear;
+    double strainTouching = contactStrain(hertz, c.fn, fsSlid, U, kn, c.ks);
+    double workTouching = shearWork(fsOld, fsSlid, dUs);
+    double slipOpened = releasedShearEnergy(hertz, fsOld, ksLinear, dUs);
+    strainTouching = ledgerOn ? strainTouching : 0.0;
+    workTouching = ledgerOn ? workTouching : 0.0;
+    slipOpened = ledgerOn && fsOld != 0.0 ? slipOpened : 0.0;
+    bool contact = U > 0.0;
+    double fn = contact ? c.fn : 0.0, fs = contact ? fsSlid : 0.0;
+    double strain = contact ? strainTouching : 0.0;
+    double slip = contact ? (hertz ? workTouching : slipLinear) : slipOpened;
+
+    bool apart = d2 >= rSum * rSum;
+    double bondMoment = 0.0;
+    double fx = fn * nx + fs * -ny, fy = fn * ny + fs * nx;
+    double mb = -leverB * fs + bondMoment, ma = -leverA * fs - bondMoment;
+    p.nx[t] = nx;
+    p.ny[t] = ny;
+    p.U[t] = U;
+    p.dU[t] = dU;
+    p.dUs[t] = dUs;
+    p.dTheta[t] = (v->spin[j] - v->spin[i]) * cfg->dt;
+    p.leverA[t] = leverA;
+    p.leverB[t] = leverB;
+    p.mu[t] = mu;
+    p.lawFn[t] = c.fn;
+    p.lawKs[t] = c.ks;
+    p.fsTrial[t] = fsTrial;
+    p.fn[t] = fn;
+    p.fs[t] = fs;
+    p.strain[t] = strain;
+    p.slip[t] = slip;
+    if (kOutputs) {
+      p.outFs[t] = apart ? 0.0 : fs;
+      p.outFx[t] = apart ? 0.0 : fx;
+      p.outFy[t] = apart ? 0.0 : fy;
+      p.outMb[t] = apart ? 0.0 : mb;
+      p.outMa[t] = apart ? 0.0 : ma;
+      p.addStrain[t] = apart ? -0.0 : strain;
+      p.addSlip[t] = apart ? -0.0 : slip;
+    }
+    p.apart[t] = apart;
+    p.runaway[t] = runawayOverlap(U, dU, smaller(rA, rB));
+    p.opened[t] = apart && ledgerOn && fsOld != 0.0;
   }
 }
 
-// Ball-ball pair k of row i (A = i, B = j; n from A to B, s = (-n_y, n_x), §3.1, §3.3-§3.4),
-// slot t of its geometry block.
-inline OwnSide pairForce(const KernelConfig *cfg, KernelView *v, const UniformHertz &uh,
-                         uint64_t chunk, uint64_t i, uint32_t k, const PairGeometry &g,
-                         uint32_t t, Sums &sums) {
+// The energy an unbonded pair's shear spring releases when it opened within the step: d
+// exceeds R_A + R_B by at most the step's separation, so the contact frame at d = R_A + R_B
+// (levers R_A, R_B) serves without a square root.
+inline double openedPairRelease(const KernelConfig *cfg, const KernelView *v, uint64_t i,
+                                uint32_t k) {
   uint32_t j = v->pairJ[k];
   double rA = v->radius[i], rB = v->radius[j];
-  vbox_bond *bond = 0;
-  if (cfg->features & (VBOX_FEAT_CONTACT_BONDS | VBOX_FEAT_ELASTIC_BONDS)) {
-    int32_t b = v->pairBond[k];
-    if (b >= 0 && !v->bonds[b].broken)
-      bond = v->bonds + b;
+  double dx = v->x[j] - v->x[i], dy = v->y[j] - v->y[i];
+  double inv = 1.0 / (rA + rB);
+  double dUs = pairShearStep(v, i, j, -dy * inv, dx * inv, rA, rB, cfg->dt);
+  Material mA = materialOf(cfg, v, i), mB = materialOf(cfg, v, j);
+  return releasedShearEnergy(useHertz(cfg, mA.model, mB.model), v->pairFs[k],
+                             seriesStiffness(mA.ks, mB.ks), dUs);
+}
+
+// Unbonded pair k of row i, slot t of its block: the block's outputs, and the rare events (a
+// runaway overlap, an opened contact that still had shear force).
+inline OwnSide unbondedPairForce(const KernelConfig *cfg, KernelView *v, uint64_t chunk,
+                                 uint64_t i, uint32_t k, const PairBlock &p, uint32_t t,
+                                 Sums &sums) {
+  if (p.runaway[t] | p.opened[t]) {
+    if (p.opened[t])
+      sums.slip += openedPairRelease(cfg, v, i, k);
+    else if (!p.apart[t])
+      flagStatus(v, chunk, VBOX_GUARD_OVERLAP, i);
   }
-  double rSum = rA + rB;
-  if (!bond && g.d2[t] >= rSum * rSum) {
-    if ((cfg->features & VBOX_FEAT_LEDGER) && v->pairFs[k] != 0.0) {
-      // Opened within the step: d exceeds R_A + R_B by at most the step's separation, so the
-      // contact frame at d = R_A + R_B (levers R_A, R_B) serves without a square root.
-      double dx = v->x[j] - v->x[i], dy = v->y[j] - v->y[i];
-      double inv = 1.0 / rSum;
-      double dUs = pairShearStep(v, i, j, -dy * inv, dx * inv, rA, rB, cfg->dt);
-      Material mA = materialOf(cfg, v, i), mB = materialOf(cfg, v, j);
-      sums.slip += releasedShearEnergy(cfg, mA, mB, v->pairFs[k], seriesStiffness(mA.ks, mB.ks),
-                                       dUs);
-    }
+  v->pairFs[k] = p.outFs[t];
+  v->pairFx[k] = p.outFx[t];
+  v->pairFy[k] = p.outFy[t];
+  v->pairMb[k] = p.outMb[t];
+  sums.contactStrain += p.addStrain[t];
+  sums.slip += p.addSlip[t];
+  return {p.outFx[t], p.outFy[t], p.outMa[t]};
+}
+
+// Pair k of row i (A = i, B = j; n from A to B, s = (-n_y, n_x), §3.1, §3.3-§3.4), slot t of
+// its block, with its intact bond or none, where bonds exist: a contact bond replaces the
+// Coulomb rules (§7), an elastic bond adds its forces to the contact's (§8). Inlined so that
+// the chunk's sums stay in registers.
+__attribute__((always_inline)) inline OwnSide pairForceWithBonds(const KernelConfig *cfg,
+                                                                 KernelView *v, uint64_t chunk,
+                                                                 uint64_t i, uint32_t k,
+                                                                 const PairBlock &p, uint32_t t,
+                                                                 vbox_bond *bond, Sums &sums) {
+  if (!bond && p.apart[t]) {
+    if (p.opened[t])
+      sums.slip += openedPairRelease(cfg, v, i, k);
     v->pairFs[k] = 0.0;
     v->pairFx[k] = 0.0;
     v->pairFy[k] = 0.0;
     v->pairMb[k] = 0.0;
     return {0.0, 0.0, 0.0};
   }
-  double nx = g.nx[t], ny = g.ny[t];
+  double nx = p.nx[t], ny = p.ny[t];
   double sx = -ny, sy = nx;
-  double U = g.U[t];
-  double leverA = rA - 0.5 * U, leverB = rB - 0.5 * U;
-  double dt = cfg->dt;
-  double dU = g.dU[t], dUs = g.dUs[t];
-
-  if (runawayOverlap(U, dU, smaller(rA, rB)))
+  if (p.runaway[t])
     flagStatus(v, chunk, VBOX_GUARD_OVERLAP, i);
-
-  Material mA = materialOf(cfg, v, i), mB = materialOf(cfg, v, j);
-  double mu = smaller(mA.fric, mB.fric);
-  bool contactBonded = bond && bond->kind == VBOX_BOND_CONTACT;
-  double fn = 0.0, fs = 0.0, ks = 0.0, strain = 0.0, slip = 0.0;
-  if (U > 0.0 || contactBonded) {
-    ContactStiffness c;
+  double fn = p.fn[t], fs = p.fs[t], strain = p.strain[t], slip = p.slip[t];
+  if (bond && bond->kind == VBOX_BOND_CONTACT) {
+    Material mA = materialOf(cfg, v, i), mB = materialOf(cfg, v, v->pairJ[k]);
     bool hertz = useHertz(cfg, mA.model, mB.model);
-    if (hertz) {
-      HertzCoefficients h = (cfg->features & VBOX_FEAT_UNIFORM_MATERIAL)
-                                ? uh.ballBall
-                                : hertzCoefficients(0.5 * (mA.shear + mB.shear),
-                                                    0.5 * (mA.poiss + mB.poiss));
-      c = hertzMindlinScaled(h, g.hertzScale[t], U);
-    } else {
-      c = linearSpring(seriesStiffness(mA.kn, mB.kn), seriesStiffness(mA.ks, mB.ks), U);
-    }
-    fn = c.fn;
-    ks = c.ks;
-    double fsTrial = shearIncrement(v->pairFs[k], ks, dUs);
-    if (contactBonded) {
-      ContactBondResult r = contactBond(fn, fsTrial, bond->fnc, bond->fsc, mu);
-      fn = r.fn;
-      fs = r.fs;
-      if (r.broken) {
-        bond->broken = 1u;
-        sums.bondsBroken += 1.0;
-        if (cfg->features & VBOX_FEAT_LEDGER) {
-          double kn = seriesStiffness(mA.kn, mB.kn);
-          double before = (kn > 0.0 ? 0.5 * c.fn * c.fn / kn : 0.0) +
-                          (ks > 0.0 ? 0.5 * fsTrial * fsTrial / ks : 0.0);
-          double after = (kn > 0.0 ? 0.5 * fn * fn / kn : 0.0) +
-                         (ks > 0.0 ? 0.5 * fs * fs / ks : 0.0);
-          sums.bondBreak += before - after;
-        }
+    double kn = seriesStiffness(mA.kn, mB.kn), ks = p.lawKs[t];
+    double fsTrial = p.fsTrial[t];
+    ContactBondResult r = contactBond(p.lawFn[t], fsTrial, bond->fnc, bond->fsc, p.mu[t]);
+    fn = r.fn;
+    fs = r.fs;
+    strain = 0.0;
+    slip = 0.0;
+    if (r.broken) {
+      bond->broken = 1u;
+      sums.bondsBroken += 1.0;
+      if (cfg->features & VBOX_FEAT_LEDGER) {
+        double before = (kn > 0.0 ? 0.5 * p.lawFn[t] * p.lawFn[t] / kn : 0.0) +
+                        (ks > 0.0 ? 0.5 * fsTrial * fsTrial / ks : 0.0);
+        double after = (kn > 0.0 ? 0.5 * fn * fn / kn : 0.0) +
+                       (ks > 0.0 ? 0.5 * fs * fs / ks : 0.0);
+        sums.bondBreak += before - after;
       }
-    } else {
-      fs = coulombSlip(v->pairFs[k], fsTrial, ks, dUs, mu, fn, hertz ? nullptr : &slip);
     }
     if (cfg->features & VBOX_FEAT_LEDGER) {
-      if (hertz) {
-        // Mindlin's k_s follows F_n^(1/3), so its shear spring has no strain energy to book:
-        // its work goes to slip (docs/physics.md, energy ledger).
-        strain = 0.4 * fn * U;
-        slip = shearWork(v->pairFs[k], fs, dUs);
-      } else {
-        double kn = seriesStiffness(mA.kn, mB.kn);
-        strain = kn > 0.0 ? 0.5 * fn * fn / kn : 0.0;
-        if (ks > 0.0)
-          strain += 0.5 * fs * fs / ks;
-      }
+      strain = contactStrain(hertz, fn, fs, p.U[t], kn, ks);
+      if (hertz)
+        slip = shearWork(v->pairFs[k], fs, p.dUs[t]);
     }
-  } else if ((cfg->features & VBOX_FEAT_LEDGER) && v->pairFs[k] != 0.0) {
-    // An elastic-bonded pair whose contact opened.
-    slip = releasedShearEnergy(cfg, mA, mB, v->pairFs[k], seriesStiffness(mA.ks, mB.ks), dUs);
   }
   v->pairFs[k] = fs;
 
   double bondMoment = 0.0;
   if ((cfg->features & VBOX_FEAT_ELASTIC_BONDS) && bond && bond->kind == VBOX_BOND_ELASTIC) {
-    double dTheta = (v->spin[j] - v->spin[i]) * dt;
     // The forces before the step, whose strain a break releases: the strain is taken only
     // then (the copy's unused fields fold away).
     const vbox_bond before = *bond;
-    if (elasticBondStep(bond, dU, dUs, dTheta)) {
+    if (elasticBondStep(bond, p.dU[t], p.dUs[t], p.dTheta[t])) {
       sums.bondsBroken += 1.0;
       sums.bondBreak += (cfg->features & VBOX_FEAT_LEDGER) ? elasticBondStrain(&before) : 0.0;
     } else {
@@ -267,8 +370,71 @@ inline OwnSide pairForce(const KernelConfig *cfg, KernelView *v, const UniformHe
   double fx = fn * nx + fs * sx, fy = fn * ny + fs * sy;
   v->pairFx[k] = fx;
   v->pairFy[k] = fy;
-  v->pairMb[k] = -leverB * fs + bondMoment;
-  return {fx, fy, -leverA * fs - bondMoment};
+  v->pairMb[k] = -p.leverB[t] * fs + bondMoment;
+  return {fx, fy, -p.leverA[t] * fs - bondMoment};
+}
+
+// Every pair of the chunk in one flat loop (pair k belongs to row pairI[k]): a loop per row of
+// 1-6 pairs would end at unpredictable places. The row sums ride along as one segmented sum,
+// restarted from 0 after each row's last pair without a branch. Without bonds, g++ gets the
+// unbonded outputs from the block (no branch on touching); with bonds (in a bonded pack most
+// pairs have one) filling them cost the push more than it saved, and clang (the bitcode)
+// vectorises the block only without them. In the reference build (g++)
+// each instance is a function of its own: inlined into the entry with the other three it lost
+// about 10 % to register pressure. It takes its own copies of the config and the view (the
+// stores through the arrays cannot alias them, so the array bases stay loop-invariant, which
+// the block's gathers need); its sums stay in registers and are written to out once. In the
+// bitcode (clang) it is inlined, so that the compiler's constant config folds into it and
+// leaves one instance.
+#if defined(__clang__)
+#define VBOX_PAIR_ROWS_LINKAGE __attribute__((always_inline)) inline
+constexpr bool kUnbondedOutputsInBlock = false;
+#else
+#define VBOX_PAIR_ROWS_LINKAGE __attribute__((noinline))
+constexpr bool kUnbondedOutputsInBlock = true;
+#endif
+template <bool kUniformHertz, bool kBonds>
+VBOX_PAIR_ROWS_LINKAGE void pairRows(const KernelConfig *config, KernelView *view,
+                                        const UniformHertz &uh, uint64_t chunk,
+                                        uint64_t begin, uint64_t end, Sums &out) {
+  const KernelConfig local = *config;
+  KernelView localView = *view;
+  const KernelConfig *cfg = &local;
+  KernelView *v = &localView;
+  constexpr bool kOutputs = !kBonds && kUnbondedOutputsInBlock;
+  Sums sums;
+  double fx = 0.0, fy = 0.0, m = 0.0;
+  PairBlock p;
+  const uint32_t kEnd = v->pairOffset[end];
+  for (uint32_t k0 = v->pairOffset[begin]; k0 < kEnd; k0 += kPairBlock) {
+    pairBlock<kUniformHertz, kOutputs>(cfg, v, uh, k0, kEnd, p);
+    const uint32_t tEnd = kEnd - k0 < kPairBlock ? kEnd - k0 : kPairBlock;
+    for (uint32_t t = 0; t < tEnd; ++t) {
+      uint32_t k = k0 + t, i = v->pairI[k];
+      OwnSide own;
+      if (kOutputs) {
+        own = unbondedPairForce(cfg, v, chunk, i, k, p, t, sums);
+      } else {
+        vbox_bond *bond = 0;
+        if (kBonds) {
+          int32_t b = v->pairBond[k];
+          bond = b >= 0 && !v->bonds[b].broken ? v->bonds + b : 0;
+        }
+        own = pairForceWithBonds(cfg, v, chunk, i, k, p, t, bond, sums);
+      }
+      fx -= own.fx;
+      fy -= own.fy;
+      m += own.m;
+      v->fx[i] = fx;
+      v->fy[i] = fy;
+      v->moment[i] = m;
+      bool rowGoesOn = k + 1 != v->pairOffset[i + 1];
+      fx = selectBits(rowGoesOn, fx, 0.0);
+      fy = selectBits(rowGoesOn, fy, 0.0);
+      m = selectBits(rowGoesOn, m, 0.0);
+    }
+  }
+  out = sums;
 }
 
 // Ball-wall entry e of particle p (wall = body A, ball = body B, §3.2).
@@ -310,7 +476,8 @@ inline void wallForce(const KernelConfig *cfg, KernelView *v, const UniformHertz
     if ((cfg->features & VBOX_FEAT_LEDGER) && v->wallFs[e] != 0.0) {
       double dUs = wallShearStep(v, p, w, -ny, nx, r - 0.5 * delta, cfg->dt);
       Material m = materialOf(cfg, v, p);
-      sums.slip += releasedShearEnergy(cfg, m, m, v->wallFs[e], seriesStiffness(m.ks, w->ks), dUs);
+      sums.slip += releasedShearEnergy(useHertz(cfg, m.model, m.model), v->wallFs[e],
+                                       seriesStiffness(m.ks, w->ks), dUs);
     }
     v->wallFs[e] = 0.0;
     v->wallFx[e] = 0.0;
@@ -376,7 +543,6 @@ extern "C" void vbox_kernel_contact_forces(const vbox_kernel_config *config,
   uint64_t chunk = begin / cfg->chunkSize;
   double *ledger = v->chunkLedger + chunk * VBOX_LEDGER_SLOTS;
   const UniformHertz uh = uniformHertz(cfg);
-  Sums sums;
   // Each particle's own side, in a fixed order: its row as body A, then its walls; the
   // integrate kernel adds the incoming pairs (body B) after it. Rows without pairs keep the
   // 0 written first.
@@ -385,30 +551,18 @@ extern "C" void vbox_kernel_contact_forces(const vbox_kernel_config *config,
     v->fy[i] = 0.0;
     v->moment[i] = 0.0;
   }
-  // Every pair of the chunk in one flat loop (pair k belongs to row pairI[k]): a loop per
-  // row of 1-6 pairs would end at unpredictable places. The row sums ride along as one
-  // segmented sum, restarted from 0 after each row's last pair without a branch.
-  double fx = 0.0, fy = 0.0, m = 0.0;
-  PairGeometry g;
-  const uint32_t kEnd = v->pairOffset[end];
-  for (uint32_t k0 = v->pairOffset[begin]; k0 < kEnd; k0 += kPairBlock) {
-    pairGeometry(cfg, v, k0, kEnd, g);
-    const uint32_t tEnd = kEnd - k0 < kPairBlock ? kEnd - k0 : kPairBlock;
-    for (uint32_t t = 0; t < tEnd; ++t) {
-      uint32_t k = k0 + t, i = v->pairI[k];
-      OwnSide own = pairForce(cfg, v, uh, chunk, i, k, g, t, sums);
-      fx -= own.fx;
-      fy -= own.fy;
-      m += own.m;
-      v->fx[i] = fx;
-      v->fy[i] = fy;
-      v->moment[i] = m;
-      bool rowGoesOn = k + 1 != v->pairOffset[i + 1];
-      fx = selectBits(rowGoesOn, fx, 0.0);
-      fy = selectBits(rowGoesOn, fy, 0.0);
-      m = selectBits(rowGoesOn, m, 0.0);
-    }
-  }
+  bool uniformHertz =
+      (cfg->features & VBOX_FEAT_UNIFORM_MATERIAL) && useHertz(cfg, cfg->model, cfg->model);
+  bool bonds = (cfg->features & (VBOX_FEAT_CONTACT_BONDS | VBOX_FEAT_ELASTIC_BONDS)) != 0;
+  Sums sums;
+  if (uniformHertz && bonds)
+    pairRows<true, true>(cfg, v, uh, chunk, begin, end, sums);
+  else if (uniformHertz)
+    pairRows<true, false>(cfg, v, uh, chunk, begin, end, sums);
+  else if (bonds)
+    pairRows<false, true>(cfg, v, uh, chunk, begin, end, sums);
+  else
+    pairRows<false, false>(cfg, v, uh, chunk, begin, end, sums);
   if (cfg->features & VBOX_FEAT_WALLS)
     for (uint64_t i = begin; i < end; ++i)
       for (uint32_t e = v->wallOffset[i], eEnd = v->wallOffset[i + 1]; e < eEnd; ++e) {
