@@ -929,6 +929,8 @@ Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
   v.chunkLedger = chunkLedger_.data();
   v.chunkStatus = chunkStatus_.data();
   v.pairI = list_.pairI.data();
+  v.inByCount = list_.inByCount.data();
+  v.inCountStart = list_.inCountStart.data();
 
   const uint64_t chunk = plan_.chunkSize;
   auto run = [&](vbox_chunk_kernel k) {

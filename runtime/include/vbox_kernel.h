@@ -111,6 +111,13 @@ typedef struct vbox_bond_cold {
   double sigc, tauc;       /* tensile and shear strength, Pa */
 } vbox_bond_cold;
 
+/* The incoming gather's particle order (IntegrateKernel.cpp, VerletList::finishLists): the
+ * particles are cut into blocks of VBOX_GATHER_BLOCK (block b holds [b B, min(n, (b + 1) B)))
+ * and each block's particles are sorted stably by their count of incoming entries, so that
+ * the gather runs loops of one fixed trip count. Bucket c < VBOX_GATHER_BUCKETS - 1 holds the
+ * particles with c entries, the last one those with more. */
+enum { VBOX_GATHER_BLOCK = 256, VBOX_GATHER_BUCKETS = 8 };
+
 /* Raw views of the engine state for one cycle. Arrays indexed by particle have n entries,
  * pair arrays have pairOffset[n] entries, wall-contact arrays wallOffset[n] entries. */
 typedef struct vbox_kernel_view {
@@ -145,6 +152,10 @@ typedef struct vbox_kernel_view {
 
   /* Owner of every pair entry, so the force kernel runs one flat loop over a chunk's pairs: */
   const uint32_t *pairI;                   /* the row i (body A) of pair entry k */
+
+  /* The gather order: block b's bucket c is inByCount[inCountStart[b (BUCKETS + 1) + c]]
+   * up to inCountStart[b (BUCKETS + 1) + c + 1] (particle indices, ascending in a bucket). */
+  const uint32_t *inByCount, *inCountStart;
 } vbox_kernel_view;
 
 typedef void (*vbox_chunk_kernel)(const vbox_kernel_config *cfg, vbox_kernel_view *view,

@@ -11,15 +11,16 @@ namespace {
 
 using namespace vbox;
 
-// The incoming pairs (body B) onto each particle's own-side sum, in pair order.
-inline void gatherIncoming(const uint32_t *__restrict inOffset, const uint32_t *__restrict inPair,
-                           const double *__restrict pairFx, const double *__restrict pairFy,
-                           const double *__restrict pairMb, double *__restrict fx,
-                           double *__restrict fy, double *__restrict moment, uint64_t begin,
-                           uint64_t end) {
-  for (uint64_t j = begin; j < end; ++j) {
+// The incoming pairs (body B) onto particle j's own-side sum, in pair order: its entries
+// inPair[q, qEnd).
+struct IncomingForces {
+  const uint32_t *__restrict inOffset, *__restrict inPair;
+  const double *__restrict pairFx, *__restrict pairFy, *__restrict pairMb;
+  double *__restrict fx, *__restrict fy, *__restrict moment;
+
+  inline void add(uint64_t j, uint32_t q, uint32_t qEnd) const {
     double gx = fx[j], gy = fy[j], gm = moment[j];
-    for (uint32_t q = inOffset[j], qEnd = inOffset[j + 1]; q < qEnd; ++q) {
+    for (; q < qEnd; ++q) {
       uint32_t k = inPair[q];
       gx += pairFx[k];
       gy += pairFy[k];
@@ -28,6 +29,47 @@ inline void gatherIncoming(const uint32_t *__restrict inOffset, const uint32_t *
     fx[j] = gx;
     fy[j] = gy;
     moment[j] = gm;
+  }
+
+  // The particles order[t0, t1), which have Count entries each: a loop of a fixed trip
+  // count, so the per-particle loop exit (0-6 entries, a mispredicted branch per particle in
+  // index order) is gone; the same additions in the same order.
+  template <uint32_t Count>
+  inline void addFixed(const uint32_t *__restrict order, uint32_t t0, uint32_t t1) const {
+    for (uint32_t t = t0; t < t1; ++t) {
+      uint32_t j = order[t];
+      uint32_t q = inOffset[j];
+      add(j, q, q + Count);
+    }
+  }
+};
+
+// The gather of particles [begin, end): whole gather blocks bucket by bucket (the bucket of
+// no entries has nothing to add, the last one any count), the parts of blocks at the ends of
+// the range particle by particle.
+inline void gatherIncoming(const KernelView *v, uint64_t begin, uint64_t end) {
+  const IncomingForces in{v->inOffset, v->inPair, v->pairFx, v->pairFy, v->pairMb,
+                          v->fx,       v->fy,     v->moment};
+  const uint32_t *order = v->inByCount;
+  static_assert(VBOX_GATHER_BUCKETS == 8, "one addFixed per bucket below");
+  for (uint64_t b = begin / VBOX_GATHER_BLOCK; b * VBOX_GATHER_BLOCK < end; ++b) {
+    uint64_t bBegin = b * VBOX_GATHER_BLOCK;
+    uint64_t bEnd = bBegin + VBOX_GATHER_BLOCK < v->n ? bBegin + VBOX_GATHER_BLOCK : v->n;
+    if (bBegin < begin || bEnd > end) {
+      uint64_t lo = bBegin < begin ? begin : bBegin, hi = bEnd > end ? end : bEnd;
+      for (uint64_t j = lo; j < hi; ++j)
+        in.add(j, v->inOffset[j], v->inOffset[j + 1]);
+      continue;
+    }
+    const uint32_t *start = v->inCountStart + b * (VBOX_GATHER_BUCKETS + 1);
+    in.addFixed<1>(order, start[1], start[2]);
+    in.addFixed<2>(order, start[2], start[3]);
+    in.addFixed<3>(order, start[3], start[4]);
+    in.addFixed<4>(order, start[4], start[5]);
+    in.addFixed<5>(order, start[5], start[6]);
+    in.addFixed<6>(order, start[6], start[7]);
+    for (uint32_t t = start[7]; t < start[8]; ++t)
+      in.add(order[t], v->inOffset[order[t]], v->inOffset[order[t] + 1]);
   }
 }
 
@@ -178,8 +220,7 @@ extern "C" void vbox_kernel_integrate(const vbox_kernel_config *config, vbox_ker
   KernelView *v = &localView;
   uint64_t chunk = begin / cfg->chunkSize;
   double *ledger = v->chunkLedger + chunk * VBOX_LEDGER_SLOTS;
-  gatherIncoming(v->inOffset, v->inPair, v->pairFx, v->pairFy, v->pairMb, v->fx, v->fy,
-                 v->moment, begin, end);
+  gatherIncoming(v, begin, end);
 
   LaneSums s;
   for (uint64_t l = 0; l < kLanes; ++l) {

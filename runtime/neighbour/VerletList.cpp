@@ -301,6 +301,28 @@ void VerletList::finishLists(std::size_t n, int threads) {
     for (uint32_t k = pairOffset[first(r)]; k < pairOffset[first(r + 1)]; ++k)
       inPair[next[pairJ[k]]++] = k;
   });
+  // The gather order: a counting sort of each block's particles by incoming count.
+  constexpr std::size_t kBlock = VBOX_GATHER_BLOCK, kBuckets = VBOX_GATHER_BUCKETS;
+  const std::size_t nBlocks = (n + kBlock - 1) / kBlock;
+  inByCount.resize(n);
+  inCountStart.resize(nBlocks * (kBuckets + 1));
+  parallelFor(nBlocks, threads, [&](uint64_t b) {
+    std::size_t begin = b * kBlock, end = std::min(n, begin + kBlock);
+    auto bucketOf = [&](std::size_t j) {
+      return std::min<std::size_t>(inOffset[j + 1] - inOffset[j], kBuckets - 1);
+    };
+    uint32_t *start = inCountStart.data() + b * (kBuckets + 1);
+    std::fill(start, start + kBuckets + 1, 0u);
+    for (std::size_t j = begin; j < end; ++j)
+      ++start[bucketOf(j) + 1];
+    start[0] = static_cast<uint32_t>(begin);
+    for (std::size_t c = 1; c <= kBuckets; ++c)
+      start[c] += start[c - 1];
+    uint32_t next[kBuckets];
+    std::copy(start, start + kBuckets, next);
+    for (std::size_t j = begin; j < end; ++j)
+      inByCount[next[bucketOf(j)]++] = static_cast<uint32_t>(j);
+  });
 }
 
 bool VerletList::completeRestore(std::size_t n, std::size_t nBonds, std::size_t nWalls,

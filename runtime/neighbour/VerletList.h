@@ -26,6 +26,9 @@ public:
   /// Owner (row i) of pair entry k, for the force kernel's flat loop; derived from the
   /// offsets like the transpose.
   std::vector<uint32_t> pairI;
+  /// The incoming gather's order: each block of VBOX_GATHER_BLOCK particles sorted stably by
+  /// incoming count, with the buckets' starts (vbox_kernel.h); derived from inOffset.
+  std::vector<uint32_t> inByCount, inCountStart;
   std::vector<double> pairFs, pairFx, pairFy, pairMb;
   std::vector<int32_t> pairBond;
   std::vector<uint32_t> wallOffset, wallIndex;

@@ -111,6 +111,27 @@ ExpectedLists bruteForce(const ParticleStore &p, const Walls &walls,
   return e;
 }
 
+// The gather order against its definition: block b's bucket c lists, ascending, the
+// block's particles with c incoming entries (the last bucket: more), and the buckets' starts.
+void expectGatherOrder(const VerletList &l, const std::vector<uint32_t> &incoming) {
+  const std::size_t n = incoming.size(), block = VBOX_GATHER_BLOCK, buckets = VBOX_GATHER_BUCKETS;
+  ASSERT_EQ(l.inByCount.size(), n);
+  ASSERT_EQ(l.inCountStart.size(), (n + block - 1) / block * (buckets + 1));
+  for (std::size_t b = 0; b * block < n; ++b) {
+    const uint32_t *start = &l.inCountStart[b * (buckets + 1)];
+    std::vector<uint32_t> expected;
+    EXPECT_EQ(start[0], b * block);
+    for (std::size_t c = 0; c < buckets; ++c) {
+      for (std::size_t j = b * block; j < std::min(n, (b + 1) * block); ++j)
+        if (std::min<std::size_t>(incoming[j], buckets - 1) == c)
+          expected.push_back(static_cast<uint32_t>(j));
+      EXPECT_EQ(start[c + 1], b * block + expected.size()) << "block " << b << " bucket " << c;
+    }
+    EXPECT_TRUE(std::equal(expected.begin(), expected.end(), l.inByCount.begin() + b * block))
+        << "block " << b;
+  }
+}
+
 // Every array of the lists against the brute-force definition, the owners and the transpose
 // against the rows, and the history against `history(i, j)` (0 for a new pair).
 template <typename History>
@@ -144,6 +165,7 @@ void expectLists(const VerletList &l, const ExpectedLists &e, History history) {
         EXPECT_LT(l.inPair[q - 1], l.inPair[q]);
     }
   }
+  expectGatherOrder(l, incoming);
 }
 
 TEST(VerletList, MatchesBruteForceThroughRebuilds) {
@@ -201,7 +223,27 @@ TEST(VerletList, MatchesBruteForceThroughRebuilds) {
   EXPECT_EQ(single.pairJ, l.pairJ);
   EXPECT_EQ(single.pairBond, l.pairBond);
   EXPECT_EQ(single.inPair, l.inPair);
+  EXPECT_EQ(single.inByCount, l.inByCount);
+  EXPECT_EQ(single.inCountStart, l.inCountStart);
   EXPECT_EQ(single.wallIndex, l.wallIndex);
+}
+
+// Particles with up to 11 incoming entries (the gather's last bucket takes 7 and more) in
+// 2 blocks and a partial third.
+TEST(VerletList, GatherOrderBuckets) {
+  ParticleStore p;
+  Material m;
+  m.density = 1.0;
+  for (int k = 0; k < 600; ++k)
+    p.add(0.05 * (k % 12) + 10.0 * (k / 12), 0.0, 0.5, m, -1, true); // clusters of 12
+  VerletList l;
+  l.build(p, {}, {}, 0.1, 64, 2);
+  std::vector<uint32_t> incoming(p.size(), 0);
+  for (uint32_t j : l.pairJ)
+    ++incoming[j];
+  ASSERT_EQ(*std::max_element(incoming.begin(), incoming.end()), 11u);
+  expectGatherOrder(l, incoming);
+  EXPECT_EQ(l.inCountStart[2 * (VBOX_GATHER_BUCKETS + 1) + VBOX_GATHER_BUCKETS], 600u);
 }
 
 } // namespace
