@@ -237,7 +237,7 @@ void VerletList::build(const ParticleStore &p, const Walls &walls, const BondTab
 // privately, a scan over j turns the counts into each run's first slot per j, and each run
 // scatters its pairs in order. The slots come out in ascending k for any number of runs, so
 // the transpose does not depend on the thread count. The owners pairI and wallI follow from
-// the offsets.
+// the offsets, the gather order (inByCount, inCountStart) from inOffset.
 void VerletList::finishLists(std::size_t n, int threads) {
   const std::size_t nPairs = pairJ.size(), nWall = wallIndex.size();
   for (std::vector<double> *a : {&pairFx, &pairFy, &pairMb})
@@ -296,17 +296,12 @@ void VerletList::finishLists(std::size_t n, int threads) {
       inOffset[j + 1] = next;
     }
   });
-  parallelFor(runs, threads, [&](uint64_t r) {
-    std::vector<uint32_t> &next = slot[r];
-    for (uint32_t k = pairOffset[first(r)]; k < pairOffset[first(r + 1)]; ++k)
-      inPair[next[pairJ[k]]++] = k;
-  });
-  // The gather order: a counting sort of each block's particles by incoming count.
+  // The gather order: a counting sort of each block's particles by incoming count, in the
+  // scatter's loop (the run whose particles the block starts in), once inOffset is complete.
   constexpr std::size_t kBlock = VBOX_GATHER_BLOCK, kBuckets = VBOX_GATHER_BUCKETS;
-  const std::size_t nBlocks = (n + kBlock - 1) / kBlock;
   inByCount.resize(n);
-  inCountStart.resize(nBlocks * (kBuckets + 1));
-  parallelFor(nBlocks, threads, [&](uint64_t b) {
+  inCountStart.resize((n + kBlock - 1) / kBlock * (kBuckets + 1));
+  auto sortBlock = [&](std::size_t b) {
     std::size_t begin = b * kBlock, end = std::min(n, begin + kBlock);
     auto bucketOf = [&](std::size_t j) {
       return std::min<std::size_t>(inOffset[j + 1] - inOffset[j], kBuckets - 1);
@@ -322,6 +317,13 @@ void VerletList::finishLists(std::size_t n, int threads) {
     std::copy(start, start + kBuckets, next);
     for (std::size_t j = begin; j < end; ++j)
       inByCount[next[bucketOf(j)]++] = static_cast<uint32_t>(j);
+  };
+  parallelFor(runs, threads, [&](uint64_t r) {
+    std::vector<uint32_t> &next = slot[r];
+    for (uint32_t k = pairOffset[first(r)]; k < pairOffset[first(r + 1)]; ++k)
+      inPair[next[pairJ[k]]++] = k;
+    for (std::size_t b = (first(r) + kBlock - 1) / kBlock; b * kBlock < first(r + 1); ++b)
+      sortBlock(b);
   });
 }
 
