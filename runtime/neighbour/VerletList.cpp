@@ -23,6 +23,11 @@ double segmentDistance2(const WallSegment &w, double px, double py, double *side
   return dx * dx + dy * dy;
 }
 
+// The squared distance from a wall beyond which a particle of reach R + skin is rejected
+// without the square root of the test sqrt(d2) < reach: a margin far above the rounding.
+// The chunk's prefilter and the wall loop must take the same bound.
+double wallRejectDistance2(double reach) { return reach * reach * (1.0 + 1e-9); }
+
 // Sort a short, nearly sorted row of partners (insertion sort).
 void sortPartners(uint32_t *v, std::size_t count) {
   for (std::size_t q = 1; q < count; ++q) {
@@ -130,6 +135,17 @@ void VerletList::build(const ParticleStore &p, const Walls &walls, const BondTab
                       std::min(g.y1, g.y2) - wallMargin <= yhi && std::max(g.y1, g.y2) + wallMargin >= ylo))
         out.walls.push_back(w);
     }
+    // Which particles any of those walls may reach: the first test of the wall loop below
+    // (the same squared distance against the same bound), in loops without branches. The
+    // others skip the loop, in which every wall would fail that test.
+    out.nearWall.assign(end - begin, 0u);
+    uint32_t *nearWall = out.nearWall.data();
+    for (uint32_t w : out.walls)
+      for (std::size_t i = begin; i < end; ++i) {
+        double side, reach = pr[i] + skin;
+        double d2 = segmentDistance2(segs[w], px[i], py[i], &side);
+        nearWall[i - begin] |= !(d2 > wallRejectDistance2(reach));
+      }
     for (std::size_t i = begin; i < end; ++i) {
       double xi = px[i], yi = py[i], ri = pr[i];
       int64_t cx = grid_.cellX(xi), cy = grid_.cellY(yi);
@@ -176,20 +192,21 @@ void VerletList::build(const ParticleStore &p, const Walls &walls, const BondTab
       uint32_t wo = hasOldWall ? s.oldWallOffset[i] : 0, woEnd = hasOldWall ? s.oldWallOffset[i + 1] : 0;
       uint32_t wallCount = 0;
       const double reach = ri + skin;
-      // A candidate is within reach of the wall: sqrt(d2) < reach. The squared test with a
-      // margin far above the rounding rejects the far walls without the square root.
-      const double farAway = reach * reach * (1.0 + 1e-9);
-      for (uint32_t w : out.walls) {
-        double side;
-        double d2 = segmentDistance2(segs[w], xi, yi, &side);
-        if (d2 > farAway || side <= -skin || std::sqrt(d2) >= reach)
-          continue;
-        while (wo < woEnd && s.oldWall[wo] < w)
-          ++wo;
-        out.wall.push_back(w);
-        out.wallFs.push_back(wo < woEnd && s.oldWall[wo] == w ? s.oldWallFs[wo] : 0.0);
-        ++wallCount;
-      }
+      // A candidate is within reach of the wall: sqrt(d2) < reach; the squared test rejects
+      // the far walls without the square root.
+      const double farAway = wallRejectDistance2(reach);
+      if (nearWall[i - begin])
+        for (uint32_t w : out.walls) {
+          double side;
+          double d2 = segmentDistance2(segs[w], xi, yi, &side);
+          if (d2 > farAway || side <= -skin || std::sqrt(d2) >= reach)
+            continue;
+          while (wo < woEnd && s.oldWall[wo] < w)
+            ++wo;
+          out.wall.push_back(w);
+          out.wallFs.push_back(wo < woEnd && s.oldWall[wo] == w ? s.oldWallFs[wo] : 0.0);
+          ++wallCount;
+        }
       out.wallCount.push_back(wallCount);
     }
   });

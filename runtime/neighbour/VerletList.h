@@ -65,7 +65,7 @@ private:
   /// allocating (and zeroing) them again. A copy of the lists starts without them.
   struct Scratch {
     struct ChunkRows {
-      std::vector<uint32_t> count, j, wallCount, wall, near, walls;
+      std::vector<uint32_t> count, j, wallCount, wall, near, walls, nearWall;
       std::vector<double> fs, wallFs;
       std::vector<int32_t> bond;
     };
