@@ -24,16 +24,19 @@ namespace {
 
 using ir::Issue;
 
+/// Every VBOX_UNIFORM_* bit: the material is uniform.
+constexpr std::uint32_t kAllMaterialFields = (VBOX_UNIFORM_MODEL << 1) - 1;
+
 /// The step-kernel assumptions of one run phase; equal plans share their kernels.
 struct KernelPlan {
   std::uint32_t offFeatures = 0;
-  bool uniform = false;
-  vbox_material material{};
+  std::uint32_t uniformFields = 0; // VBOX_UNIFORM_* bits of the fields with one value
+  vbox_material material{};        // those fields' values, the others 0
   bool gravityBound = false; // false after RES: the checkpoint's gravity is a run-time value
   double gx = 0, gy = 0;
   bool operator<(const KernelPlan &o) const {
     auto key = [](const KernelPlan &p) {
-      return std::tuple(p.offFeatures, p.uniform, p.material.fric, p.material.damp, p.material.kn,
+      return std::tuple(p.offFeatures, p.uniformFields, p.material.fric, p.material.damp, p.material.kn,
                         p.material.ks, p.material.shear, p.material.poiss, p.material.model,
                         p.gravityBound, p.gx, p.gy);
     };
@@ -65,27 +68,26 @@ KernelPlan planFor(const ir::Phase &phase) {
   KernelPlan plan;
   plan.offFeatures = absentFeatures(f);
 
-  // Uniform when every parameter the kernels read per particle has one value; a parameter
-  // never set holds the engine's default 0 (linear model) on every particle.
+  // Each parameter the kernels read per particle that has one value becomes a literal (a
+  // parameter never set holds the engine's default 0, linear model, on every particle); the
+  // others stay per-particle loads. After RES the checkpoint's values are run-time data.
   const ir::MaterialTable &m = phase.materials;
-  auto value = [&](ir::MaterialParam p, double &out) {
+  auto field = [&](ir::MaterialParam p, std::uint32_t bit, double &out) {
     const ir::ParamState &state = m[p];
-    if (state.kind == ir::ParamState::Varying)
-      return false;
+    if (f.restored || state.kind == ir::ParamState::Varying)
+      return;
     out = state.kind == ir::ParamState::Uniform ? state.value : 0.0;
-    return true;
+    plan.uniformFields |= bit;
   };
   double model = 0;
-  plan.uniform = value(ir::MaterialParam::Fric, plan.material.fric) &&
-                 value(ir::MaterialParam::Damp, plan.material.damp) &&
-                 value(ir::MaterialParam::Kn, plan.material.kn) &&
-                 value(ir::MaterialParam::Ks, plan.material.ks) &&
-                 value(ir::MaterialParam::Shear, plan.material.shear) &&
-                 value(ir::MaterialParam::Poiss, plan.material.poiss) &&
-                 value(ir::MaterialParam::Model, model) && !f.restored;
+  field(ir::MaterialParam::Fric, VBOX_UNIFORM_FRIC, plan.material.fric);
+  field(ir::MaterialParam::Damp, VBOX_UNIFORM_DAMP, plan.material.damp);
+  field(ir::MaterialParam::Kn, VBOX_UNIFORM_KN, plan.material.kn);
+  field(ir::MaterialParam::Ks, VBOX_UNIFORM_KS, plan.material.ks);
+  field(ir::MaterialParam::Shear, VBOX_UNIFORM_SHEAR, plan.material.shear);
+  field(ir::MaterialParam::Poiss, VBOX_UNIFORM_POISS, plan.material.poiss);
+  field(ir::MaterialParam::Model, VBOX_UNIFORM_MODEL, model);
   plan.material.model = model != 0 ? VBOX_MODEL_HERTZ : VBOX_MODEL_LINEAR;
-  if (!plan.uniform)
-    plan.material = {};
   plan.gravityBound = !f.restored;
   if (plan.gravityBound) {
     plan.gx = phase.gx;
@@ -295,22 +297,32 @@ private:
       fields.push_back(fieldOf(config, config.gx));
       fields.push_back(fieldOf(config, config.gy));
     }
+    // A fully uniform material is the engine's own UNIFORM_MATERIAL case; a partly uniform
+    // one names its shared fields in uniformFields (0 when none), which the engine never sets.
     std::uint64_t setBits = 0;
-    if (plan.uniform) {
+    const std::uint32_t u = plan.uniformFields;
+    config.uniformFields = u == kAllMaterialFields ? 0u : u;
+    fields.push_back(fieldOf(config, config.uniformFields));
+    if (u == kAllMaterialFields)
       setBits = VBOX_FEAT_UNIFORM_MATERIAL;
-      config.fric = plan.material.fric;
-      config.damp = plan.material.damp;
-      config.kn = plan.material.kn;
-      config.ks = plan.material.ks;
-      config.shear = plan.material.shear;
-      config.poiss = plan.material.poiss;
-      config.model = plan.material.model;
-      for (ConstantField field : {fieldOf(config, config.fric), fieldOf(config, config.damp),
-                                  fieldOf(config, config.kn), fieldOf(config, config.ks),
-                                  fieldOf(config, config.shear), fieldOf(config, config.poiss),
-                                  fieldOf(config, config.model)})
-        fields.push_back(std::move(field));
-    }
+    config.fric = plan.material.fric;
+    config.damp = plan.material.damp;
+    config.kn = plan.material.kn;
+    config.ks = plan.material.ks;
+    config.shear = plan.material.shear;
+    config.poiss = plan.material.poiss;
+    config.model = plan.material.model;
+    const std::pair<std::uint32_t, ConstantField> materialFields[] = {
+        {VBOX_UNIFORM_FRIC, fieldOf(config, config.fric)},
+        {VBOX_UNIFORM_DAMP, fieldOf(config, config.damp)},
+        {VBOX_UNIFORM_KN, fieldOf(config, config.kn)},
+        {VBOX_UNIFORM_KS, fieldOf(config, config.ks)},
+        {VBOX_UNIFORM_SHEAR, fieldOf(config, config.shear)},
+        {VBOX_UNIFORM_POISS, fieldOf(config, config.poiss)},
+        {VBOX_UNIFORM_MODEL, fieldOf(config, config.model)}};
+    for (const auto &[bit, field] : materialFields)
+      if (u & bit)
+        fields.push_back(field);
     // The feature word is a literal too: every bit the phase may use is set, whether or not
     // the world turns out to use it (after RES: every bit), so the kernels test no feature at
     // run time. A set bit without its data changes no result bit (design.md §2: a bond,
@@ -335,7 +347,7 @@ private:
     }
     const vbox_material &m = plan.material;
     llvm::Constant *init = llvm::ConstantStruct::get(
-        planType(), {n(plan.offFeatures), n(plan.uniform ? 1 : 0), f(m.fric), f(m.damp), f(m.kn),
+        planType(), {n(plan.offFeatures), n(plan.uniformFields), f(m.fric), f(m.damp), f(m.kn),
                      f(m.ks), f(m.shear), f(m.poiss), n(m.model), n(plan.gravityBound ? 1 : 0),
                      f(plan.gx), f(plan.gy), entries[0], entries[1]});
     llvm::GlobalVariable *g = global(init, ("plan." + index).c_str());

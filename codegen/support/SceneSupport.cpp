@@ -421,6 +421,18 @@ template <class Cycle> int timedRun(vboxc_program *p, uint32_t line, const std::
   return status;
 }
 
+/// Whether every particle holds the material fields the plan's kernels have as literals.
+bool holdsMaterial(const vbox::ParticleStore &s, const vboxc_kernel_plan &plan) {
+  const uint32_t u = plan.uniformFields;
+  auto all = [&](uint32_t bit, const auto &values, double value) {
+    return !(u & bit) || std::all_of(values.begin(), values.end(), [&](auto v) { return v == value; });
+  };
+  return all(VBOX_UNIFORM_FRIC, s.fric, plan.fric) && all(VBOX_UNIFORM_DAMP, s.damp, plan.damp) &&
+         all(VBOX_UNIFORM_KN, s.kn, plan.kn) && all(VBOX_UNIFORM_KS, s.ks, plan.ks) &&
+         all(VBOX_UNIFORM_SHEAR, s.shear, plan.shear) && all(VBOX_UNIFORM_POISS, s.poiss, plan.poiss) &&
+         all(VBOX_UNIFORM_MODEL, s.model, plan.model);
+}
+
 /// Installs the phase's kernels when the world's state is what they were compiled for, else
 /// the reference path (and says why, unless quiet).
 void useKernels(vboxc_program *p, uint32_t line, const vboxc_kernel_plan *plan) {
@@ -430,11 +442,7 @@ void useKernels(vboxc_program *p, uint32_t line, const vboxc_kernel_plan *plan) 
   }
   vbox_kernel_config config{};
   vbox_kernel_config_get(p->world, &config);
-  bool fits = (config.features & plan->offFeatures) == 0;
-  if (fits && plan->uniform && vbox_particle_count(p->world) > 0)
-    fits = (config.features & VBOX_FEAT_UNIFORM_MATERIAL) && config.fric == plan->fric &&
-           config.damp == plan->damp && config.kn == plan->kn && config.ks == plan->ks &&
-           config.shear == plan->shear && config.poiss == plan->poiss && config.model == plan->model;
+  bool fits = (config.features & plan->offFeatures) == 0 && holdsMaterial(engine(p).particles(), *plan);
   if (fits && plan->gravityBound)
     fits = config.gx == plan->gx && config.gy == plan->gy;
   if (!fits) {

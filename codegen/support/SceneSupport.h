@@ -37,7 +37,8 @@ typedef struct vboxc_term {
 /* Specialised step kernels for one run phase and what they assume. */
 typedef struct vboxc_kernel_plan {
   uint32_t offFeatures;    /* feature bits compiled out: runs with any of them go generic */
-  uint32_t uniform;        /* 1: kernels have the uniform material below as literals */
+  uint32_t uniformFields;  /* VBOX_UNIFORM_* bits: material fields the kernels have as the
+                              literals below (every particle must hold them) */
   double fric, damp, kn, ks, shear, poiss;
   uint32_t model;
   uint32_t gravityBound;   /* 1: kernels have the gravity below as literals */

@@ -55,8 +55,21 @@ enum {
 /* Guard codes (vbox_kernel_view.chunkStatus: code, particle index per chunk). */
 enum { VBOX_GUARD_OK = 0, VBOX_GUARD_NOT_FINITE = 1, VBOX_GUARD_OVERLAP = 2 };
 
+/* Material fields every particle shares in a partly uniform material
+ * (vbox_kernel_config.uniformFields; only the compiler's specialised kernels set them). */
+enum {
+  VBOX_UNIFORM_FRIC = 1u << 0,
+  VBOX_UNIFORM_DAMP = 1u << 1,
+  VBOX_UNIFORM_KN = 1u << 2,
+  VBOX_UNIFORM_KS = 1u << 3,
+  VBOX_UNIFORM_SHEAR = 1u << 4,
+  VBOX_UNIFORM_POISS = 1u << 5,
+  VBOX_UNIFORM_MODEL = 1u << 6
+};
+
 /* Constants and feature flags of one cycle. The uniform material fields are read only when
- * VBOX_FEAT_UNIFORM_MATERIAL is set; otherwise the per-particle arrays are. */
+ * VBOX_FEAT_UNIFORM_MATERIAL is set (all of them) or the field's uniformFields bit is (that
+ * one); otherwise the per-particle arrays are. */
 typedef struct vbox_kernel_config {
   uint32_t features;
   uint32_t hertzWallMode;  /* VBOX_HERTZ_WALL_* */
@@ -67,7 +80,7 @@ typedef struct vbox_kernel_config {
   double kn, ks;           /* uniform linear ball stiffnesses, N/m */
   double shear, poiss;     /* uniform Hertz shear modulus (Pa) and Poisson ratio */
   uint32_t model;          /* uniform VBOX_MODEL_* */
-  uint32_t reserved;
+  uint32_t uniformFields;  /* VBOX_UNIFORM_* bits; the engine's own config sets none */
 } vbox_kernel_config;
 
 /* A one-sided wall segment P1 -> P2 (PHYSICS §3.2); ex, ey, len are derived from the nodes. */

@@ -28,7 +28,16 @@ struct Material {
 inline Material materialOf(const KernelConfig *cfg, const KernelView *v, uint64_t i) {
   if (cfg->features & VBOX_FEAT_UNIFORM_MATERIAL)
     return {cfg->fric, cfg->kn, cfg->ks, cfg->shear, cfg->poiss, cfg->model};
-  return {v->fric[i], v->kn[i], v->ks[i], v->shear[i], v->poiss[i], v->model[i]};
+  const uint32_t u = cfg->uniformFields;
+  if (u == 0u)
+    return {v->fric[i], v->kn[i], v->ks[i], v->shear[i], v->poiss[i], v->model[i]};
+  // A partly uniform material (specialised kernels only): the shared fields are the config's
+  // literals, so e.g. one SHEAR and POISS make the Hertz coefficients of every pair constant.
+  return {u & VBOX_UNIFORM_FRIC ? cfg->fric : v->fric[i], u & VBOX_UNIFORM_KN ? cfg->kn : v->kn[i],
+          u & VBOX_UNIFORM_KS ? cfg->ks : v->ks[i],
+          u & VBOX_UNIFORM_SHEAR ? cfg->shear : v->shear[i],
+          u & VBOX_UNIFORM_POISS ? cfg->poiss : v->poiss[i],
+          u & VBOX_UNIFORM_MODEL ? cfg->model : (unsigned)v->model[i]};
 }
 
 // Per-call constants of a uniform material: the Hertz coefficients of a ball-ball contact

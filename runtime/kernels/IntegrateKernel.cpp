@@ -105,7 +105,10 @@ inline unsigned updateBlock(const KernelConfig config, uint64_t b, uint64_t coun
     // An unconditional load (the array has n entries) and a select: g++ does not vectorise
     // a load under a condition here.
     double dampI = pdamp[i];
-    double alpha = (cfg->features & VBOX_FEAT_UNIFORM_MATERIAL) ? cfg->damp : dampI;
+    double alpha = (cfg->features & VBOX_FEAT_UNIFORM_MATERIAL) ||
+                           (cfg->uniformFields & VBOX_UNIFORM_DAMP)
+                       ? cfg->damp
+                       : dampI;
     double inertia = pinertia[i];
     double dtOverMass = cfg->dt / mass, dtOverInertia = cfg->dt / inertia;
     double presX, kinX, dampX, presY, kinY, dampY, presW, kinW, dampW;
