@@ -285,6 +285,12 @@ private:
     if (!options_.specialise)
       return llvm::ConstantPointerNull::get(ptr());
     const KernelPlan plan = planFor(phase);
+    // After RES no material or gravity is known and every feature may be live: a specialised
+    // copy would fold only the feature tests, which the native reference build predicts for
+    // free, and clang's code for the rest measured 0.90-0.97x of g++'s (docs/compiler.md), so
+    // such a phase runs the reference kernels.
+    if (plan.offFeatures == 0 && plan.uniformFields == 0 && !plan.gravityBound)
+      return llvm::ConstantPointerNull::get(ptr());
     auto found = plans_.find(plan);
     if (found != plans_.end())
       return found->second;
