@@ -6,7 +6,8 @@
 # example up to its first run longer than CAP steps or TRAVEL m (shorten, below), with no
 # PRINT/PS/VTK/SAV files, so the phases time the step loop rather than the writers.
 # CPU time, not the wall clock: on the shared 2-core machine the wall clock mostly measures
-# the others' load. Prints one line per phase and the total per scene. A quicker scene of the
+# the others' load. Prints one line per phase (best and median
+# CPU time of each build over the repeats) and the total per scene. A quicker scene of the
 # same kind is bench/compile/push_like.py (1,603 particles): pass it as SCENE.
 # Usage: specialised_speed.sh [BUILD_DIR] [REPEATS] [CAP] [TRAVEL] [SCENE...]
 set -euo pipefail
@@ -72,12 +73,17 @@ for script in "${scenes[@]}"; do
     phases "$work/spec" >> "$work/spec.txt"
     phases "$work/ref" >> "$work/ref.txt"
   done
-  echo "== $name (line: specialised CPU s / reference CPU s = ratio; M particle-steps per CPU-s, best of $REPEATS)"
-  # Best (smallest) CPU time of each phase over the repeats.
-  join <(awk '{ if (!($1 in b) || $2 < b[$1]) b[$1] = $2; n[$1] = $3 } END { for (k in b) print k, b[k], n[k] }' "$work/spec.txt" | sort) \
-       <(awk '{ if (!($1 in b) || $2 < b[$1]) b[$1] = $2 } END { for (k in b) print k, b[k] }' "$work/ref.txt" | sort) |
-    sort -n | awk '{ r = ($4 > 0 && $2 > 0) ? $4 / $2 : 0; s += $2; t += $4
-                     a = ($2 > 0) ? $3 / $2 / 1e6 : 0; b = ($4 > 0) ? $3 / $4 / 1e6 : 0
-                     printf "  line %-4s %7.3f / %7.3f = %5.2fx   %6.2f / %6.2f M\n", $1, $2, $4, r, a, b }
-               END { if (s > 0) printf "  total     %7.3f / %7.3f = %5.2fx\n", s, t, t / s }'
+  echo "== $name (line: specialised CPU s / reference CPU s = ratio, best and median of $REPEATS; M particle-steps per CPU-s of the best)"
+  # Best (smallest) and median CPU time of each phase over the repeats: "line best median steps".
+  stats() {
+    sort -k1,1n -k2,2g "$1" | awk '{ k = $1; v[k, ++n[k]] = $2; s[k] = $3 }
+      END { for (k in n) { m = n[k] % 2 ? v[k, (n[k] + 1) / 2] : (v[k, n[k] / 2] + v[k, n[k] / 2 + 1]) / 2
+                           print k, v[k, 1], m, s[k] } }' | sort
+  }
+  join <(stats "$work/spec.txt") <(stats "$work/ref.txt") |
+    sort -n | awk '{ r = ($5 > 0 && $2 > 0) ? $5 / $2 : 0; q = ($6 > 0 && $3 > 0) ? $6 / $3 : 0
+                     s += $2; t += $5; sm += $3; tm += $6
+                     a = ($2 > 0) ? $4 / $2 / 1e6 : 0; b = ($5 > 0) ? $4 / $5 / 1e6 : 0
+                     printf "  line %-4s best %7.3f / %7.3f = %5.2fx   median %7.3f / %7.3f = %5.2fx   %6.2f / %6.2f M\n", $1, $2, $5, r, $3, $6, q, a, b }
+               END { if (s > 0) printf "  total     best %7.3f / %7.3f = %5.2fx   median %7.3f / %7.3f = %5.2fx\n", s, t, t / s, sm, tm, tm / sm }'
 done
