@@ -10,9 +10,11 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cassert>
 #include <climits>
 #include <chrono>
 #include <exception>
+#include <memory>
 
 namespace vbox {
 
@@ -120,54 +122,92 @@ struct WaitWord {
   }
 };
 
-// The team of one parallel session: thread 0 (the caller) posts loops, threads 1.. run their
-// share of every loop. `start` counts posted loops, `finished` the workers done with the
-// current one.
+// The team of one parallel session: thread 0 (the caller) posts loops, and every member,
+// thread 0 included, claims the loop's chunks one at a time: first from its own share (the
+// contiguous range schedule(static) gives it, so a balanced loop keeps a chunk on the same
+// thread from loop to loop), then from the others' shares. A member that comes late (asleep,
+// or its vCPU paused by the host) costs no wait: the others run its chunks, and the poster
+// waits only for chunks already claimed. Which thread runs a chunk never changes a result
+// (chunks write disjoint outputs).
 struct Team {
-  int size = 1;
-  WaitWord start, finished;
+  // A share's next chunk, tagged with the loop it belongs to (loop << 32 | chunk), so that a
+  // member still reading a finished loop's share cannot claim a chunk of the next one.
+  struct alignas(64) Share {
+    std::atomic<uint64_t> next{0};
+  };
+  static constexpr uint64_t kChunkMask = 0xffffffffu;
+
+  explicit Team(int members) : size(members), shares(new Share[static_cast<size_t>(members)]) {}
+
+  const int size;
+  WaitWord start;    // value: loops posted (the current loop's number)
+  WaitWord finished; // value: chunks of the current loop done
+  std::atomic<uint64_t> shape{0}; // the current loop: loop << 32 | its number of chunks
+  std::unique_ptr<Share[]> shares;
   void (*task)(void *, uint64_t) = nullptr;
   void *closure = nullptr;
-  uint64_t nChunks = 0;
-  bool quit = false;
+  std::atomic<bool> quit{false};
   PollWindow posterWindow; // thread 0's, for the end of its loops
 
-  // Thread `member`'s contiguous share of the chunks, as OpenMP's schedule(static) gives it.
-  void runShare(int member) {
-    uint64_t n = nChunks, t = static_cast<uint64_t>(size), m = static_cast<uint64_t>(member);
-    uint64_t begin = n * m / t, end = n * (m + 1) / t;
-    for (uint64_t c = begin; c < end; ++c)
-      task(closure, c);
+  uint64_t shareBegin(uint64_t n, int member) const {
+    return n * static_cast<uint64_t>(member) / static_cast<uint64_t>(size);
+  }
+
+  // Run chunks of loop `loop` (n chunks) until no share has one left. A chunk's task and
+  // closure are read only after it was claimed: the poster cannot post the next loop before
+  // that chunk is done.
+  // The member counts its chunks once, at the end: one write to the shared counter per loop.
+  void work(uint32_t loop, uint64_t n, int member) {
+    uint32_t ran = 0;
+    for (int k = 0; k < size; ++k) {
+      const int owner = (member + k) % size;
+      std::atomic<uint64_t> &next = shares[owner].next;
+      const uint64_t end = shareBegin(n, owner + 1);
+      uint64_t w = next.load();
+      while (static_cast<uint32_t>(w >> 32) == loop && (w & kChunkMask) < end) {
+        if (!next.compare_exchange_weak(w, w + 1))
+          continue;
+        task(closure, w & kChunkMask);
+        ++ran;
+        w = next.load();
+      }
+    }
+    if (ran > 0 && finished.value.fetch_add(ran) + ran == n)
+      finished.wake();
   }
 
   void post(void (*f)(void *, uint64_t), void *c, uint64_t n) {
+    assert(n <= kChunkMask);
     task = f;
     closure = c;
-    nChunks = n;
     finished.value.store(0);
-    start.value.fetch_add(1);
+    const uint32_t loop = start.value.load() + 1;
+    for (int m = 0; m < size; ++m)
+      shares[m].next.store(uint64_t{loop} << 32 | shareBegin(n, m));
+    shape.store(uint64_t{loop} << 32 | n);
+    start.value.store(loop);
     start.wake();
-    runShare(0);
-    const uint32_t workers = static_cast<uint32_t>(size - 1);
-    finished.waitUntil(posterWindow, [&] { return finished.value.load() == workers; });
+    work(loop, n, 0);
+    finished.waitUntil(posterWindow, [&] { return finished.value.load() == n; });
   }
 
   void serve(int member) {
-    uint32_t done = 0;
+    uint32_t seen = 0;
     PollWindow window;
     for (;;) {
-      start.waitUntil(window, [&] { return start.value.load() != done; });
-      done = start.value.load();
-      if (quit)
+      start.waitUntil(window, [&] { return start.value.load() != seen; });
+      seen = start.value.load();
+      if (quit.load())
         return;
-      runShare(member);
-      finished.value.fetch_add(1);
-      finished.wake();
+      // The loop may be over already (and the next one posted: then start moved on too).
+      uint64_t s = shape.load();
+      if (static_cast<uint32_t>(s >> 32) == seen)
+        work(seen, s & kChunkMask, member);
     }
   }
 
   void dismiss() {
-    quit = true;
+    quit.store(true);
     start.value.fetch_add(1);
     start.wake();
   }
@@ -202,13 +242,14 @@ void parallelSessionRun(int threads, void (*body)(void *), void *closure) {
     body(closure);
     return;
   }
-  Team team;
+  // If the region gets fewer threads than t, the members that never come leave their shares
+  // to the others.
+  Team team(t);
   std::exception_ptr error;
 #pragma omp parallel num_threads(t)
   {
     int member = omp_get_thread_num();
     if (member == 0) {
-      team.size = omp_get_num_threads();
       postingTeam = &team;
       try {
         body(closure);

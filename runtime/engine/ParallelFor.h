@@ -25,7 +25,9 @@ template <typename F> void parallelFor(uint64_t nChunks, int threads, F &&f) {
 /// Run body(closure) on the calling thread with `threads` threads (0: the OpenMP default)
 /// standing by: every parallelFor it issues runs on that team, whose threads wait for the next
 /// loop by polling briefly before they sleep, instead of a new OpenMP region per loop (whose
-/// threads sleep between loops: a wake-up per loop). Results are those of parallelFor.
+/// threads sleep between loops: a wake-up per loop). The threads claim a loop's chunks (their
+/// own static share first), so one that comes late leaves its chunks to the others. Results
+/// are those of parallelFor.
 /// Exceptions thrown by the body propagate after the team has stopped.
 void parallelSessionRun(int threads, void (*body)(void *), void *closure);
 

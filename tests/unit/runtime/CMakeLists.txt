@@ -19,6 +19,7 @@ add_executable(vboxrt_engine_tests
   HertzMindlinTest.cpp
   LinearSpringTest.cpp
   LocalDampingTest.cpp
+  ParallelForTest.cpp
   ParticleStoreTest.cpp
   RestoreTest.cpp
   VerletListTest.cpp

@@ -1,0 +1,68 @@
+// The thread team of a parallel session (runtime/ParallelFor.cpp): every chunk of every loop
+// runs exactly once, and a member that does not come leaves its chunks to the others.
+#include "engine/ParallelFor.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace vbox {
+namespace {
+
+TEST(ParallelFor, SessionRunsEveryChunkOncePerLoop) {
+  constexpr uint64_t kMaxChunks = 37;
+  constexpr int kLoops = 300;
+  std::vector<std::atomic<int>> runs(kMaxChunks);
+  std::vector<int> expected(kMaxChunks, 0);
+  // Three members on a machine of two cores: shares are taken over too when a member lags.
+  parallelSession(3, [&] {
+    for (int loop = 0; loop < kLoops; ++loop) {
+      uint64_t n = 1 + static_cast<uint64_t>(loop * 7) % kMaxChunks;
+      for (uint64_t c = 0; c < n; ++c)
+        ++expected[c];
+      parallelFor(n, 3, [&](uint64_t c) { runs[c].fetch_add(1); });
+    }
+  });
+  for (uint64_t c = 0; c < kMaxChunks; ++c)
+    EXPECT_EQ(runs[c].load(), expected[c]) << "chunk " << c;
+}
+
+TEST(ParallelFor, LateMemberLeavesItsChunksToTheOthers) {
+  constexpr uint64_t kChunks = 8;
+  const std::thread::id caller = std::this_thread::get_id();
+  std::vector<std::thread::id> ranOn(kChunks);
+  std::vector<int> runs(kChunks, 0);
+  std::mutex m;
+  std::atomic<bool> stalled{false};
+  parallelSession(2, [&] {
+    parallelFor(kChunks, 2, [&](uint64_t c) {
+      // The other member stalls in the first chunk it takes, as a descheduled thread would;
+      // the caller holds its first chunk until then (for at most a second).
+      if (std::this_thread::get_id() != caller) {
+        if (!stalled.exchange(true))
+          std::this_thread::sleep_for(std::chrono::milliseconds(200));
+      } else {
+        auto until = std::chrono::steady_clock::now() + std::chrono::seconds(1);
+        while (!stalled.load() && std::chrono::steady_clock::now() < until)
+          std::this_thread::yield();
+      }
+      std::lock_guard<std::mutex> lock(m);
+      ranOn[c] = std::this_thread::get_id();
+      ++runs[c];
+    });
+  });
+  int byCaller = 0;
+  for (uint64_t c = 0; c < kChunks; ++c) {
+    EXPECT_EQ(runs[c], 1) << "chunk " << c;
+    byCaller += ranOn[c] == caller;
+  }
+  // The caller's static share is 4 chunks; it took over the stalled member's others.
+  EXPECT_GE(byCaller, static_cast<int>(kChunks) - 1);
+}
+
+} // namespace
+} // namespace vbox
