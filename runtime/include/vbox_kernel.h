@@ -55,8 +55,21 @@ enum {
 /* Guard codes (vbox_kernel_view.chunkStatus: code, particle index per chunk). */
 enum { VBOX_GUARD_OK = 0, VBOX_GUARD_NOT_FINITE = 1, VBOX_GUARD_OVERLAP = 2 };
 
+/* Material fields every particle shares in a partly uniform material
+ * (vbox_kernel_config.uniformFields; only the compiler's specialised kernels set them). */
+enum {
+  VBOX_UNIFORM_FRIC = 1u << 0,
+  VBOX_UNIFORM_DAMP = 1u << 1,
+  VBOX_UNIFORM_KN = 1u << 2,
+  VBOX_UNIFORM_KS = 1u << 3,
+  VBOX_UNIFORM_SHEAR = 1u << 4,
+  VBOX_UNIFORM_POISS = 1u << 5,
+  VBOX_UNIFORM_MODEL = 1u << 6
+};
+
 /* Constants and feature flags of one cycle. The uniform material fields are read only when
- * VBOX_FEAT_UNIFORM_MATERIAL is set; otherwise the per-particle arrays are. */
+ * VBOX_FEAT_UNIFORM_MATERIAL is set (all of them) or the field's uniformFields bit is (that
+ * one); otherwise the per-particle arrays are. */
 typedef struct vbox_kernel_config {
   uint32_t features;
   uint32_t hertzWallMode;  /* VBOX_HERTZ_WALL_* */
@@ -67,7 +80,7 @@ typedef struct vbox_kernel_config {
   double kn, ks;           /* uniform linear ball stiffnesses, N/m */
   double shear, poiss;     /* uniform Hertz shear modulus (Pa) and Poisson ratio */
   uint32_t model;          /* uniform VBOX_MODEL_* */
-  uint32_t reserved;
+  uint32_t uniformFields;  /* VBOX_UNIFORM_* bits; the engine's own config sets none */
 } vbox_kernel_config;
 
 /* A one-sided wall segment P1 -> P2 (PHYSICS §3.2); ex, ey, len are derived from the nodes. */
@@ -111,6 +124,13 @@ typedef struct vbox_bond_cold {
   double sigc, tauc;       /* tensile and shear strength, Pa */
 } vbox_bond_cold;
 
+/* The incoming gather's particle order (IntegrateKernel.cpp, VerletList::finishLists): the
+ * particles are cut into blocks of VBOX_GATHER_BLOCK (block b holds [b B, min(n, (b + 1) B)))
+ * and each block's particles are sorted stably by their count of incoming entries, so that
+ * the gather runs loops of one fixed trip count. Bucket c < VBOX_GATHER_BUCKETS - 1 holds the
+ * particles with c entries, the last one those with more. */
+enum { VBOX_GATHER_BLOCK = 256, VBOX_GATHER_BUCKETS = 8 };
+
 /* Raw views of the engine state for one cycle. Arrays indexed by particle have n entries,
  * pair arrays have pairOffset[n] entries, wall-contact arrays wallOffset[n] entries. */
 typedef struct vbox_kernel_view {
@@ -145,6 +165,10 @@ typedef struct vbox_kernel_view {
 
   /* Owner of every pair entry, so the force kernel runs one flat loop over a chunk's pairs: */
   const uint32_t *pairI;                   /* the row i (body A) of pair entry k */
+
+  /* The gather order: block b's bucket c is inByCount[inCountStart[b (BUCKETS + 1) + c]]
+   * up to inCountStart[b (BUCKETS + 1) + c + 1] (particle indices, ascending in a bucket). */
+  const uint32_t *inByCount, *inCountStart;
 } vbox_kernel_view;
 
 typedef void (*vbox_chunk_kernel)(const vbox_kernel_config *cfg, vbox_kernel_view *view,

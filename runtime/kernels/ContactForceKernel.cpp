@@ -32,7 +32,20 @@ inline Material uniformMaterial(const KernelConfig *cfg) {
 inline Material materialOf(const KernelConfig *cfg, const KernelView *v, uint64_t i) {
   if (cfg->features & VBOX_FEAT_UNIFORM_MATERIAL)
     return uniformMaterial(cfg);
-  return {v->fric[i], v->kn[i], v->ks[i], v->shear[i], v->poiss[i], v->model[i]};
+  // A partly uniform material (specialised kernels only): the shared fields are the config's
+  // literals, so e.g. one SHEAR and POISS make the Hertz coefficients of every pair constant.
+  // The particle's fields are loaded either way and selected bit by bit: a load in the arm of
+  // a select is a branch to g++, which keeps the pair block from vectorising (the loads of
+  // bound fields fold away in a specialised kernel). The model stays a conditional byte load:
+  // the pair block takes it from its own pass, so it is not in the block's loop.
+  const uint32_t u = cfg->uniformFields;
+  Material own = {v->fric[i], v->kn[i], v->ks[i], v->shear[i], v->poiss[i], 0u};
+  return {selectBits(u & VBOX_UNIFORM_FRIC, cfg->fric, own.fric),
+          selectBits(u & VBOX_UNIFORM_KN, cfg->kn, own.kn),
+          selectBits(u & VBOX_UNIFORM_KS, cfg->ks, own.ks),
+          selectBits(u & VBOX_UNIFORM_SHEAR, cfg->shear, own.shear),
+          selectBits(u & VBOX_UNIFORM_POISS, cfg->poiss, own.poiss),
+          u & VBOX_UNIFORM_MODEL ? cfg->model : (unsigned)v->model[i]};
 }
 
 // Per-call constants of a uniform material: the Hertz coefficients of a ball-ball contact
@@ -297,9 +310,9 @@ inline OwnSide unbondedPairForce(const KernelConfig *cfg, KernelView *v, uint64_
 }
 
 // Pair k of row i (A = i, B = j; n from A to B, s = (-n_y, n_x), §3.1, §3.3-§3.4), slot t of
-// its block, with its intact bond or none, where bonds exist: a contact bond replaces the
-// Coulomb rules (§7), an elastic bond adds its forces to the contact's (§8). Inlined so that
-// the chunk's sums stay in registers.
+// its block, with its intact bond or none, where the block has not filled the outputs: a
+// contact bond replaces the Coulomb rules (§7), an elastic bond adds its forces to the
+// contact's (§8). Inlined so that the chunk's sums stay in registers.
 __attribute__((always_inline)) inline OwnSide pairForceWithBonds(const KernelConfig *cfg,
                                                                  KernelView *v, uint64_t chunk,
                                                                  uint64_t i, uint32_t k,
