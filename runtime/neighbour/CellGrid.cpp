@@ -28,8 +28,12 @@ void CellGrid::build(const double *x, const double *y, std::size_t n, double min
   ny_ = static_cast<int64_t>(std::floor((ymax - ymin) / cell_)) + 1;
   start_.assign(static_cast<std::size_t>(nx_ * ny_ + 1), 0);
   cellOf_.resize(n);
+  pointCellX_.resize(n);
+  pointCellY_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    cellOf_[i] = static_cast<uint32_t>(cellY(y[i]) * nx_ + cellX(x[i]));
+    pointCellX_[i] = static_cast<uint32_t>(cellX(x[i]));
+    pointCellY_[i] = static_cast<uint32_t>(cellY(y[i]));
+    cellOf_[i] = static_cast<uint32_t>(pointCellY_[i] * nx_ + pointCellX_[i]);
     ++start_[cellOf_[i] + 1];
   }
   for (std::size_t c = 1; c < start_.size(); ++c)

@@ -25,6 +25,9 @@ public:
   int64_t cellY(double y) const {
     return std::clamp<int64_t>(static_cast<int64_t>(std::floor((y - y0_) / cell_)), 0, ny_ - 1);
   }
+  /// The cell of point i of the last build, as cellX(x[i]), cellY(y[i]) gave it.
+  int64_t pointCellX(std::size_t i) const { return pointCellX_[i]; }
+  int64_t pointCellY(std::size_t i) const { return pointCellY_[i]; }
   /// Particles of cell (cx, cy), which must be inside the grid.
   const uint32_t *begin(int64_t cx, int64_t cy) const { return items_.data() + first(cx, cy); }
   const uint32_t *end(int64_t cx, int64_t cy) const { return items_.data() + first(cx + 1, cy); }
@@ -37,6 +40,7 @@ private:
   double x0_ = 0.0, y0_ = 0.0, cell_ = 1.0;
   int64_t nx_ = 1, ny_ = 1;
   std::vector<uint32_t> start_, items_;
+  std::vector<uint32_t> pointCellX_, pointCellY_;
   std::vector<uint32_t> cellOf_, fill_; // build's scratch, kept for the next build
 };
 

@@ -148,7 +148,7 @@ void VerletList::build(const ParticleStore &p, const Walls &walls, const BondTab
       }
     for (std::size_t i = begin; i < end; ++i) {
       double xi = px[i], yi = py[i], ri = pr[i];
-      int64_t cx = grid_.cellX(xi), cy = grid_.cellY(yi);
+      int64_t cx = grid_.pointCellX(i), cy = grid_.pointCellY(i);
       int64_t gx0 = std::max<int64_t>(0, cx - 1), gx1 = std::min(grid_.nx() - 1, cx + 1);
       int64_t gy0 = std::max<int64_t>(0, cy - 1), gy1 = std::min(grid_.ny() - 1, cy + 1);
       // The three cells of a grid row are adjacent in the grid's item array: one range.
