@@ -23,6 +23,11 @@ double segmentDistance2(const WallSegment &w, double px, double py, double *side
   return dx * dx + dy * dy;
 }
 
+// The squared distance from a wall beyond which a particle of reach R + skin is rejected
+// without the square root of the test sqrt(d2) < reach: a margin far above the rounding.
+// The chunk's prefilter and the wall loop must take the same bound.
+double wallRejectDistance2(double reach) { return reach * reach * (1.0 + 1e-9); }
+
 // Sort a short, nearly sorted row of partners (insertion sort).
 void sortPartners(uint32_t *v, std::size_t count) {
   for (std::size_t q = 1; q < count; ++q) {
@@ -130,6 +135,17 @@ void VerletList::build(const ParticleStore &p, const Walls &walls, const BondTab
                       std::min(g.y1, g.y2) - wallMargin <= yhi && std::max(g.y1, g.y2) + wallMargin >= ylo))
         out.walls.push_back(w);
     }
+    // Which particles any of those walls may reach: the first test of the wall loop below
+    // (the same squared distance against the same bound), in loops without branches. The
+    // others skip the loop, in which every wall would fail that test.
+    out.nearWall.assign(end - begin, 0u);
+    uint32_t *nearWall = out.nearWall.data();
+    for (uint32_t w : out.walls)
+      for (std::size_t i = begin; i < end; ++i) {
+        double side, reach = pr[i] + skin;
+        double d2 = segmentDistance2(segs[w], px[i], py[i], &side);
+        nearWall[i - begin] |= !(d2 > wallRejectDistance2(reach));
+      }
     for (std::size_t i = begin; i < end; ++i) {
       double xi = px[i], yi = py[i], ri = pr[i];
       int64_t cx = grid_.cellX(xi), cy = grid_.cellY(yi);
@@ -176,20 +192,21 @@ void VerletList::build(const ParticleStore &p, const Walls &walls, const BondTab
       uint32_t wo = hasOldWall ? s.oldWallOffset[i] : 0, woEnd = hasOldWall ? s.oldWallOffset[i + 1] : 0;
       uint32_t wallCount = 0;
       const double reach = ri + skin;
-      // A candidate is within reach of the wall: sqrt(d2) < reach. The squared test with a
-      // margin far above the rounding rejects the far walls without the square root.
-      const double farAway = reach * reach * (1.0 + 1e-9);
-      for (uint32_t w : out.walls) {
-        double side;
-        double d2 = segmentDistance2(segs[w], xi, yi, &side);
-        if (d2 > farAway || side <= -skin || std::sqrt(d2) >= reach)
-          continue;
-        while (wo < woEnd && s.oldWall[wo] < w)
-          ++wo;
-        out.wall.push_back(w);
-        out.wallFs.push_back(wo < woEnd && s.oldWall[wo] == w ? s.oldWallFs[wo] : 0.0);
-        ++wallCount;
-      }
+      // A candidate is within reach of the wall: sqrt(d2) < reach; the squared test rejects
+      // the far walls without the square root.
+      const double farAway = wallRejectDistance2(reach);
+      if (nearWall[i - begin])
+        for (uint32_t w : out.walls) {
+          double side;
+          double d2 = segmentDistance2(segs[w], xi, yi, &side);
+          if (d2 > farAway || side <= -skin || std::sqrt(d2) >= reach)
+            continue;
+          while (wo < woEnd && s.oldWall[wo] < w)
+            ++wo;
+          out.wall.push_back(w);
+          out.wallFs.push_back(wo < woEnd && s.oldWall[wo] == w ? s.oldWallFs[wo] : 0.0);
+          ++wallCount;
+        }
       out.wallCount.push_back(wallCount);
     }
   });
@@ -237,7 +254,7 @@ void VerletList::build(const ParticleStore &p, const Walls &walls, const BondTab
 // privately, a scan over j turns the counts into each run's first slot per j, and each run
 // scatters its pairs in order. The slots come out in ascending k for any number of runs, so
 // the transpose does not depend on the thread count. The owners pairI and wallI follow from
-// the offsets.
+// the offsets, the gather order (inByCount, inCountStart) from inOffset.
 void VerletList::finishLists(std::size_t n, int threads) {
   const std::size_t nPairs = pairJ.size(), nWall = wallIndex.size();
   for (std::vector<double> *a : {&pairFx, &pairFy, &pairMb})
@@ -296,17 +313,12 @@ void VerletList::finishLists(std::size_t n, int threads) {
       inOffset[j + 1] = next;
     }
   });
-  parallelFor(runs, threads, [&](uint64_t r) {
-    std::vector<uint32_t> &next = slot[r];
-    for (uint32_t k = pairOffset[first(r)]; k < pairOffset[first(r + 1)]; ++k)
-      inPair[next[pairJ[k]]++] = k;
-  });
-  // The gather order: a counting sort of each block's particles by incoming count.
+  // The gather order: a counting sort of each block's particles by incoming count, in the
+  // scatter's loop (the run whose particles the block starts in), once inOffset is complete.
   constexpr std::size_t kBlock = VBOX_GATHER_BLOCK, kBuckets = VBOX_GATHER_BUCKETS;
-  const std::size_t nBlocks = (n + kBlock - 1) / kBlock;
   inByCount.resize(n);
-  inCountStart.resize(nBlocks * (kBuckets + 1));
-  parallelFor(nBlocks, threads, [&](uint64_t b) {
+  inCountStart.resize((n + kBlock - 1) / kBlock * (kBuckets + 1));
+  auto sortBlock = [&](std::size_t b) {
     std::size_t begin = b * kBlock, end = std::min(n, begin + kBlock);
     auto bucketOf = [&](std::size_t j) {
       return std::min<std::size_t>(inOffset[j + 1] - inOffset[j], kBuckets - 1);
@@ -322,6 +334,13 @@ void VerletList::finishLists(std::size_t n, int threads) {
     std::copy(start, start + kBuckets, next);
     for (std::size_t j = begin; j < end; ++j)
       inByCount[next[bucketOf(j)]++] = static_cast<uint32_t>(j);
+  };
+  parallelFor(runs, threads, [&](uint64_t r) {
+    std::vector<uint32_t> &next = slot[r];
+    for (uint32_t k = pairOffset[first(r)]; k < pairOffset[first(r + 1)]; ++k)
+      inPair[next[pairJ[k]]++] = k;
+    for (std::size_t b = (first(r) + kBlock - 1) / kBlock; b * kBlock < first(r + 1); ++b)
+      sortBlock(b);
   });
 }
 
