@@ -122,6 +122,33 @@ struct WaitWord {
   }
 };
 
+// The first exception a loop's tasks threw, on whichever thread: an exception must not leave
+// an OpenMP thread (that terminates the process), so each task's is caught where it is thrown
+// and the loop's caller rethrows the first once every chunk is done (the C ABI turns it into
+// an error; only bad_alloc is expected). Later ones of the same loop are dropped.
+struct FirstFailure {
+  std::atomic<bool> caught{false};
+  std::exception_ptr error; // written once, by the thread that set `caught`
+
+  void run(void (*task)(void *, uint64_t), void *closure, uint64_t chunk) noexcept {
+    try {
+      task(closure, chunk);
+    } catch (...) {
+      if (!caught.exchange(true))
+        error = std::current_exception();
+    }
+  }
+  // Called by the loop's caller after every chunk has finished.
+  void rethrow() {
+    if (!caught.load())
+      return;
+    std::exception_ptr e = std::move(error);
+    error = nullptr;
+    caught.store(false);
+    std::rethrow_exception(e);
+  }
+};
+
 // The team of one parallel session: thread 0 (the caller) posts loops, and every member,
 // thread 0 included, claims the loop's chunks one at a time: first from its own share (the
 // contiguous range schedule(static) gives it, so a balanced loop keeps a chunk on the same
@@ -148,6 +175,7 @@ struct Team {
   void *closure = nullptr;
   std::atomic<bool> quit{false};
   PollWindow posterWindow; // thread 0's, for the end of its loops
+  FirstFailure failure;     // of the current loop
 
   uint64_t shareBegin(uint64_t n, int member) const {
     return n * static_cast<uint64_t>(member) / static_cast<uint64_t>(size);
@@ -167,7 +195,7 @@ struct Team {
       while (static_cast<uint32_t>(w >> 32) == loop && (w & kChunkMask) < end) {
         if (!next.compare_exchange_weak(w, w + 1))
           continue;
-        task(closure, w & kChunkMask);
+        failure.run(task, closure, w & kChunkMask);
         ++ran;
         w = next.load();
       }
@@ -189,6 +217,7 @@ struct Team {
     start.wake();
     work(loop, n, 0);
     finished.waitUntil(posterWindow, [&] { return finished.value.load() == n; });
+    failure.rethrow();
   }
 
   void serve(int member) {
@@ -231,9 +260,11 @@ void parallelForChunks(uint64_t nChunks, int threads, void (*task)(void *, uint6
     return;
   }
   int t = threads > 0 ? threads : omp_get_max_threads();
+  FirstFailure failure;
 #pragma omp parallel for schedule(static) num_threads(t)
   for (int64_t c = 0; c < n; ++c)
-    task(closure, static_cast<uint64_t>(c));
+    failure.run(task, closure, static_cast<uint64_t>(c));
+  failure.rethrow();
 }
 
 void parallelSessionRun(int threads, void (*body)(void *), void *closure) {

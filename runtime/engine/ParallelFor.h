@@ -10,7 +10,8 @@ namespace vbox {
 
 /// Run task(closure, c) for every chunk c in [0, nChunks) on `threads` threads (0: the
 /// OpenMP default). Chunks must write disjoint outputs; then results do not depend on the
-/// thread count.
+/// thread count. An exception a task throws, on any thread, is rethrown here once every
+/// chunk has run (the first one, if several chunks throw).
 void parallelForChunks(uint64_t nChunks, int threads, void (*task)(void *, uint64_t),
                        void *closure);
 

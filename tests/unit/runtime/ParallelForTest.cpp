@@ -7,6 +7,8 @@
 #include <atomic>
 #include <chrono>
 #include <mutex>
+#include <stdexcept>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -62,6 +64,38 @@ TEST(ParallelFor, LateMemberLeavesItsChunksToTheOthers) {
   }
   // The caller's static share is 4 chunks; it took over the stalled member's others.
   EXPECT_GE(byCaller, static_cast<int>(kChunks) - 1);
+}
+
+// A task's exception (the list build's scratch buffers can throw bad_alloc) must not leave an
+// OpenMP thread, which would terminate the process: parallelFor rethrows it to its caller once
+// the loop's other chunks have run, and the team serves the next loop as before.
+TEST(ParallelFor, ExceptionOfAnyChunkReachesTheCaller) {
+  constexpr uint64_t kChunks = 8;
+  for (uint64_t throwing : {uint64_t{0}, kChunks - 1}) {
+    std::vector<std::atomic<int>> runs(kChunks);
+    int caught = 0;
+    auto loop = [&](int threads) {
+      parallelFor(kChunks, threads, [&](uint64_t c) {
+        runs[c].fetch_add(1);
+        if (c == throwing)
+          throw std::runtime_error("chunk " + std::to_string(c));
+      });
+    };
+    parallelSession(2, [&] {
+      try {
+        loop(2);
+      } catch (const std::runtime_error &e) {
+        EXPECT_EQ(std::string(e.what()), "chunk " + std::to_string(throwing));
+        ++caught;
+      }
+      parallelFor(kChunks, 2, [&](uint64_t c) { runs[c].fetch_add(1); });
+    });
+    // Outside a session: the OpenMP loop.
+    EXPECT_THROW(loop(2), std::runtime_error);
+    EXPECT_EQ(caught, 1) << "throwing chunk " << throwing;
+    for (uint64_t c = 0; c < kChunks; ++c)
+      EXPECT_EQ(runs[c].load(), 3) << "chunk " << c << ", throwing chunk " << throwing;
+  }
 }
 
 } // namespace
