@@ -996,10 +996,10 @@ Status World::runUntil(uint64_t maxSteps, const std::function<bool()> &done) {
   if (Status s = validateForCycle(); s != Status::Ok)
     return s;
   KernelConfig cfg = kernelConfig();
-  usedSpecialised_ = specialisedForces_ && specialisedIntegrate_ &&
-                     (cfg.features & ~specialisedFeatures_) == 0;
-  vbox_chunk_kernel forces = usedSpecialised_ ? specialisedForces_ : vbox_kernel_contact_forces;
-  vbox_chunk_kernel integrate = usedSpecialised_ ? specialisedIntegrate_ : vbox_kernel_integrate;
+  const bool specialised = specialisedForces_ && specialisedIntegrate_ &&
+                           (cfg.features & ~specialisedFeatures_) == 0;
+  vbox_chunk_kernel forces = specialised ? specialisedForces_ : vbox_kernel_contact_forces;
+  vbox_chunk_kernel integrate = specialised ? specialisedIntegrate_ : vbox_kernel_integrate;
   saveGood();
   // One thread team for the whole run: a step's four loop hand-offs cost a short poll
   // instead of a thread wake-up each (docs/performance.md "Thread team"). A scene of one

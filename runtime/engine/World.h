@@ -145,7 +145,6 @@ public:
   const std::string &lastError() const { return error_; }
   /// Record a failure message from outside the engine (the C ABI's argument checks).
   void reportFailure(std::string message) { error_ = std::move(message); }
-  bool usedSpecialisedKernels() const { return usedSpecialised_; }
   /// Whether the next step rebuilds the lists, and whether a command changed the state since
   /// the last step (both saved by SAV, so a resumed run takes the same next step).
   bool listsDirty() const { return listDirty_; }
@@ -242,7 +241,6 @@ private:
 
   uint32_t specialisedFeatures_ = 0;
   vbox_chunk_kernel specialisedForces_ = nullptr, specialisedIntegrate_ = nullptr;
-  bool usedSpecialised_ = false;
   std::function<void(World &)> hook_;
   std::function<bool()> observer_;
 
