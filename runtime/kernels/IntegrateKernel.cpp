@@ -11,6 +11,12 @@ namespace {
 
 using namespace vbox;
 
+// x - x == 0 fails exactly for NaN and Inf; one test covers position and velocity (a
+// non-finite velocity makes the position non-finite). Bitwise &, so no branch in the update.
+inline bool allFinite(double x, double y, double w) {
+  return (x - x == 0.0) & (y - y == 0.0) & (w - w == 0.0);
+}
+
 // The incoming pairs (body B) onto particle j's own-side sum, in pair order: its entries
 // inPair[q, qEnd).
 struct IncomingForces {
@@ -30,6 +36,8 @@ struct IncomingForces {
     fy[j] = gy;
     moment[j] = gm;
   }
+  // All of particle j's entries.
+  inline void addAll(uint64_t j) const { add(j, inOffset[j], inOffset[j + 1]); }
 
   // The particles order[t0, t1), which have Count entries each: a loop of a fixed trip
   // count, so the per-particle loop exit (0-6 entries, a mispredicted branch per particle in
@@ -58,7 +66,7 @@ inline void gatherIncoming(const KernelView *v, uint64_t begin, uint64_t end) {
     if (bBegin < begin || bEnd > end) {
       uint64_t lo = bBegin < begin ? begin : bBegin, hi = bEnd > end ? end : bEnd;
       for (uint64_t j = lo; j < hi; ++j)
-        in.add(j, v->inOffset[j], v->inOffset[j + 1]);
+        in.addAll(j);
       continue;
     }
     const uint32_t *start = v->inCountStart + b * (VBOX_GATHER_BUCKETS + 1);
@@ -69,7 +77,7 @@ inline void gatherIncoming(const KernelView *v, uint64_t begin, uint64_t end) {
     in.addFixed<5>(order, start[5], start[6]);
     in.addFixed<6>(order, start[6], start[7]);
     for (uint32_t t = start[7]; t < start[8]; ++t)
-      in.add(order[t], v->inOffset[order[t]], v->inOffset[order[t] + 1]);
+      in.addAll(order[t]);
   }
 }
 
@@ -173,8 +181,7 @@ inline unsigned updateBlock(const KernelConfig config, uint64_t b, uint64_t coun
     t.kinetic[k] = (kinX + kinY) + kinW;
     t.damping[k] = (dampX + dampY) + dampW;
     t.gravity[k] = gravity;
-    // x - x == 0 fails exactly for NaN and Inf; one test covers position and velocity.
-    notFinite |= !((x - x == 0.0) & (y - y == 0.0) & (w - w == 0.0));
+    notFinite |= !allFinite(x, y, w);
   }
   return notFinite;
 }
@@ -241,14 +248,13 @@ extern "C" void vbox_kernel_integrate(const vbox_kernel_config *config, vbox_ker
   }
 
   double maxDisp2 = s.maxDisp2[0];
-  for (uint64_t l = 0; l < kLanes; ++l)
+  for (uint64_t l = 1; l < kLanes; ++l)
     maxDisp2 = s.maxDisp2[l] > maxDisp2 ? s.maxDisp2[l] : maxDisp2;
   // The guard names the lowest such particle: found again only when one exists.
   if (notFinite) {
     int64_t *status = v->chunkStatus + 2 * chunk;
     for (uint64_t p = begin; p < end && status[0] == VBOX_GUARD_OK; ++p)
-      if (!(v->x[p] - v->x[p] == 0.0 && v->y[p] - v->y[p] == 0.0 &&
-            v->spin[p] - v->spin[p] == 0.0)) {
+      if (!allFinite(v->x[p], v->y[p], v->spin[p])) {
         status[0] = VBOX_GUARD_NOT_FINITE;
         status[1] = (int64_t)p;
       }
