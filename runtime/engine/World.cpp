@@ -420,7 +420,7 @@ Status World::createBonds(const Selection &sel, double tolerate, double rext, Ma
   for (uint32_t i = 0; i < p_.size(); ++i) {
     if (!in[i])
       continue;
-    int64_t cx = grid.cellX(p_.x[i]), cy = grid.cellY(p_.y[i]);
+    int64_t cx = grid.pointCellX(i), cy = grid.pointCellY(i);
     for (int64_t gy = std::max<int64_t>(0, cy - 1); gy <= std::min(grid.ny() - 1, cy + 1); ++gy)
       for (int64_t gx = std::max<int64_t>(0, cx - 1); gx <= std::min(grid.nx() - 1, cx + 1); ++gx)
         for (const uint32_t *it = grid.begin(gx, gy); it != grid.end(gx, gy); ++it) {

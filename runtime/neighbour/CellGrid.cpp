@@ -27,21 +27,19 @@ void CellGrid::build(const double *x, const double *y, std::size_t n, double min
   nx_ = static_cast<int64_t>(std::floor((xmax - xmin) / cell_)) + 1;
   ny_ = static_cast<int64_t>(std::floor((ymax - ymin) / cell_)) + 1;
   start_.assign(static_cast<std::size_t>(nx_ * ny_ + 1), 0);
-  cellOf_.resize(n);
   pointCellX_.resize(n);
   pointCellY_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     pointCellX_[i] = static_cast<uint32_t>(cellX(x[i]));
     pointCellY_[i] = static_cast<uint32_t>(cellY(y[i]));
-    cellOf_[i] = static_cast<uint32_t>(pointCellY_[i] * nx_ + pointCellX_[i]);
-    ++start_[cellOf_[i] + 1];
+    ++start_[cellIndex(i) + 1];
   }
   for (std::size_t c = 1; c < start_.size(); ++c)
     start_[c] += start_[c - 1];
   items_.resize(n);
   fill_.assign(start_.begin(), start_.end() - 1);
   for (std::size_t i = 0; i < n; ++i)
-    items_[fill_[cellOf_[i]]++] = static_cast<uint32_t>(i);
+    items_[fill_[cellIndex(i)]++] = static_cast<uint32_t>(i);
 }
 
 } // namespace vbox

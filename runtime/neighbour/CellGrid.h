@@ -19,13 +19,7 @@ public:
 
   int64_t nx() const { return nx_; }
   int64_t ny() const { return ny_; }
-  int64_t cellX(double x) const {
-    return std::clamp<int64_t>(static_cast<int64_t>(std::floor((x - x0_) / cell_)), 0, nx_ - 1);
-  }
-  int64_t cellY(double y) const {
-    return std::clamp<int64_t>(static_cast<int64_t>(std::floor((y - y0_) / cell_)), 0, ny_ - 1);
-  }
-  /// The cell of point i of the last build, as cellX(x[i]), cellY(y[i]) gave it.
+  /// The cell of point i of the last build (points outside the grid's box clamped to its edge).
   int64_t pointCellX(std::size_t i) const { return pointCellX_[i]; }
   int64_t pointCellY(std::size_t i) const { return pointCellY_[i]; }
   /// Particles of cell (cx, cy), which must be inside the grid.
@@ -37,11 +31,22 @@ public:
   double cellSize() const { return cell_; }
 
 private:
+  int64_t cellX(double x) const {
+    return std::clamp<int64_t>(static_cast<int64_t>(std::floor((x - x0_) / cell_)), 0, nx_ - 1);
+  }
+  int64_t cellY(double y) const {
+    return std::clamp<int64_t>(static_cast<int64_t>(std::floor((y - y0_) / cell_)), 0, ny_ - 1);
+  }
+  /// Row-major cell number of point i of the build.
+  std::size_t cellIndex(std::size_t i) const {
+    return static_cast<std::size_t>(pointCellY_[i]) * static_cast<std::size_t>(nx_) + pointCellX_[i];
+  }
+
   double x0_ = 0.0, y0_ = 0.0, cell_ = 1.0;
   int64_t nx_ = 1, ny_ = 1;
   std::vector<uint32_t> start_, items_;
   std::vector<uint32_t> pointCellX_, pointCellY_;
-  std::vector<uint32_t> cellOf_, fill_; // build's scratch, kept for the next build
+  std::vector<uint32_t> fill_; // build's scratch, kept for the next build
 };
 
 } // namespace vbox
