@@ -11,17 +11,24 @@ namespace {
 bool endsBefore(const BondCold &l, const BondCold &r) {
   return l.a != r.a ? l.a < r.a : l.b < r.b;
 }
+// A cold record with ends (a, b) and every other field zero.
+BondCold coldEnds(uint32_t a, uint32_t b) {
+  BondCold c{};
+  c.a = a;
+  c.b = b;
+  return c;
+}
 } // namespace
 
 void resetBond(BondState &hot, BondCold &cold, uint32_t kind) {
   hot = BondState{};
   hot.kind = kind;
-  cold = BondCold{cold.a, cold.b, 0.0, 0.0, 0.0, 0.0, 0.0};
+  cold = coldEnds(cold.a, cold.b);
 }
 
 void BondTable::append(uint32_t a, uint32_t b) {
   hot.push_back(BondState{});
-  cold.push_back(BondCold{a, b, 0.0, 0.0, 0.0, 0.0, 0.0});
+  cold.push_back(coldEnds(a, b));
 }
 
 void BondTable::append(const BondTable &more) {
@@ -58,7 +65,7 @@ void BondTable::sortByEnds() {
 }
 
 int64_t BondTable::find(uint32_t a, uint32_t b) const {
-  const BondCold key{a, b, 0.0, 0.0, 0.0, 0.0, 0.0};
+  const BondCold key = coldEnds(a, b);
   auto it = std::lower_bound(cold.begin(), cold.end(), key, endsBefore);
   if (it != cold.end() && it->a == a && it->b == b)
     return it - cold.begin();

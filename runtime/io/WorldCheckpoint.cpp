@@ -51,13 +51,14 @@ constexpr BondColumn<double> kBondDoubles[] = {
     {"fn", &BondState::fn, nullptr, false},           {"fs", &BondState::fs, nullptr, false},
     {"m", &BondState::m, nullptr, false}};
 
-template <typename T> T &bondField(const BondColumn<T> &c, BondTable &t, size_t k) {
-  return c.hot ? t.hot[k].*c.hot : t.cold[k].*c.cold;
+// Column c's field of bond k, in its hot or cold record (const or not, as the table).
+template <typename T, typename Table>
+decltype(auto) bondField(const BondColumn<T> &c, Table &t, size_t k) {
+  return c.hot ? (t.hot[k].*c.hot) : (t.cold[k].*c.cold);
 }
+// What the SAV stores for it: contact-bond strengths of other kinds are written as 0.
 template <typename T> T bondValue(const BondColumn<T> &c, const BondTable &t, size_t k) {
-  if (c.contactOnly && t.hot[k].kind != VBOX_BOND_CONTACT)
-    return T{};
-  return c.hot ? t.hot[k].*c.hot : t.cold[k].*c.cold;
+  return c.contactOnly && t.hot[k].kind != VBOX_BOND_CONTACT ? T{} : bondField(c, t, k);
 }
 
 template <typename T, typename Get> std::vector<T> column(size_t n, Get get) {
