@@ -22,15 +22,9 @@ inline HertzCoefficients hertzCoefficients(double G, double nu) {
   return {2.0 * G / (3.0 * (1.0 - nu)), 2.0 * G / (2.0 - nu)};
 }
 
-/// s = sqrt(2 R~ U), the law's one square root (a kernel may take it ahead of the rest).
-inline double hertzScale(double rTilde, double U) { return sqrt(2.0 * rTilde * U); }
-
-inline ContactStiffness hertzMindlinScaled(const HertzCoefficients &h, double s, double U) {
-  return {h.normal * s * U, h.shear * s};
-}
-
 inline ContactStiffness hertzMindlin(const HertzCoefficients &h, double rTilde, double U) {
-  return hertzMindlinScaled(h, hertzScale(rTilde, U), U);
+  double s = sqrt(2.0 * rTilde * U);
+  return {h.normal * s * U, h.shear * s};
 }
 
 inline ContactStiffness hertzMindlin(double G, double nu, double rTilde, double U) {

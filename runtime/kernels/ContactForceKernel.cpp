@@ -90,10 +90,10 @@ inline double releasedShearEnergy(bool hertz, double fs, double ks, double dUs) 
   return hertz || !(ks > 0.0) ? work : withStrain;
 }
 
-// The ledger's terms of a touching contact carrying fn, fs: its strain energy and, for
-// Hertz-Mindlin, the shear work. Mindlin's k_s follows F_n^(1/3), so its shear spring has no
-// strain energy to book: its work goes to slip (docs/physics.md, energy ledger). A linear
-// contact's slip is the Coulomb slip work, which the caller has.
+// The strain energy of a touching contact carrying fn, fs (the ledger's). Mindlin's k_s
+// follows F_n^(1/3), so its shear spring has no strain energy to book: its work goes to slip
+// (docs/physics.md, energy ledger). A linear contact's slip is the Coulomb slip work, which
+// the caller has.
 // Every quotient is taken and then selected, so the pair block needs no branch.
 inline double contactStrain(bool hertz, double fn, double fs, double U, double kn, double ks) {
   double normal = 0.5 * fn * fn / kn, shear = 0.5 * fs * fs / ks;
@@ -217,7 +217,7 @@ __attribute__((always_inline)) inline void pairBlock(const KernelConfig *cfg,
       h = hertzCoefficients(0.5 * (mA.shear + mB.shear), 0.5 * (mA.poiss + mB.poiss));
     ContactStiffness cHertz = {0.0, 0.0};
     if (kUniformHertz || (cfg->features & VBOX_FEAT_HERTZ))
-      cHertz = hertzMindlinScaled(h, hertzScale(hertzRadiusBallBall(rA, rB, d * inv), U), U);
+      cHertz = hertzMindlin(h, hertzRadiusBallBall(rA, rB, d * inv), U);
     ContactStiffness cLinear = linearSpring(kn, ksLinear, U);
     ContactStiffness c = {hertz ? cHertz.fn : cLinear.fn, hertz ? cHertz.ks : cLinear.ks};
     double fsOld = v->pairFs[k];
@@ -346,11 +346,8 @@ __attribute__((always_inline)) inline OwnSide pairForceWithBonds(const KernelCon
       bond->broken = 1u;
       sums.bondsBroken += 1.0;
       if (cfg->features & VBOX_FEAT_LEDGER) {
-        double before = (kn > 0.0 ? 0.5 * p.lawFn[t] * p.lawFn[t] / kn : 0.0) +
-                        (ks > 0.0 ? 0.5 * fsTrial * fsTrial / ks : 0.0);
-        double after = (kn > 0.0 ? 0.5 * fn * fn / kn : 0.0) +
-                       (ks > 0.0 ? 0.5 * fs * fs / ks : 0.0);
-        sums.bondBreak += before - after;
+        sums.bondBreak += contactStrain(false, p.lawFn[t], fsTrial, 0.0, kn, ks) -
+                          contactStrain(false, fn, fs, 0.0, kn, ks);
       }
     }
     if (cfg->features & VBOX_FEAT_LEDGER) {
@@ -564,13 +561,13 @@ extern "C" void vbox_kernel_contact_forces(const vbox_kernel_config *config,
     v->fy[i] = 0.0;
     v->moment[i] = 0.0;
   }
-  bool uniformHertz =
+  bool allHertz =
       (cfg->features & VBOX_FEAT_UNIFORM_MATERIAL) && useHertz(cfg, cfg->model, cfg->model);
   bool bonds = (cfg->features & (VBOX_FEAT_CONTACT_BONDS | VBOX_FEAT_ELASTIC_BONDS)) != 0;
   Sums sums;
-  if (uniformHertz && bonds)
+  if (allHertz && bonds)
     pairRows<true, true>(cfg, v, uh, chunk, begin, end, sums);
-  else if (uniformHertz)
+  else if (allHertz)
     pairRows<true, false>(cfg, v, uh, chunk, begin, end, sums);
   else if (bonds)
     pairRows<false, true>(cfg, v, uh, chunk, begin, end, sums);
