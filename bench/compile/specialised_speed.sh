@@ -61,6 +61,13 @@ phases() {
     awk '{ printf "%s %s %.0f\n", $1, $2, $3 * $4 }'
 }
 
+# Best (smallest) and median CPU time of each phase over the repeats: "line best median steps".
+stats() {
+  sort -k1,1n -k2,2g "$1" | awk '{ k = $1; v[k, ++n[k]] = $2; s[k] = $3 }
+    END { for (k in n) { m = n[k] % 2 ? v[k, (n[k] + 1) / 2] : (v[k, n[k] / 2] + v[k, n[k] / 2 + 1]) / 2
+                         print k, v[k, 1], m, s[k] } }' | sort
+}
+
 scenes=("$@")
 [ ${#scenes[@]} -gt 0 ] || scenes=(bench/compile/push_10k.py examples/*.py)
 for script in "${scenes[@]}"; do
@@ -74,12 +81,6 @@ for script in "${scenes[@]}"; do
     phases "$work/ref" >> "$work/ref.txt"
   done
   echo "== $name (line: specialised CPU s / reference CPU s = ratio, best and median of $REPEATS; M particle-steps per CPU-s of the best)"
-  # Best (smallest) and median CPU time of each phase over the repeats: "line best median steps".
-  stats() {
-    sort -k1,1n -k2,2g "$1" | awk '{ k = $1; v[k, ++n[k]] = $2; s[k] = $3 }
-      END { for (k in n) { m = n[k] % 2 ? v[k, (n[k] + 1) / 2] : (v[k, n[k] / 2] + v[k, n[k] / 2 + 1]) / 2
-                           print k, v[k, 1], m, s[k] } }' | sort
-  }
   join <(stats "$work/spec.txt") <(stats "$work/ref.txt") |
     sort -n | awk '{ r = ($5 > 0 && $2 > 0) ? $5 / $2 : 0; q = ($6 > 0 && $3 > 0) ? $6 / $3 : 0
                      s += $2; t += $5; sm += $3; tm += $6

@@ -10,8 +10,9 @@ namespace vbox {
 
 /// Run task(closure, c) for every chunk c in [0, nChunks) on `threads` threads (0: the
 /// OpenMP default). Chunks must write disjoint outputs; then results do not depend on the
-/// thread count. An exception a task throws, on any thread, is rethrown here once every
-/// chunk has run (the first one, if several chunks throw).
+/// thread count. An exception a task throws, on any thread, is rethrown here: on several
+/// threads once every chunk has run (the first one, if several chunks throw), on one thread
+/// at once.
 void parallelForChunks(uint64_t nChunks, int threads, void (*task)(void *, uint64_t),
                        void *closure);
 
