@@ -26,6 +26,8 @@ using ir::Issue;
 
 /// Every VBOX_UNIFORM_* bit: the material is uniform.
 constexpr std::uint32_t kAllMaterialFields = (VBOX_UNIFORM_MODEL << 1) - 1;
+/// The feature bits of both bond kinds.
+constexpr std::uint32_t kBondFeatures = VBOX_FEAT_CONTACT_BONDS | VBOX_FEAT_ELASTIC_BONDS;
 
 /// The step-kernel assumptions of one run phase; equal plans share their kernels.
 struct KernelPlan {
@@ -152,7 +154,7 @@ private:
   /// vboxc_kernel_plan of SceneSupport.h.
   llvm::StructType *planType() {
     return llvm::StructType::get(context_, {i32(), i32(), f64(), f64(), f64(), f64(), f64(), f64(),
-                                            i32(), i32(), f64(), f64(), ptr(), ptr()});
+                                            i32(), i32(), f64(), f64(), ptr(), ptr(), ptr()});
   }
   llvm::Constant *f(double v) { return llvm::ConstantFP::get(f64(), v); }
   llvm::Constant *n(std::int64_t v) { return llvm::ConstantInt::get(i32(), v); }
@@ -294,7 +296,37 @@ private:
     auto found = plans_.find(plan);
     if (found != plans_.end())
       return found->second;
-    const std::string index = std::to_string(plans_.size());
+    llvm::Function *forces = entry(plan, Kernel::Forces);
+    llvm::Function *integrate = entry(plan, Kernel::Integrate);
+    // Bonds may exist in this phase, but whether one does is known only when it starts
+    // (detachment's BOND bonds nothing at its TOLERATE): a force kernel without the bond
+    // features serves a world with no intact bond. The integrate kernel reads no bond.
+    llvm::Constant *unbonded = llvm::ConstantPointerNull::get(ptr());
+    if ((plan.offFeatures & kBondFeatures) != kBondFeatures) {
+      KernelPlan withoutBonds = plan;
+      withoutBonds.offFeatures |= kBondFeatures;
+      unbonded = entry(withoutBonds, Kernel::Forces);
+    }
+    if (ir::hasErrors(issues_))
+      return llvm::ConstantPointerNull::get(ptr());
+    const vbox_material &m = plan.material;
+    llvm::Constant *init = llvm::ConstantStruct::get(
+        planType(), {n(plan.offFeatures), n(plan.uniformFields), f(m.fric), f(m.damp), f(m.kn),
+                     f(m.ks), f(m.shear), f(m.poiss), n(m.model), n(plan.gravityBound ? 1 : 0),
+                     f(plan.gx), f(plan.gy), forces, integrate, unbonded});
+    llvm::GlobalVariable *g = global(init, ("plan." + std::to_string(plans_.size())).c_str());
+    plans_.emplace(plan, g);
+    return g;
+  }
+
+  enum class Kernel { Forces, Integrate };
+
+  /// The entry of one chunk kernel bound to what `plan` fixes (shared by equal plans):
+  /// `vboxc_forces_N` or `vboxc_integrate_N`, numbered per kernel in order of creation.
+  llvm::Function *entry(const KernelPlan &plan, Kernel kernel) {
+    auto found = entries_.find({plan, kernel});
+    if (found != entries_.end())
+      return found->second;
     std::vector<ConstantField> fields;
     vbox_kernel_config config{};
     if (plan.gravityBound) {
@@ -338,27 +370,18 @@ private:
     const std::vector<MaskedField> masked{
         {offsetof(vbox_kernel_config, features), 4, kAllFeatures,
          (kAllFeatures & ~plan.offFeatures & ~VBOX_FEAT_UNIFORM_MATERIAL) | setBits}};
-    llvm::Function *entries[2] = {nullptr, nullptr};
-    const char *chunks[2] = {"vbox_kernel_contact_forces", "vbox_kernel_integrate"};
-    const char *names[2] = {"vboxc_forces_", "vboxc_integrate_"};
-    for (int k = 0; k < 2; ++k) {
-      auto entry = defineFieldBoundEntry(*module_, chunks[k], sizeof(vbox_kernel_config),
-                                         alignof(vbox_kernel_config), fields, masked,
-                                         names[k] + index);
-      if (!entry) {
-        error({}, llvm::toString(entry.takeError()));
-        return llvm::ConstantPointerNull::get(ptr());
-      }
-      entries[k] = *entry;
+    const bool forces = kernel == Kernel::Forces;
+    unsigned &count = forces ? forcesCount_ : integrateCount_;
+    auto defined = defineFieldBoundEntry(
+        *module_, forces ? "vbox_kernel_contact_forces" : "vbox_kernel_integrate",
+        sizeof(vbox_kernel_config), alignof(vbox_kernel_config), fields, masked,
+        (forces ? "vboxc_forces_" : "vboxc_integrate_") + std::to_string(count++));
+    if (!defined) {
+      error({}, llvm::toString(defined.takeError()));
+      return nullptr;
     }
-    const vbox_material &m = plan.material;
-    llvm::Constant *init = llvm::ConstantStruct::get(
-        planType(), {n(plan.offFeatures), n(plan.uniformFields), f(m.fric), f(m.damp), f(m.kn),
-                     f(m.ks), f(m.shear), f(m.poiss), n(m.model), n(plan.gravityBound ? 1 : 0),
-                     f(plan.gx), f(plan.gy), entries[0], entries[1]});
-    llvm::GlobalVariable *g = global(init, ("plan." + index).c_str());
-    plans_.emplace(plan, g);
-    return g;
+    entries_.emplace(std::pair(plan, kernel), *defined);
+    return *defined;
   }
 
   // ---- main
@@ -609,6 +632,8 @@ private:
   ir::Location loc_;
   std::size_t phase_ = 0;
   std::map<KernelPlan, llvm::GlobalVariable *> plans_;
+  std::map<std::pair<KernelPlan, Kernel>, llvm::Function *> entries_;
+  unsigned forcesCount_ = 0, integrateCount_ = 0;
   std::map<int, std::pair<double, double>> velocity_;
 };
 

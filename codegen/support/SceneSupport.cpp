@@ -397,7 +397,8 @@ bool writeHistories(vboxc_program *p) {
 /// Runs `cycle` between the STEPBAR phase lines and, unless quiet, reports the phase's speed:
 /// steps, wall and CPU seconds, particle-steps per second (the benchmark figure of
 /// docs/compiler.md) and the neighbour-list builds it took.
-template <class Cycle> int timedRun(vboxc_program *p, uint32_t line, const std::string &phase, Cycle cycle) {
+template <class Cycle>
+int timedRun(vboxc_program *p, uint32_t line, const std::string &phase, const char *kernels, Cycle cycle) {
   const uint64_t step0 = vbox_step(p->world);
   const uint64_t particles = vbox_particle_count(p->world);
   const uint64_t builds0 = vbox_list_builds(p->world);
@@ -413,11 +414,11 @@ template <class Cycle> int timedRun(vboxc_program *p, uint32_t line, const std::
     p->bar->endPhase(vbox_step(p->world));
   if (!p->quiet && status == 0)
     std::printf("%s:%u: %llu steps of %llu particles in %.3f s (CPU %.3f s), %.3g particle-steps/s, "
-                "%llu list builds\n",
+                "%llu list builds, %s\n",
                 p->script.c_str(), line, static_cast<unsigned long long>(steps),
                 static_cast<unsigned long long>(particles), seconds, cpuSeconds,
                 seconds > 0 ? static_cast<double>(steps) * static_cast<double>(particles) / seconds : 0.0,
-                static_cast<unsigned long long>(vbox_list_builds(p->world) - builds0));
+                static_cast<unsigned long long>(vbox_list_builds(p->world) - builds0), kernels);
   return status;
 }
 
@@ -434,11 +435,12 @@ bool holdsMaterial(const vbox::ParticleStore &s, const vboxc_kernel_plan &plan) 
 }
 
 /// Installs the phase's kernels when the world's state is what they were compiled for, else
-/// the reference path (and says why, unless quiet).
-void useKernels(vboxc_program *p, uint32_t line, const vboxc_kernel_plan *plan) {
+/// the reference path (and says why, unless quiet); returns which kernels the run uses. A
+/// world without an intact bond gets the plan's force kernel without bond code, if it has one.
+const char *useKernels(vboxc_program *p, uint32_t line, const vboxc_kernel_plan *plan) {
   if (!plan) {
     vbox_set_step_kernels(p->world, 0, nullptr, nullptr);
-    return;
+    return "generic kernels";
   }
   vbox_kernel_config config{};
   vbox_kernel_config_get(p->world, &config);
@@ -450,9 +452,15 @@ void useKernels(vboxc_program *p, uint32_t line, const vboxc_kernel_plan *plan) 
       std::fprintf(stderr, "%s:%u: note: the state differs from what vboxc compiled for; "
                            "this run uses the generic kernels\n", p->script.c_str(), line);
     vbox_set_step_kernels(p->world, 0, nullptr, nullptr);
-    return;
+    return "generic kernels";
+  }
+  constexpr uint32_t kBonds = VBOX_FEAT_CONTACT_BONDS | VBOX_FEAT_ELASTIC_BONDS;
+  if (plan->unbondedForces && (config.features & kBonds) == 0) {
+    vbox_set_step_kernels(p->world, ~(plan->offFeatures | kBonds), plan->unbondedForces, plan->integrate);
+    return "specialised kernels without bonds";
   }
   vbox_set_step_kernels(p->world, ~plan->offFeatures, plan->forces, plan->integrate);
+  return "specialised kernels";
 }
 
 /// The engine's one-time warnings (a physically deep contact, a wall crossing), on stderr with the script name.
@@ -872,8 +880,8 @@ int vboxc_restore(vboxc_program *p, uint32_t line, const char *path, uint32_t co
 }
 
 int vboxc_run(vboxc_program *p, uint32_t line, const vboxc_kernel_plan *plan, uint64_t steps) {
-  useKernels(p, line, plan);
-  return timedRun(p, line, "CYC " + std::to_string(steps), [&] {
+  const char *kernels = useKernels(p, line, plan);
+  return timedRun(p, line, "CYC " + std::to_string(steps), kernels, [&] {
     RunInProgress run{p, line};
     run.steps = steps;
     return observed(run, [&] { return vbox_cycle(p->world, steps); });
@@ -882,8 +890,8 @@ int vboxc_run(vboxc_program *p, uint32_t line, const vboxc_kernel_plan *plan, ui
 
 int vboxc_run_wall(vboxc_program *p, uint32_t line, const vboxc_kernel_plan *plan, int32_t wall,
                    double distance) {
-  useKernels(p, line, plan);
-  const int status = timedRun(p, line, "IMPLE " + numberText(distance) + " m", [&] {
+  const char *kernels = useKernels(p, line, plan);
+  const int status = timedRun(p, line, "IMPLE " + numberText(distance) + " m", kernels, [&] {
     RunInProgress run{p, line};
     run.wall = wall;
     run.distance = distance;
