@@ -72,11 +72,12 @@ KernelPlan planFor(const ir::Phase &phase) {
 
   // Each parameter the kernels read per particle that has one value becomes a literal (a
   // parameter never set holds the engine's default 0, linear model, on every particle); the
-  // others stay per-particle loads. After RES the checkpoint's values are run-time data.
+  // others stay per-particle loads. After RES the values are the checkpoint's as vboxc read
+  // it (varying when it could not).
   const ir::MaterialTable &m = phase.materials;
   auto field = [&](ir::MaterialParam p, std::uint32_t bit, double &out) {
     const ir::ParamState &state = m[p];
-    if (f.restored || state.kind == ir::ParamState::Varying)
+    if (state.kind == ir::ParamState::Varying)
       return;
     out = state.kind == ir::ParamState::Uniform ? state.value : 0.0;
     plan.uniformFields |= bit;
@@ -90,7 +91,7 @@ KernelPlan planFor(const ir::Phase &phase) {
   field(ir::MaterialParam::Poiss, VBOX_UNIFORM_POISS, plan.material.poiss);
   field(ir::MaterialParam::Model, VBOX_UNIFORM_MODEL, model);
   plan.material.model = model != 0 ? VBOX_MODEL_HERTZ : VBOX_MODEL_LINEAR;
-  plan.gravityBound = !f.restored;
+  plan.gravityBound = phase.gravityKnown;
   if (plan.gravityBound) {
     plan.gx = phase.gx;
     plan.gy = phase.gy;
@@ -287,10 +288,10 @@ private:
     if (!options_.specialise)
       return llvm::ConstantPointerNull::get(ptr());
     const KernelPlan plan = planFor(phase);
-    // After RES no material or gravity is known and every feature may be live: a specialised
-    // copy would fold only the feature tests, which the native reference build predicts for
-    // free, and clang's code for the rest measured 0.90-0.97x of g++'s (docs/compiler.md), so
-    // such a phase runs the reference kernels.
+    // After RES of a checkpoint vboxc could not read, no material or gravity is known and
+    // every feature may be live: a specialised copy would fold only the feature tests, which
+    // the native reference build predicts for free, and clang's code for the rest measured
+    // 0.90-0.97x of g++'s (docs/compiler.md), so such a phase runs the reference kernels.
     if (plan.offFeatures == 0 && plan.uniformFields == 0 && !plan.gravityBound)
       return llvm::ConstantPointerNull::get(ptr());
     auto found = plans_.find(plan);

@@ -92,6 +92,7 @@ struct Phase {
   std::size_t op = 0; // index of the run op in Scene::ops
   TimeStep dt;
   double gx = 0, gy = 0; // gravity, m/s²
+  bool gravityKnown = true; // false after RES of a checkpoint not read, until SET GRAVITY
   FeatureSet features;
   MaterialTable materials;
   StabilitySummary stability;

@@ -3,6 +3,7 @@
 #include "ir/BuildScene.h"
 
 #include "Checker.h"
+#include "ir/RestoredState.h"
 
 #include <cassert>
 
@@ -148,7 +149,7 @@ private:
       if (r.command == &c)
         path = r.path;
     box_.reset();
-    add(RestoreOp{path});
+    add(RestoreOp{path, readRestoredState(path)});
   }
   void addLoad(const LoadCmd &c) {
     LoadOp op;

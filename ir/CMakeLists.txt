@@ -15,6 +15,6 @@ target_include_directories(vboxc_ir PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(vboxc_ir PUBLIC vboxrt_stability)
 # The builder reads the front end's checked AST (frontend/Checker.h).
 if(TARGET vboxc_frontend)
-  target_sources(vboxc_ir PRIVATE BuildScene.cpp)
+  target_sources(vboxc_ir PRIVATE BuildScene.cpp RestoredState.cpp)
   target_link_libraries(vboxc_ir PUBLIC vboxc_frontend)
 endif()

@@ -52,13 +52,27 @@ public:
 
 private:
   void step(const StartSceneOp &) {}
-  void step(const RestoreOp &) {
+  void step(const RestoreOp &o) {
     restored_ = true;
-    diskSet_ = gravitySet_ = false; // the checkpoint's own settings hold until a SET
     walls_.clear();
-    parallelBonds_ = contactBonds_ = true;
-    fixedAxes_ = kAxisX | kAxisY | kAxisSpin;
-    velocitySet_ = true;
+    velocitySet_ = true; // the checkpoint's velocities are not followed
+    if (!o.state) {
+      // Not read at compile time: the checkpoint's own settings hold until a SET.
+      stateKnown_ = diskSet_ = gravitySet_ = false;
+      parallelBonds_ = contactBonds_ = true;
+      fixedAxes_ = kAxisX | kAxisY | kAxisSpin;
+      return;
+    }
+    const RestoredState &s = *o.state;
+    stateKnown_ = diskSet_ = gravitySet_ = true;
+    disk_ = s.disk;
+    gx_ = s.gx;
+    gy_ = s.gy;
+    parallelBonds_ = s.parallelBonds;
+    contactBonds_ = s.contactBonds;
+    fixedAxes_ = s.fixedAxes;
+    for (const RestoredState::Wall &w : s.walls)
+      walls_[w.id] = {w.xv, w.yv, w.fric};
   }
   void step(const CreateWallOp &o) { walls_[o.id] = {0, 0, o.fric}; }
   void step(const ModifyWallOp &o) {
@@ -116,17 +130,17 @@ private:
     FeatureSet f;
     f.parallelBonds = parallelBonds_;
     f.contactBonds = contactBonds_;
-    f.walls = restored_ ? -1 : static_cast<int>(walls_.size());
+    f.walls = stateKnown_ ? static_cast<int>(walls_.size()) : -1;
     for (const auto &[id, wall] : walls_) {
       f.movingWalls = f.movingWalls || wall.xv != 0 || wall.yv != 0;
       f.friction = f.friction || wall.fric != 0;
     }
-    f.movingWalls = f.movingWalls || restored_;
+    f.movingWalls = f.movingWalls || !stateKnown_;
     f.fixedParticles = fixedAxes_ != 0;
     f.prescribedVelocity = f.fixedParticles && velocitySet_;
-    f.gravity = gx_ != 0 || gy_ != 0 || (restored_ && !gravitySet_);
-    f.diskMass = disk_ || (restored_ && !diskSet_);
-    f.sphereMass = !disk_ || (restored_ && !diskSet_);
+    f.gravity = gx_ != 0 || gy_ != 0 || !gravitySet_;
+    f.diskMass = disk_ || !diskSet_;
+    f.sphereMass = !disk_ || !diskSet_;
     f.fracTimeStep = dt_.kind == TimeStep::Frac;
     f.restored = restored_;
     f.history = history_;
@@ -156,15 +170,17 @@ private:
     phase.dt = dt_;
     phase.gx = gx_;
     phase.gy = gy_;
+    phase.gravityKnown = gravitySet_;
   }
 
   std::map<int, WallState> walls_;
   bool restored_ = false, parallelBonds_ = false, contactBonds_ = false;
+  bool stateKnown_ = true; // false after RES of a checkpoint not read at compile time
   unsigned fixedAxes_ = 0;
   bool velocitySet_ = false;
   double gx_ = 0, gy_ = 0; // m/s²
   bool disk_ = true, history_ = false;
-  bool diskSet_ = true, gravitySet_ = true; // false after RES until a SET says
+  bool diskSet_ = true, gravitySet_ = true; // false after RES of an unread checkpoint until a SET says
   bool savInterval_ = false, printInterval_ = false, psInterval_ = false, vtkInterval_ = false;
   TimeStep dt_;
   FeatureSet oneOff_;

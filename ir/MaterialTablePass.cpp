@@ -81,13 +81,21 @@ public:
 
 private:
   void step(const StartSceneOp &) { populations_.clear(); }
-  void step(const RestoreOp &) {
+  void step(const RestoreOp &o) {
     populations_.clear();
     Population restored;
     restored.group = kMixedGroup;
-    for (ValueSet &set : restored.params)
-      set.unknown = true;
-    populations_.push_back(restored);
+    for (std::size_t k = 0; k < kMaterialParamCount; ++k) {
+      ValueSet &set = restored.params[k];
+      // Read at compile time: the values the checkpoint's particles hold; else run-time data.
+      set.unset = false;
+      set.unknown = !o.state;
+      if (o.state)
+        for (double v : o.state->values[k])
+          set.add(v);
+    }
+    if (!o.state || o.state->particles > 0)
+      populations_.push_back(restored);
   }
   void step(const LoadOp &) {
     Population loaded;
@@ -150,9 +158,16 @@ private:
         any = true;
       }
       ParamState &state = phase.materials.params[k];
-      if (!any || (all.values.empty() && !all.unknown))
+      if (!any || (all.values.empty() && !all.unknown)) {
         state.kind = ParamState::Unset;
-      else if (all.values.size() == 1 && !all.unset && !all.unknown)
+        continue;
+      }
+      // A member that never had it set holds the engine's default, 0 (linear model).
+      if (all.unset) {
+        all.add(0.0);
+        all.unset = false;
+      }
+      if (all.values.size() == 1 && !all.unknown)
         state = {ParamState::Uniform, all.values[0]};
       else
         state.kind = ParamState::Varying;

@@ -58,8 +58,27 @@ inline constexpr double kDefaultBondRext = 1.0;
 inline constexpr int kDefaultColour = 0;
 
 struct StartSceneOp {};
+/// What a RES checkpoint held when vboxc read it (ir/RestoredState.h): the values and features
+/// its world starts the next run with. The program reads the file again at run time; if it
+/// differs then, the kernels' run-time checks fall back to the generic ones.
+struct RestoredState {
+  std::size_t particles = 0;
+  /// Per MaterialParam, its distinct values over the particles (model: 0 linear, 1 Hertz);
+  /// at most two are kept, as two already make a parameter varying.
+  std::array<std::vector<double>, kMaterialParamCount> values;
+  bool parallelBonds = false, contactBonds = false; // intact bonds of each kind
+  unsigned fixedAxes = 0;                             // kAxis* bits some particle has fixed
+  struct Wall {
+    int id = 0;
+    double xv = 0, yv = 0, fric = 0;
+  };
+  std::vector<Wall> walls;
+  double gx = 0, gy = 0; // m/s²
+  bool disk = true;      // SET DISK in force
+};
 struct RestoreOp {
   std::string path;
+  std::optional<RestoredState> state; // empty: not read at compile time (every feature assumed)
 };
 struct LoadOp {
   std::string path;

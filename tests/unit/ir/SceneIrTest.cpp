@@ -318,6 +318,32 @@ TEST(Analyses, StabilityAfterRestoreIsThePacksEstimate) {
   EXPECT_EQ(s.verdict, StabilitySummary::Stable);
 }
 
+TEST(Analyses, RestoredStateIsTheCheckpointsWhenRead) {
+  // examples/0000046000.sav as vboxc reads it at compile time: Hertz discs of one material,
+  // walls 0-2 at rest, no bond, no FIX, gravity (0, -9.8).
+  Built restored("RES 0000046000.sav\nCYC 10\nSTOP\n");
+  ASSERT_TRUE(restored.analysed) << messages(restored.issues);
+  const auto *op = restored.scene.ops[0].as<RestoreOp>();
+  ASSERT_TRUE(op && op->state);
+  EXPECT_EQ(op->state->particles, 55u);
+  const Phase &p = restored.scene.phases[0];
+  const FeatureSet &f = p.features;
+  EXPECT_TRUE(f.restored && f.hertz && f.gravity && f.diskMass && f.damping);
+  EXPECT_FALSE(f.linear || f.parallelBonds || f.contactBonds || f.fixedParticles || f.movingWalls || f.sphereMass);
+  EXPECT_EQ(f.walls, 3);
+  EXPECT_TRUE(p.gravityKnown);
+  EXPECT_EQ(p.gx, 0.0);
+  EXPECT_EQ(p.gy, -9.8);
+  const std::pair<MaterialParam, double> uniform[] = {
+      {MaterialParam::Density, 2500}, {MaterialParam::Fric, 0},      {MaterialParam::Damp, 0.4},
+      {MaterialParam::Kn, 0},         {MaterialParam::Shear, 2.9e9}, {MaterialParam::Poiss, 0.2},
+      {MaterialParam::Model, 1}};
+  for (const auto &[param, value] : uniform) {
+    EXPECT_EQ(p.materials[param].kind, ParamState::Uniform) << materialParamName(param);
+    EXPECT_EQ(p.materials[param].value, value) << materialParamName(param);
+  }
+}
+
 TEST(Analyses, RestoredStateMayHoldEverything) {
   Scene s;
   s.add(RestoreOp{"0000046000.sav"}, {524, 1});
@@ -328,6 +354,7 @@ TEST(Analyses, RestoredStateMayHoldEverything) {
   const FeatureSet &f = s.phases[0].features;
   EXPECT_TRUE(f.restored && f.hertz && f.linear && f.parallelBonds && f.contactBonds);
   EXPECT_EQ(f.walls, -1);
+  EXPECT_FALSE(s.phases[0].gravityKnown);
   EXPECT_EQ(s.phases[0].materials[MaterialParam::Density].kind, ParamState::Varying);
   EXPECT_FALSE(s.phases[0].stability.estimated); // built by hand, not by the checker
 }
