@@ -322,9 +322,38 @@ private:
 
   enum class Kernel { Forces, Integrate };
 
-  /// The entry of one chunk kernel bound to what `plan` fixes (shared by equal plans):
-  /// `vboxc_forces_N` or `vboxc_integrate_N`, numbered per kernel in order of creation.
-  llvm::Function *entry(const KernelPlan &plan, Kernel kernel) {
+  /// `plan` reduced to the config fields `kernel` reads (runtime/kernels/*.cpp), so plans
+  /// that differ only in fields it ignores share its entry. The force kernel reads no DAMP,
+  /// gravity or FIX: their feature bits are left set, gravity unbound, and DAMP bound as a
+  /// uniform 0 (so a material uniform but for DAMP folds as a uniform one). The integrate
+  /// kernel reads of the material only DAMP, and of the features only DAMPING, GRAVITY,
+  /// FIXITIES and the ledger: the others are left set. Leaving a bit set changes no result
+  /// bit (design.md §2), and a field bound here is one the kernel never loads.
+  static KernelPlan readBy(KernelPlan plan, Kernel kernel) {
+    constexpr std::uint32_t kIntegrateFeatures = VBOX_FEAT_DAMPING | VBOX_FEAT_GRAVITY | VBOX_FEAT_FIXITIES;
+    if (kernel == Kernel::Forces) {
+      plan.offFeatures &= ~kIntegrateFeatures;
+      plan.uniformFields |= VBOX_UNIFORM_DAMP;
+      plan.material.damp = 0;
+      plan.gravityBound = false;
+      plan.gx = plan.gy = 0;
+      return plan;
+    }
+    KernelPlan read;
+    read.offFeatures = plan.offFeatures & kIntegrateFeatures;
+    read.uniformFields = plan.uniformFields & VBOX_UNIFORM_DAMP;
+    read.material.damp = plan.material.damp;
+    read.gravityBound = plan.gravityBound;
+    read.gx = plan.gx;
+    read.gy = plan.gy;
+    return read;
+  }
+
+  /// The entry of one chunk kernel bound to what `phasePlan` fixes of the config fields that
+  /// kernel reads (shared by plans equal in those): `vboxc_forces_N` or `vboxc_integrate_N`,
+  /// numbered per kernel in order of creation.
+  llvm::Function *entry(const KernelPlan &phasePlan, Kernel kernel) {
+    const KernelPlan plan = readBy(phasePlan, kernel);
     auto found = entries_.find({plan, kernel});
     if (found != entries_.end())
       return found->second;
