@@ -158,14 +158,20 @@ struct PairBlock {
   double lawFn[kPairBlock], lawKs[kPairBlock], fsTrial[kPairBlock];
   // The contact without a contact bond: forces (0 where U <= 0) and ledger terms.
   double fn[kPairBlock], fs[kPairBlock], strain[kPairBlock], slip[kPairBlock];
-  // What an unbonded pair writes (filled without bonds only): zeros where it does not touch
-  // (d >= R_A + R_B), and the ledger terms to add (-0.0, which adds nothing, where it does not
-  // touch).
-  double outFs[kPairBlock], outFx[kPairBlock], outFy[kPairBlock], outMb[kPairBlock];
-  double outMa[kPairBlock], addStrain[kPairBlock], addSlip[kPairBlock];
   uint64_t apart[kPairBlock];   // d >= R_A + R_B
   uint64_t runaway[kPairBlock]; // runawayOverlap
   uint64_t opened[kPairBlock];  // apart with shear history, the ledger on
+};
+
+// What an unbonded pair of the block writes (filled without bonds only): zeros where it does
+// not touch (d >= R_A + R_B), and the ledger terms to add (-0.0, which adds nothing, where it
+// does not touch). An object of its own, not more PairBlock fields: clang's alias analysis
+// stops following the uses of a stack object after about 100 (capture tracking), and with
+// these fields in it the block's stores to PairBlock "may alias" the particle arrays, whose
+// gathered loads the vectoriser cannot bound ("cannot identify array bounds").
+struct UnbondedOutputs {
+  double fs[kPairBlock], fx[kPairBlock], fy[kPairBlock], mb[kPairBlock], ma[kPairBlock];
+  double addStrain[kPairBlock], addSlip[kPairBlock];
 };
 
 // Pairs k0 .. k0 + kPairBlock - 1; past kEnd the block repeats pair kEnd - 1, so the loop has a
@@ -178,7 +184,8 @@ template <bool kUniformHertz, bool kOutputs>
 __attribute__((always_inline)) inline void pairBlock(const KernelConfig *cfg,
                                                      const KernelView *v,
                                                      const UniformHertz &uh, uint32_t k0,
-                                                     uint32_t kEnd, PairBlock &p) {
+                                                     uint32_t kEnd, PairBlock &p,
+                                                     UnbondedOutputs &out) {
   const bool ledgerOn = (cfg->features & VBOX_FEAT_LEDGER) != 0;
   // Which law each pair takes, widened to 64 bits first: a byte in the loop below would make
   // g++ pick 32 pairs per vector iteration and give up.
@@ -260,13 +267,13 @@ __attribute__((always_inline)) inline void pairBlock(const KernelConfig *cfg,
     p.strain[t] = strain;
     p.slip[t] = slip;
     if (kOutputs) {
-      p.outFs[t] = apart ? 0.0 : fs;
-      p.outFx[t] = apart ? 0.0 : fx;
-      p.outFy[t] = apart ? 0.0 : fy;
-      p.outMb[t] = apart ? 0.0 : mb;
-      p.outMa[t] = apart ? 0.0 : ma;
-      p.addStrain[t] = apart ? -0.0 : strain;
-      p.addSlip[t] = apart ? -0.0 : slip;
+      out.fs[t] = apart ? 0.0 : fs;
+      out.fx[t] = apart ? 0.0 : fx;
+      out.fy[t] = apart ? 0.0 : fy;
+      out.mb[t] = apart ? 0.0 : mb;
+      out.ma[t] = apart ? 0.0 : ma;
+      out.addStrain[t] = apart ? -0.0 : strain;
+      out.addSlip[t] = apart ? -0.0 : slip;
     }
     p.apart[t] = apart;
     p.runaway[t] = runawayOverlap(U, dU, smaller(rA, rB));
@@ -292,21 +299,21 @@ inline double openedPairRelease(const KernelConfig *cfg, const KernelView *v, ui
 // Unbonded pair k of row i, slot t of its block: the block's outputs, and the rare events (a
 // runaway overlap, an opened contact that still had shear force).
 inline OwnSide unbondedPairForce(const KernelConfig *cfg, KernelView *v, uint64_t chunk,
-                                 uint64_t i, uint32_t k, const PairBlock &p, uint32_t t,
-                                 Sums &sums) {
+                                 uint64_t i, uint32_t k, const PairBlock &p,
+                                 const UnbondedOutputs &out, uint32_t t, Sums &sums) {
   if (p.runaway[t] | p.opened[t]) {
     if (p.opened[t])
       sums.slip += openedPairRelease(cfg, v, i, k);
     else if (!p.apart[t])
       flagStatus(v, chunk, VBOX_GUARD_OVERLAP, i);
   }
-  v->pairFs[k] = p.outFs[t];
-  v->pairFx[k] = p.outFx[t];
-  v->pairFy[k] = p.outFy[t];
-  v->pairMb[k] = p.outMb[t];
-  sums.contactStrain += p.addStrain[t];
-  sums.slip += p.addSlip[t];
-  return {p.outFx[t], p.outFy[t], p.outMa[t]};
+  v->pairFs[k] = out.fs[t];
+  v->pairFx[k] = out.fx[t];
+  v->pairFy[k] = out.fy[t];
+  v->pairMb[k] = out.mb[t];
+  sums.contactStrain += out.addStrain[t];
+  sums.slip += out.addSlip[t];
+  return {out.fx[t], out.fy[t], out.ma[t]};
 }
 
 // Pair k of row i (A = i, B = j; n from A to B, s = (-n_y, n_x), §3.1, §3.3-§3.4), slot t of
@@ -386,10 +393,9 @@ __attribute__((always_inline)) inline OwnSide pairForceWithBonds(const KernelCon
 
 // Every pair of the chunk in one flat loop (pair k belongs to row pairI[k]): a loop per row of
 // 1-6 pairs would end at unpredictable places. The row sums ride along as one segmented sum,
-// restarted from 0 after each row's last pair without a branch. Without bonds, g++ gets the
-// unbonded outputs from the block (no branch on touching); with bonds (in a bonded pack most
-// pairs have one) filling them cost the push more than it saved, and clang (the bitcode)
-// vectorises the block only without them. In the reference build (g++)
+// restarted from 0 after each row's last pair without a branch. Without bonds the unbonded
+// outputs come from the block (no branch on touching); with bonds (in a bonded pack most
+// pairs have one) filling them cost the push more than it saved. In the reference build (g++)
 // each instance is a function of its own: inlined into the entry with the other three it lost
 // about 10 % to register pressure. It takes its own copies of the config and the view (the
 // stores through the arrays cannot alias them, so the array bases stay loop-invariant, which
@@ -398,10 +404,8 @@ __attribute__((always_inline)) inline OwnSide pairForceWithBonds(const KernelCon
 // leaves one instance.
 #if defined(__clang__)
 #define VBOX_PAIR_ROWS_LINKAGE __attribute__((always_inline)) inline
-constexpr bool kUnbondedOutputsInBlock = false;
 #else
 #define VBOX_PAIR_ROWS_LINKAGE __attribute__((noinline))
-constexpr bool kUnbondedOutputsInBlock = true;
 #endif
 template <bool kUniformHertz, bool kBonds>
 VBOX_PAIR_ROWS_LINKAGE void pairRows(const KernelConfig *config, KernelView *view,
@@ -411,19 +415,20 @@ VBOX_PAIR_ROWS_LINKAGE void pairRows(const KernelConfig *config, KernelView *vie
   KernelView localView = *view;
   const KernelConfig *cfg = &local;
   KernelView *v = &localView;
-  constexpr bool kOutputs = !kBonds && kUnbondedOutputsInBlock;
+  constexpr bool kOutputs = !kBonds;
   Sums sums;
   double fx = 0.0, fy = 0.0, m = 0.0;
   PairBlock p;
+  UnbondedOutputs unbonded;
   const uint32_t kEnd = v->pairOffset[end];
   for (uint32_t k0 = v->pairOffset[begin]; k0 < kEnd; k0 += kPairBlock) {
-    pairBlock<kUniformHertz, kOutputs>(cfg, v, uh, k0, kEnd, p);
+    pairBlock<kUniformHertz, kOutputs>(cfg, v, uh, k0, kEnd, p, unbonded);
     const uint32_t tEnd = kEnd - k0 < kPairBlock ? kEnd - k0 : kPairBlock;
     for (uint32_t t = 0; t < tEnd; ++t) {
       uint32_t k = k0 + t, i = v->pairI[k];
       OwnSide own;
       if (kOutputs) {
-        own = unbondedPairForce(cfg, v, chunk, i, k, p, t, sums);
+        own = unbondedPairForce(cfg, v, chunk, i, k, p, unbonded, t, sums);
       } else {
         vbox_bond *bond = 0;
         if (kBonds) {
