@@ -17,17 +17,23 @@ inline bool allFinite(double x, double y, double w) {
   return (x - x == 0.0) & (y - y == 0.0) & (w - w == 0.0);
 }
 
-// The incoming pairs (body B) onto particle j's own-side sum, in pair order: its entries
-// inPair[q, qEnd).
+// The incoming pairs (body B) onto particle j's own-side sum, in pair order: its `count`
+// entries inPair[inOffset[j], ...).
 struct IncomingForces {
   const uint32_t *__restrict inOffset, *__restrict inPair;
   const double *__restrict pairFx, *__restrict pairFy, *__restrict pairMb;
   double *__restrict fx, *__restrict fy, *__restrict moment;
 
-  inline void add(uint64_t j, uint32_t q, uint32_t qEnd) const {
+  // With a constant count (addFixed) the loop unrolls completely in both compilers. The
+  // pragma is needed for clang: the kernel bitcode is compiled with -fno-unroll-loops
+  // (codegen/EmbedBitcode.cmake), which marks every loop without one "unroll.disable", so
+  // vboxc's O3 kept each bucket's fixed-count loop as a loop (g++ -O3 peels it).
+  inline void add(uint64_t j, uint32_t count) const {
+    const uint32_t *entries = inPair + inOffset[j];
     double gx = fx[j], gy = fy[j], gm = moment[j];
-    for (; q < qEnd; ++q) {
-      uint32_t k = inPair[q];
+#pragma GCC unroll 8
+    for (uint32_t c = 0; c < count; ++c) {
+      uint32_t k = entries[c];
       gx += pairFx[k];
       gy += pairFy[k];
       gm += pairMb[k];
@@ -37,18 +43,15 @@ struct IncomingForces {
     moment[j] = gm;
   }
   // All of particle j's entries.
-  inline void addAll(uint64_t j) const { add(j, inOffset[j], inOffset[j + 1]); }
+  inline void addAll(uint64_t j) const { add(j, inOffset[j + 1] - inOffset[j]); }
 
   // The particles order[t0, t1), which have Count entries each: a loop of a fixed trip
   // count, so the per-particle loop exit (0-6 entries, a mispredicted branch per particle in
   // index order) is gone; the same additions in the same order.
   template <uint32_t Count>
   inline void addFixed(const uint32_t *__restrict order, uint32_t t0, uint32_t t1) const {
-    for (uint32_t t = t0; t < t1; ++t) {
-      uint32_t j = order[t];
-      uint32_t q = inOffset[j];
-      add(j, q, q + Count);
-    }
+    for (uint32_t t = t0; t < t1; ++t)
+      add(order[t], Count);
   }
 };
 
