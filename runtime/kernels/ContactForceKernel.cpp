@@ -309,6 +309,19 @@ inline OwnSide unbondedPairForce(const KernelConfig *cfg, KernelView *v, uint64_
   return {p.outFx[t], p.outFy[t], p.outMa[t]};
 }
 
+// The pair loop meets the bonds in table order (BondTable is sorted by (a, b), the pair
+// order), so the record kBondsAhead bonds on is the one a few pairs later: asking for both of
+// its cache lines (a 104-byte record spans two or three) hides the latency the hardware
+// prefetcher leaves on this stream (docs/performance.md, "Bond records fetched ahead"). A
+// prefetch past the table's end is only a hint: it never faults.
+constexpr uintptr_t kBondsAhead = 8;
+
+inline void prefetchBondsAhead(const vbox_bond *bond) {
+  uintptr_t ahead = (uintptr_t)bond + kBondsAhead * sizeof(vbox_bond);
+  __builtin_prefetch((const void *)ahead);
+  __builtin_prefetch((const void *)(ahead + 64));
+}
+
 // Pair k of row i (A = i, B = j; n from A to B, s = (-n_y, n_x), §3.1, §3.3-§3.4), slot t of
 // its block, with its intact bond or none, where the block has not filled the outputs: a
 // contact bond replaces the Coulomb rules (§7), an elastic bond adds its forces to the
@@ -318,6 +331,8 @@ __attribute__((always_inline)) inline OwnSide pairForceWithBonds(const KernelCon
                                                                  uint64_t i, uint32_t k,
                                                                  const PairBlock &p, uint32_t t,
                                                                  vbox_bond *bond, Sums &sums) {
+  if (bond)
+    prefetchBondsAhead(bond);
   if (!bond && p.apart[t]) {
     if (p.opened[t])
       sums.slip += openedPairRelease(cfg, v, i, k);
