@@ -931,6 +931,7 @@ Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
   v.pairI = list_.pairI.data();
   v.inByCount = list_.inByCount.data();
   v.inCountStart = list_.inCountStart.data();
+  v.worldFeatures = cfg.features;
 
   const uint64_t chunk = plan_.chunkSize;
   auto run = [&](vbox_chunk_kernel k) {

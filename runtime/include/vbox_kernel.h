@@ -169,6 +169,11 @@ typedef struct vbox_kernel_view {
   /* The gather order: block b's bucket c is inByCount[inCountStart[b (BUCKETS + 1) + c]]
    * up to inCountStart[b (BUCKETS + 1) + c + 1] (particle indices, ascending in a bucket). */
   const uint32_t *inByCount, *inCountStart;
+
+  /* The world's own feature word (its config's), for a specialised kernel, whose bound word
+   * sets every bit its phase may use: the force kernel takes from it what the scene could not
+   * say before the run (a uniform material, an empty bond table). */
+  uint32_t worldFeatures;
 } vbox_kernel_view;
 
 typedef void (*vbox_chunk_kernel)(const vbox_kernel_config *cfg, vbox_kernel_view *view,
