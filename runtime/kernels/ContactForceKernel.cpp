@@ -196,6 +196,13 @@ __attribute__((always_inline)) inline void pairBlock(const KernelConfig *cfg,
       hertzPair[t] = useHertz(cfg, materialOf(cfg, v, v->pairI[k]).model,
                               materialOf(cfg, v, v->pairJ[k]).model);
     }
+  // Two vectors of pairs per iteration, as g++ does: their latency chains (gathers, square
+  // root, division) overlap. The bitcode's loops carry llvm.loop.unroll.disable (from
+  // -fno-unroll-loops, EmbedBitcode.cmake), which also stops clang's vectoriser from
+  // interleaving them; an explicit count overrides it.
+#if defined(__clang__)
+#pragma clang loop interleave_count(2)
+#endif
   for (uint32_t t = 0; t < kPairBlock; ++t) {
     uint32_t k = k0 + t < kEnd ? k0 + t : kEnd - 1;
     uint32_t i = v->pairI[k], j = v->pairJ[k];
