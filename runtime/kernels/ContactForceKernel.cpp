@@ -196,6 +196,13 @@ __attribute__((always_inline)) inline void pairBlock(const KernelConfig *cfg,
       hertzPair[t] = useHertz(cfg, materialOf(cfg, v, v->pairI[k]).model,
                               materialOf(cfg, v, v->pairJ[k]).model);
     }
+  // Two vectors of pairs per iteration, as g++ does: their latency chains (gathers, square
+  // root, division) overlap. The bitcode's loops carry llvm.loop.unroll.disable (from
+  // -fno-unroll-loops, EmbedBitcode.cmake), which also stops clang's vectoriser from
+  // interleaving them; an explicit count overrides it.
+#if defined(__clang__)
+#pragma clang loop interleave_count(2)
+#endif
   for (uint32_t t = 0; t < kPairBlock; ++t) {
     uint32_t k = k0 + t < kEnd ? k0 + t : kEnd - 1;
     uint32_t i = v->pairI[k], j = v->pairJ[k];
@@ -566,7 +573,16 @@ inline void wallForce(const KernelConfig *cfg, KernelView *v, const UniformHertz
 extern "C" void vbox_kernel_contact_forces(const vbox_kernel_config *config,
                                            vbox_kernel_view *view, uint64_t begin,
                                            uint64_t end) {
-  const KernelConfig local = *config;
+  KernelConfig local = *config;
+  // A specialised kernel's feature word sets every bit its phase may use. What the scene did
+  // not tell before the run, the world's word does: that the material is uniform after all
+  // (a PROP RANGE that covered every particle or none), so the uniform instances serve, and
+  // that no bond is intact (a BOND whose TOLERATE met no gap), so the unbonded ones do. The
+  // unbound material fields are the world's, which are its particles' when they are uniform.
+  // For the reference kernels the two words are equal.
+  const uint32_t bondBits = VBOX_FEAT_CONTACT_BONDS | VBOX_FEAT_ELASTIC_BONDS;
+  local.features = (local.features & (~bondBits | view->worldFeatures)) |
+                   (view->worldFeatures & VBOX_FEAT_UNIFORM_MATERIAL);
   KernelView localView = *view;
   const KernelConfig *cfg = &local;
   KernelView *v = &localView;
