@@ -60,7 +60,11 @@ std::string opText(const Scene &scene, const Op &op) {
   std::visit(
       [&](const auto &o) {
         using T = std::decay_t<decltype(o)>;
-        if constexpr (std::is_same_v<T, RestoreOp> || std::is_same_v<T, SaveOp>) {
+        if constexpr (std::is_same_v<T, RestoreOp>) {
+          f.word("\"" + o.path + "\"");
+          f.word(o.state ? "read " + std::to_string(o.state->particles) + " particles"
+                         : std::string("unread"));
+        } else if constexpr (std::is_same_v<T, SaveOp>) {
           f.word("\"" + o.path + "\"");
         } else if constexpr (std::is_same_v<T, LoadOp>) {
           f.word("\"" + o.path + "\"").add("scale", o.scale);
