@@ -31,8 +31,6 @@ namespace {
 [[gnu::used]] const void *const kRuntimeAnchors[] = {
     reinterpret_cast<const void *>(&vbox_create),
     reinterpret_cast<const void *>(&vbox_save_checkpoint),
-    reinterpret_cast<const void *>(&vbox::io::RunOutputs::print),
-    reinterpret_cast<const void *>(&vbox::io::RunOutputs::ps),
     reinterpret_cast<const void *>(&vbox::io::historyCsv),
     reinterpret_cast<const void *>(&vbox::draw::drawHistoryPlot),
     reinterpret_cast<const void *>(&vbox::runGen),
@@ -40,6 +38,10 @@ namespace {
     reinterpret_cast<const void *>(&vbox::progress::formatSummary),
     reinterpret_cast<const void *>(&vbox::progress::stepBarModeFor),
 };
+/// The two member functions among them, kept as what they are (a member pointer is no
+/// object pointer).
+[[gnu::used]] vbox::io::IoStatus (vbox::io::RunOutputs::*const kRunOutputsAnchors[])(
+    const vbox::World &) = {&vbox::io::RunOutputs::print, &vbox::io::RunOutputs::ps};
 
 } // namespace
 
