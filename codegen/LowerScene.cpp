@@ -26,6 +26,8 @@ using ir::Issue;
 
 /// Every VBOX_UNIFORM_* bit: the material is uniform.
 constexpr std::uint32_t kAllMaterialFields = (VBOX_UNIFORM_MODEL << 1) - 1;
+/// The feature bits of both bond kinds.
+constexpr std::uint32_t kBondFeatures = VBOX_FEAT_CONTACT_BONDS | VBOX_FEAT_ELASTIC_BONDS;
 
 /// The step-kernel assumptions of one run phase; equal plans share their kernels.
 struct KernelPlan {
@@ -153,7 +155,7 @@ private:
   /// vboxc_kernel_plan of SceneSupport.h.
   llvm::StructType *planType() {
     return llvm::StructType::get(context_, {i32(), i32(), f64(), f64(), f64(), f64(), f64(), f64(),
-                                            i32(), i32(), f64(), f64(), ptr(), ptr()});
+                                            i32(), i32(), f64(), f64(), ptr(), ptr(), ptr()});
   }
   llvm::Constant *f(double v) { return llvm::ConstantFP::get(f64(), v); }
   llvm::Constant *n(std::int64_t v) { return llvm::ConstantInt::get(i32(), v); }
@@ -297,13 +299,22 @@ private:
       return found->second;
     llvm::Function *forces = entry(plan, Kernel::Forces);
     llvm::Function *integrate = entry(plan, Kernel::Integrate);
+    // Bonds may exist in this phase, but whether one does is known only when it starts
+    // (detachment's BOND bonds nothing at its TOLERATE): a force kernel without the bond
+    // features serves a world with no intact bond. The integrate kernel reads no bond.
+    llvm::Constant *unbonded = llvm::ConstantPointerNull::get(ptr());
+    if ((plan.offFeatures & kBondFeatures) != kBondFeatures) {
+      KernelPlan withoutBonds = plan;
+      withoutBonds.offFeatures |= kBondFeatures;
+      unbonded = entry(withoutBonds, Kernel::Forces);
+    }
     if (ir::hasErrors(issues_))
       return llvm::ConstantPointerNull::get(ptr());
     const vbox_material &m = plan.material;
     llvm::Constant *init = llvm::ConstantStruct::get(
         planType(), {n(plan.offFeatures), n(plan.uniformFields), f(m.fric), f(m.damp), f(m.kn),
                      f(m.ks), f(m.shear), f(m.poiss), n(m.model), n(plan.gravityBound ? 1 : 0),
-                     f(plan.gx), f(plan.gy), forces, integrate});
+                     f(plan.gx), f(plan.gy), forces, integrate, unbonded});
     llvm::GlobalVariable *g = global(init, ("plan." + std::to_string(plans_.size())).c_str());
     plans_.emplace(plan, g);
     return g;

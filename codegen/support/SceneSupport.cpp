@@ -435,7 +435,8 @@ bool holdsMaterial(const vbox::ParticleStore &s, const vboxc_kernel_plan &plan) 
 }
 
 /// Installs the phase's kernels when the world's state is what they were compiled for, else
-/// the reference path (and says why, unless quiet); returns which kernels the run uses.
+/// the reference path (and says why, unless quiet); returns which kernels the run uses. A
+/// world without an intact bond gets the plan's force kernel without bond code, if it has one.
 const char *useKernels(vboxc_program *p, uint32_t line, const vboxc_kernel_plan *plan) {
   if (!plan) {
     vbox_set_step_kernels(p->world, 0, nullptr, nullptr);
@@ -452,6 +453,11 @@ const char *useKernels(vboxc_program *p, uint32_t line, const vboxc_kernel_plan 
                            "this run uses the generic kernels\n", p->script.c_str(), line);
     vbox_set_step_kernels(p->world, 0, nullptr, nullptr);
     return "generic kernels";
+  }
+  constexpr uint32_t kBonds = VBOX_FEAT_CONTACT_BONDS | VBOX_FEAT_ELASTIC_BONDS;
+  if (plan->unbondedForces && (config.features & kBonds) == 0) {
+    vbox_set_step_kernels(p->world, ~(plan->offFeatures | kBonds), plan->unbondedForces, plan->integrate);
+    return "specialised kernels without bonds";
   }
   vbox_set_step_kernels(p->world, ~plan->offFeatures, plan->forces, plan->integrate);
   return "specialised kernels";

@@ -44,6 +44,8 @@ typedef struct vboxc_kernel_plan {
   uint32_t gravityBound;   /* 1: kernels have the gravity below as literals */
   double gx, gy;           /* m/s^2 */
   vbox_chunk_kernel forces, integrate;
+  vbox_chunk_kernel unbondedForces; /* the force kernel without bond code, for a run that
+                                       starts with no intact bond; NULL: the phase has none */
 } vboxc_kernel_plan;
 
 /* Reads the program's own options (-j N, --out DIR, --quiet, --help), creates the world and
