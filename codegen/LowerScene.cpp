@@ -26,6 +26,8 @@ using ir::Issue;
 
 /// Every VBOX_UNIFORM_* bit: the material is uniform.
 constexpr std::uint32_t kAllMaterialFields = (VBOX_UNIFORM_MODEL << 1) - 1;
+/// The feature bits of both bond kinds.
+constexpr std::uint32_t kBondFeatures = VBOX_FEAT_CONTACT_BONDS | VBOX_FEAT_ELASTIC_BONDS;
 
 /// The step-kernel assumptions of one run phase; equal plans share their kernels.
 struct KernelPlan {
@@ -70,11 +72,12 @@ KernelPlan planFor(const ir::Phase &phase) {
 
   // Each parameter the kernels read per particle that has one value becomes a literal (a
   // parameter never set holds the engine's default 0, linear model, on every particle); the
-  // others stay per-particle loads. After RES the checkpoint's values are run-time data.
+  // others stay per-particle loads. After RES the values are the checkpoint's as vboxc read
+  // it (varying when it could not).
   const ir::MaterialTable &m = phase.materials;
   auto field = [&](ir::MaterialParam p, std::uint32_t bit, double &out) {
     const ir::ParamState &state = m[p];
-    if (f.restored || state.kind == ir::ParamState::Varying)
+    if (state.kind == ir::ParamState::Varying)
       return;
     out = state.kind == ir::ParamState::Uniform ? state.value : 0.0;
     plan.uniformFields |= bit;
@@ -88,7 +91,7 @@ KernelPlan planFor(const ir::Phase &phase) {
   field(ir::MaterialParam::Poiss, VBOX_UNIFORM_POISS, plan.material.poiss);
   field(ir::MaterialParam::Model, VBOX_UNIFORM_MODEL, model);
   plan.material.model = model != 0 ? VBOX_MODEL_HERTZ : VBOX_MODEL_LINEAR;
-  plan.gravityBound = !f.restored;
+  plan.gravityBound = phase.gravityKnown;
   if (plan.gravityBound) {
     plan.gx = phase.gx;
     plan.gy = phase.gy;
@@ -152,7 +155,7 @@ private:
   /// vboxc_kernel_plan of SceneSupport.h.
   llvm::StructType *planType() {
     return llvm::StructType::get(context_, {i32(), i32(), f64(), f64(), f64(), f64(), f64(), f64(),
-                                            i32(), i32(), f64(), f64(), ptr(), ptr()});
+                                            i32(), i32(), f64(), f64(), ptr(), ptr(), ptr()});
   }
   llvm::Constant *f(double v) { return llvm::ConstantFP::get(f64(), v); }
   llvm::Constant *n(std::int64_t v) { return llvm::ConstantInt::get(i32(), v); }
@@ -285,16 +288,75 @@ private:
     if (!options_.specialise)
       return llvm::ConstantPointerNull::get(ptr());
     const KernelPlan plan = planFor(phase);
-    // After RES no material or gravity is known and every feature may be live: a specialised
-    // copy would fold only the feature tests, which the native reference build predicts for
-    // free, and clang's code for the rest measured 0.90-0.97x of g++'s (docs/compiler.md), so
-    // such a phase runs the reference kernels.
+    // After RES of a checkpoint vboxc could not read, no material or gravity is known and
+    // every feature may be live: a specialised copy would fold only the feature tests, which
+    // the native reference build predicts for free, and clang's code for the rest measured
+    // 0.90-0.97x of g++'s (docs/compiler.md), so such a phase runs the reference kernels.
     if (plan.offFeatures == 0 && plan.uniformFields == 0 && !plan.gravityBound)
       return llvm::ConstantPointerNull::get(ptr());
     auto found = plans_.find(plan);
     if (found != plans_.end())
       return found->second;
-    const std::string index = std::to_string(plans_.size());
+    llvm::Function *forces = entry(plan, Kernel::Forces);
+    llvm::Function *integrate = entry(plan, Kernel::Integrate);
+    // Bonds may exist in this phase, but whether one does is known only when it starts
+    // (detachment's BOND bonds nothing at its TOLERATE): a force kernel without the bond
+    // features serves a world with no intact bond. The integrate kernel reads no bond.
+    llvm::Constant *unbonded = llvm::ConstantPointerNull::get(ptr());
+    if ((plan.offFeatures & kBondFeatures) != kBondFeatures) {
+      KernelPlan withoutBonds = plan;
+      withoutBonds.offFeatures |= kBondFeatures;
+      unbonded = entry(withoutBonds, Kernel::Forces);
+    }
+    if (ir::hasErrors(issues_))
+      return llvm::ConstantPointerNull::get(ptr());
+    const vbox_material &m = plan.material;
+    llvm::Constant *init = llvm::ConstantStruct::get(
+        planType(), {n(plan.offFeatures), n(plan.uniformFields), f(m.fric), f(m.damp), f(m.kn),
+                     f(m.ks), f(m.shear), f(m.poiss), n(m.model), n(plan.gravityBound ? 1 : 0),
+                     f(plan.gx), f(plan.gy), forces, integrate, unbonded});
+    llvm::GlobalVariable *g = global(init, ("plan." + std::to_string(plans_.size())).c_str());
+    plans_.emplace(plan, g);
+    return g;
+  }
+
+  enum class Kernel { Forces, Integrate };
+
+  /// `plan` reduced to the config fields `kernel` reads (runtime/kernels/*.cpp), so plans
+  /// that differ only in fields it ignores share its entry. The force kernel reads no DAMP,
+  /// gravity or FIX: their feature bits are left set, gravity unbound, and DAMP bound as a
+  /// uniform 0 (so a material uniform but for DAMP folds as a uniform one). The integrate
+  /// kernel reads of the material only DAMP, and of the features only DAMPING, GRAVITY,
+  /// FIXITIES and the ledger: the others are left set. Leaving a bit set changes no result
+  /// bit (design.md §2), and a field bound here is one the kernel never loads.
+  static KernelPlan readBy(KernelPlan plan, Kernel kernel) {
+    constexpr std::uint32_t kIntegrateFeatures = VBOX_FEAT_DAMPING | VBOX_FEAT_GRAVITY | VBOX_FEAT_FIXITIES;
+    if (kernel == Kernel::Forces) {
+      plan.offFeatures &= ~kIntegrateFeatures;
+      plan.uniformFields |= VBOX_UNIFORM_DAMP;
+      plan.material.damp = 0;
+      plan.gravityBound = false;
+      plan.gx = plan.gy = 0;
+      return plan;
+    }
+    KernelPlan read;
+    read.offFeatures = plan.offFeatures & kIntegrateFeatures;
+    read.uniformFields = plan.uniformFields & VBOX_UNIFORM_DAMP;
+    read.material.damp = plan.material.damp;
+    read.gravityBound = plan.gravityBound;
+    read.gx = plan.gx;
+    read.gy = plan.gy;
+    return read;
+  }
+
+  /// The entry of one chunk kernel bound to what `phasePlan` fixes of the config fields that
+  /// kernel reads (shared by plans equal in those): `vboxc_forces_N` or `vboxc_integrate_N`,
+  /// numbered per kernel in order of creation.
+  llvm::Function *entry(const KernelPlan &phasePlan, Kernel kernel) {
+    const KernelPlan plan = readBy(phasePlan, kernel);
+    auto found = entries_.find({plan, kernel});
+    if (found != entries_.end())
+      return found->second;
     std::vector<ConstantField> fields;
     vbox_kernel_config config{};
     if (plan.gravityBound) {
@@ -338,27 +400,18 @@ private:
     const std::vector<MaskedField> masked{
         {offsetof(vbox_kernel_config, features), 4, kAllFeatures,
          (kAllFeatures & ~plan.offFeatures & ~VBOX_FEAT_UNIFORM_MATERIAL) | setBits}};
-    llvm::Function *entries[2] = {nullptr, nullptr};
-    const char *chunks[2] = {"vbox_kernel_contact_forces", "vbox_kernel_integrate"};
-    const char *names[2] = {"vboxc_forces_", "vboxc_integrate_"};
-    for (int k = 0; k < 2; ++k) {
-      auto entry = defineFieldBoundEntry(*module_, chunks[k], sizeof(vbox_kernel_config),
-                                         alignof(vbox_kernel_config), fields, masked,
-                                         names[k] + index);
-      if (!entry) {
-        error({}, llvm::toString(entry.takeError()));
-        return llvm::ConstantPointerNull::get(ptr());
-      }
-      entries[k] = *entry;
+    const bool forces = kernel == Kernel::Forces;
+    unsigned &count = forces ? forcesCount_ : integrateCount_;
+    auto defined = defineFieldBoundEntry(
+        *module_, forces ? "vbox_kernel_contact_forces" : "vbox_kernel_integrate",
+        sizeof(vbox_kernel_config), alignof(vbox_kernel_config), fields, masked,
+        (forces ? "vboxc_forces_" : "vboxc_integrate_") + std::to_string(count++));
+    if (!defined) {
+      error({}, llvm::toString(defined.takeError()));
+      return nullptr;
     }
-    const vbox_material &m = plan.material;
-    llvm::Constant *init = llvm::ConstantStruct::get(
-        planType(), {n(plan.offFeatures), n(plan.uniformFields), f(m.fric), f(m.damp), f(m.kn),
-                     f(m.ks), f(m.shear), f(m.poiss), n(m.model), n(plan.gravityBound ? 1 : 0),
-                     f(plan.gx), f(plan.gy), entries[0], entries[1]});
-    llvm::GlobalVariable *g = global(init, ("plan." + index).c_str());
-    plans_.emplace(plan, g);
-    return g;
+    entries_.emplace(std::pair(plan, kernel), *defined);
+    return *defined;
   }
 
   // ---- main
@@ -609,6 +662,8 @@ private:
   ir::Location loc_;
   std::size_t phase_ = 0;
   std::map<KernelPlan, llvm::GlobalVariable *> plans_;
+  std::map<std::pair<KernelPlan, Kernel>, llvm::Function *> entries_;
+  unsigned forcesCount_ = 0, integrateCount_ = 0;
   std::map<int, std::pair<double, double>> velocity_;
 };
 
