@@ -172,7 +172,7 @@ typedef struct vbox_kernel_view {
 
   /* The world's own feature word (its config's), for a specialised kernel, whose bound word
    * sets every bit its phase may use: the force kernel takes from it what the scene could not
-   * say before the run (a uniform material, an empty bond table). */
+   * say before the run (that the material is uniform). */
   uint32_t worldFeatures;
 } vbox_kernel_view;
 

@@ -574,15 +574,11 @@ extern "C" void vbox_kernel_contact_forces(const vbox_kernel_config *config,
                                            vbox_kernel_view *view, uint64_t begin,
                                            uint64_t end) {
   KernelConfig local = *config;
-  // A specialised kernel's feature word sets every bit its phase may use. What the scene did
-  // not tell before the run, the world's word does: that the material is uniform after all
-  // (a PROP RANGE that covered every particle or none), so the uniform instances serve, and
-  // that no bond is intact (a BOND whose TOLERATE met no gap), so the unbonded ones do. The
-  // unbound material fields are the world's, which are its particles' when they are uniform.
-  // For the reference kernels the two words are equal.
-  const uint32_t bondBits = VBOX_FEAT_CONTACT_BONDS | VBOX_FEAT_ELASTIC_BONDS;
-  local.features = (local.features & (~bondBits | view->worldFeatures)) |
-                   (view->worldFeatures & VBOX_FEAT_UNIFORM_MATERIAL);
+  // A specialised kernel's feature word is its plan's. Whether the material is uniform after
+  // all (a PROP RANGE that covered every particle or none) only the world's word tells; then
+  // the uniform instances serve. The unbound material fields are the world's, which are its
+  // particles' when they are uniform. For the reference kernels the two words are equal.
+  local.features |= view->worldFeatures & VBOX_FEAT_UNIFORM_MATERIAL;
   KernelView localView = *view;
   const KernelConfig *cfg = &local;
   KernelView *v = &localView;
