@@ -931,6 +931,7 @@ Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
   v.pairI = list_.pairI.data();
   v.inByCount = list_.inByCount.data();
   v.inCountStart = list_.inCountStart.data();
+  v.inPairByCount = list_.inPairByCount.data();
 
   const uint64_t chunk = plan_.chunkSize;
   auto run = [&](vbox_chunk_kernel k) {

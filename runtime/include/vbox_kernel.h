@@ -169,6 +169,9 @@ typedef struct vbox_kernel_view {
   /* The gather order: block b's bucket c is inByCount[inCountStart[b (BUCKETS + 1) + c]]
    * up to inCountStart[b (BUCKETS + 1) + c + 1] (particle indices, ascending in a bucket). */
   const uint32_t *inByCount, *inCountStart;
+  /* Block b's incoming entries (inPair[inOffset[b B], inOffset[min(n, (b + 1) B)])) in the
+   * gather order: particle after particle as inByCount lists them, each one's in pair order. */
+  const uint32_t *inPairByCount;
 } vbox_kernel_view;
 
 typedef void (*vbox_chunk_kernel)(const vbox_kernel_config *cfg, vbox_kernel_view *view,

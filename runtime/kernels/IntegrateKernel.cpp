@@ -18,7 +18,7 @@ inline bool allFinite(double x, double y, double w) {
 }
 
 // The incoming pairs (body B) onto particle j's own-side sum, in pair order: its `count`
-// entries inPair[inOffset[j], ...).
+// entries, from `entries`.
 struct IncomingForces {
   const uint32_t *__restrict inOffset, *__restrict inPair;
   const double *__restrict pairFx, *__restrict pairFy, *__restrict pairMb;
@@ -28,8 +28,7 @@ struct IncomingForces {
   // pragma is needed for clang: the kernel bitcode is compiled with -fno-unroll-loops
   // (codegen/EmbedBitcode.cmake), which marks every loop without one "unroll.disable", so
   // vboxc's O3 kept each bucket's fixed-count loop as a loop (g++ -O3 peels it).
-  inline void add(uint64_t j, uint32_t count) const {
-    const uint32_t *entries = inPair + inOffset[j];
+  inline void add(uint64_t j, const uint32_t *__restrict entries, uint32_t count) const {
     double gx = fx[j], gy = fy[j], gm = moment[j];
 #pragma GCC unroll 8
     for (uint32_t c = 0; c < count; ++c) {
@@ -42,16 +41,21 @@ struct IncomingForces {
     fy[j] = gy;
     moment[j] = gm;
   }
-  // All of particle j's entries.
-  inline void addAll(uint64_t j) const { add(j, inOffset[j + 1] - inOffset[j]); }
+  inline uint32_t count(uint64_t j) const { return inOffset[j + 1] - inOffset[j]; }
+  // All of particle j's entries, from the transpose.
+  inline void addAll(uint64_t j) const { add(j, inPair + inOffset[j], count(j)); }
 
-  // The particles order[t0, t1), which have Count entries each: a loop of a fixed trip
-  // count, so the per-particle loop exit (0-6 entries, a mispredicted branch per particle in
-  // index order) is gone; the same additions in the same order.
+  // The particles order[t0, t1), which have Count entries each, taking them one after the
+  // other from `entries` (the block's entries in gather order): a loop of a fixed trip count,
+  // so the per-particle loop exit (0-6 entries, a mispredicted branch per particle in index
+  // order) is gone, and a stream of entries instead of a lookup of each particle's row; the
+  // same additions in the same order. Returns the entries after them.
   template <uint32_t Count>
-  inline void addFixed(const uint32_t *__restrict order, uint32_t t0, uint32_t t1) const {
-    for (uint32_t t = t0; t < t1; ++t)
-      add(order[t], Count);
+  inline const uint32_t *addFixed(const uint32_t *__restrict order, uint32_t t0, uint32_t t1,
+                                  const uint32_t *entries) const {
+    for (uint32_t t = t0; t < t1; ++t, entries += Count)
+      add(order[t], entries, Count);
+    return entries;
   }
 };
 
@@ -73,14 +77,18 @@ inline void gatherIncoming(const KernelView *v, uint64_t begin, uint64_t end) {
       continue;
     }
     const uint32_t *start = v->inCountStart + b * (VBOX_GATHER_BUCKETS + 1);
-    in.addFixed<1>(order, start[1], start[2]);
-    in.addFixed<2>(order, start[2], start[3]);
-    in.addFixed<3>(order, start[3], start[4]);
-    in.addFixed<4>(order, start[4], start[5]);
-    in.addFixed<5>(order, start[5], start[6]);
-    in.addFixed<6>(order, start[6], start[7]);
-    for (uint32_t t = start[7]; t < start[8]; ++t)
-      in.addAll(order[t]);
+    const uint32_t *entries = v->inPairByCount + v->inOffset[bBegin];
+    entries = in.addFixed<1>(order, start[1], start[2], entries);
+    entries = in.addFixed<2>(order, start[2], start[3], entries);
+    entries = in.addFixed<3>(order, start[3], start[4], entries);
+    entries = in.addFixed<4>(order, start[4], start[5], entries);
+    entries = in.addFixed<5>(order, start[5], start[6], entries);
+    entries = in.addFixed<6>(order, start[6], start[7], entries);
+    for (uint32_t t = start[7]; t < start[8]; ++t) {
+      uint32_t j = order[t], c = in.count(j);
+      in.add(j, entries, c);
+      entries += c;
+    }
   }
 }
 

@@ -342,6 +342,19 @@ void VerletList::finishLists(std::size_t n, int threads) {
     for (std::size_t b = (first(r) + kBlock - 1) / kBlock; b * kBlock < first(r + 1); ++b)
       sortBlock(b);
   });
+  // Each block's entries in the gather order, once every run has scattered its pairs (a
+  // block's partners j receive pairs from rows of any run).
+  inPairByCount.resize(nPairs);
+  parallelFor(runs, threads, [&](uint64_t r) {
+    for (std::size_t b = (first(r) + kBlock - 1) / kBlock; b * kBlock < first(r + 1); ++b) {
+      std::size_t begin = b * kBlock, end = std::min(n, begin + kBlock);
+      uint32_t *out = inPairByCount.data() + inOffset[begin];
+      for (std::size_t t = begin; t < end; ++t) {
+        uint32_t j = inByCount[t];
+        out = std::copy(inPair.begin() + inOffset[j], inPair.begin() + inOffset[j + 1], out);
+      }
+    }
+  });
 }
 
 bool VerletList::completeRestore(std::size_t n, std::size_t nBonds, std::size_t nWalls,

@@ -29,6 +29,8 @@ public:
   /// The incoming gather's order: each block of VBOX_GATHER_BLOCK particles sorted stably by
   /// incoming count, with the buckets' starts (vbox_kernel.h); derived from inOffset.
   std::vector<uint32_t> inByCount, inCountStart;
+  /// Each block's incoming entries in that order (vbox_kernel.h), so the gather streams them.
+  std::vector<uint32_t> inPairByCount;
   std::vector<double> pairFs, pairFx, pairFy, pairMb;
   std::vector<int32_t> pairBond;
   std::vector<uint32_t> wallOffset, wallIndex;

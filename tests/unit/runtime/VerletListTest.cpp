@@ -112,10 +112,12 @@ ExpectedLists bruteForce(const ParticleStore &p, const Walls &walls,
 }
 
 // The gather order against its definition: block b's bucket c lists, ascending, the
-// block's particles with c incoming entries (the last bucket: more), and the buckets' starts.
+// block's particles with c incoming entries (the last bucket: more), and the buckets' starts;
+// the block's incoming entries follow that order, each particle's in pair order.
 void expectGatherOrder(const VerletList &l, const std::vector<uint32_t> &incoming) {
   const std::size_t n = incoming.size(), block = VBOX_GATHER_BLOCK, buckets = VBOX_GATHER_BUCKETS;
   ASSERT_EQ(l.inByCount.size(), n);
+  ASSERT_EQ(l.inPairByCount.size(), l.inPair.size());
   ASSERT_EQ(l.inCountStart.size(), (n + block - 1) / block * (buckets + 1));
   for (std::size_t b = 0; b * block < n; ++b) {
     const uint32_t *start = &l.inCountStart[b * (buckets + 1)];
@@ -128,6 +130,13 @@ void expectGatherOrder(const VerletList &l, const std::vector<uint32_t> &incomin
       EXPECT_EQ(start[c + 1], b * block + expected.size()) << "block " << b << " bucket " << c;
     }
     EXPECT_TRUE(std::equal(expected.begin(), expected.end(), l.inByCount.begin() + b * block))
+        << "block " << b;
+    std::vector<uint32_t> entries;
+    for (uint32_t j : expected)
+      for (uint32_t q = l.inOffset[j]; q < l.inOffset[j + 1]; ++q)
+        entries.push_back(l.inPair[q]);
+    EXPECT_TRUE(std::equal(entries.begin(), entries.end(),
+                           l.inPairByCount.begin() + l.inOffset[b * block]))
         << "block " << b;
   }
 }
@@ -225,6 +234,7 @@ TEST(VerletList, MatchesBruteForceThroughRebuilds) {
   EXPECT_EQ(single.inPair, l.inPair);
   EXPECT_EQ(single.inByCount, l.inByCount);
   EXPECT_EQ(single.inCountStart, l.inCountStart);
+  EXPECT_EQ(single.inPairByCount, l.inPairByCount);
   EXPECT_EQ(single.wallIndex, l.wallIndex);
 }
 
