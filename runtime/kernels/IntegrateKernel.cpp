@@ -146,8 +146,13 @@ inline unsigned updateBlock(const KernelConfig config, uint64_t b, uint64_t coun
   const KernelConfig *cfg = &config;
   // The flags widened to 64 bits first: a byte in the loop below would make g++ pick 32
   // particles per vector iteration (one byte vector), which spills.
+  // Without FIXITIES the flags are 0 whatever was stored: the mask says so to a compiler that
+  // knows the config (the specialised kernel then has no fixed-DOF selects; it did not see
+  // through the stored zeros), and costs g++'s generic kernel one AND per vector.
+  const bool fixities = (cfg->features & VBOX_FEAT_FIXITIES) != 0;
+  const uint64_t fixMask = fixities ? ~uint64_t{0} : uint64_t{0};
   for (uint64_t k = 0; k < count; ++k)
-    t.fixFlags[k] = (cfg->features & VBOX_FEAT_FIXITIES) ? pfix[b + k] : 0u;
+    t.fixFlags[k] = fixities ? pfix[b + k] : 0u;
   unsigned notFinite = 0u;
   for (uint64_t k = 0; k < count; ++k) {
     uint64_t i = b + k;
@@ -162,7 +167,7 @@ inline unsigned updateBlock(const KernelConfig config, uint64_t b, uint64_t coun
     pfx[i] = fx;
     pfy[i] = fy;
 
-    uint64_t fix = t.fixFlags[k];
+    uint64_t fix = t.fixFlags[k] & fixMask;
     // An unconditional load (the array has n entries) and a select: g++ does not vectorise
     // a load under a condition here.
     double dampI = pdamp[i];
