@@ -174,6 +174,10 @@ typedef struct vbox_kernel_view {
    * sets every bit its phase may use: the force kernel takes from it what the scene could not
    * say before the run (that the material is uniform). */
   uint32_t worldFeatures;
+
+  /* Block b's incoming entries (inPair[inOffset[b B], inOffset[min(n, (b + 1) B)])) in the
+   * gather order: particle after particle as inByCount lists them, each one's in pair order. */
+  const uint32_t *inPairByCount;
 } vbox_kernel_view;
 
 typedef void (*vbox_chunk_kernel)(const vbox_kernel_config *cfg, vbox_kernel_view *view,
