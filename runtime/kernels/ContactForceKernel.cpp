@@ -574,12 +574,10 @@ extern "C" void vbox_kernel_contact_forces(const vbox_kernel_config *config,
                                            vbox_kernel_view *view, uint64_t begin,
                                            uint64_t end) {
   KernelConfig local = *config;
-  // A specialised kernel's feature word sets every bit its phase may use. What the scene did
-  // not tell before the run, the world's word does: that the material is uniform after all
-  // (a PROP RANGE that covered every particle or none), so the uniform instances serve. The
-  // unbound material fields are the world's, which are its particles' when they are uniform.
-  // (A phase that starts without an intact bond gets a force kernel compiled without bonds:
-  // SceneSupport's unbondedForces.) For the reference kernels the two words are equal.
+  // A specialised kernel's feature word is its plan's. Whether the material is uniform after
+  // all (a PROP RANGE that covered every particle or none) only the world's word tells; then
+  // the uniform instances serve. The unbound material fields are the world's, which are its
+  // particles' when they are uniform. For the reference kernels the two words are equal.
   local.features |= view->worldFeatures & VBOX_FEAT_UNIFORM_MATERIAL;
   KernelView localView = *view;
   const KernelConfig *cfg = &local;
