@@ -19,10 +19,10 @@ target_link_libraries(vboxc_codegen PUBLIC LLVM)
 
 # Scene lowering and the compile pipeline need the engine (kernel bitcode, vboxrt.h) and the
 # front end; they join the library once those parts are in the tree.
-if(TARGET vboxrt AND DEFINED VBOXRT_KERNEL_BITCODE)
+if(TARGET vboxrt)
   # The engine's kernel sources, compiled with this directory's flags: unvectorised, so
   # vboxc's O3 vectorises them for the real CPU after the scene's constants fold
-  # (docs/design.md §4). The engine's own VBOXRT_KERNEL_BITCODE is plain -O2.
+  # (docs/design.md §4).
   file(GLOB VBOXC_KERNEL_SOURCES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/runtime/kernels/*.cpp")
   vboxc_embed_bitcode(vboxc_kernels_bitcode
     SYMBOL vboxrt_kernels

@@ -1,12 +1,10 @@
 # EmbedBitcode.cmake: compiles C++ kernel sources to one LLVM bitcode file with clang-19 and
 # embeds its bytes in a static library, so vboxc can bind and specialise the runtime's physics
-# (ARCHITECTURE.md §2, STYLE.md §4: the runtime as bitcode). Reusable by runtime/kernels/.
+# (ARCHITECTURE.md §2, STYLE.md §4: the runtime as bitcode).
 #
 #   vboxc_embed_bitcode(<target> SYMBOL <identifier> SOURCES <file>...
 #                       [INCLUDE_DIRECTORIES <dir>...] [FLAGS <clang flag>...])
-#   vboxc_embed_bitcode(<target> SYMBOL <identifier> BITCODE <file.bc> [DEPENDS <target>...])
 #
-# The second form embeds a .bc another part of the build makes (the engine's kernels).
 # creates the static library <target>, whose public header <vboxc/bitcode/<identifier>.h>
 # declares `std::string_view vbox::bitcode::<identifier>()`, the linked bitcode's bytes.
 # The .bc file itself is `${CMAKE_CURRENT_BINARY_DIR}/<target>/<identifier>.bc` (also in the
@@ -26,18 +24,13 @@
 #   functions over POD data (TEAM.md kernel rules). Not -ffreestanding itself: it would stop
 #   clang recognising sqrt/fabs as builtins.
 function(vboxc_embed_bitcode target)
-  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "SYMBOL;BITCODE" "SOURCES;INCLUDE_DIRECTORIES;FLAGS;DEPENDS")
-  if(NOT ARG_SYMBOL OR (NOT ARG_SOURCES AND NOT ARG_BITCODE))
-    message(FATAL_ERROR "vboxc_embed_bitcode(${target}): SYMBOL and SOURCES or BITCODE are required")
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "SYMBOL" "SOURCES;INCLUDE_DIRECTORIES;FLAGS")
+  if(NOT ARG_SYMBOL OR NOT ARG_SOURCES)
+    message(FATAL_ERROR "vboxc_embed_bitcode(${target}): SYMBOL and SOURCES are required")
   endif()
   set(work "${CMAKE_CURRENT_BINARY_DIR}/${target}")
   file(MAKE_DIRECTORY "${work}/include/vboxc/bitcode")
-  if(ARG_BITCODE)
-    set(linked "${ARG_BITCODE}")
-    add_custom_target(${target}_bc DEPENDS ${ARG_DEPENDS})
-  else()
-    vboxc_compile_bitcode_(linked "${work}")
-  endif()
+  vboxc_compile_bitcode_(linked "${work}")
 
   set(VBOXC_BITCODE_SYMBOL "${ARG_SYMBOL}")
   set(VBOXC_BITCODE_PATH "${linked}")
@@ -47,12 +40,7 @@ function(vboxc_embed_bitcode target)
     "${work}/${ARG_SYMBOL}.cpp" @ONLY)
   set_source_files_properties("${work}/${ARG_SYMBOL}.cpp" PROPERTIES OBJECT_DEPENDS "${linked}")
 
-  if(ARG_BITCODE)
-    add_library(${target} STATIC "${work}/${ARG_SYMBOL}.cpp")
-    add_dependencies(${target} ${target}_bc)
-  else()
-    add_library(${target} STATIC "${work}/${ARG_SYMBOL}.cpp" "${linked}")
-  endif()
+  add_library(${target} STATIC "${work}/${ARG_SYMBOL}.cpp" "${linked}")
   target_include_directories(${target} PUBLIC "${work}/include")
   set_target_properties(${target} PROPERTIES VBOXC_BITCODE_FILE "${linked}")
 endfunction()

@@ -1,5 +1,6 @@
-# runtime: the DEM engine as the static library libvboxrt.a (reference path, C ABI vboxrt.h),
-# plus the clang-19 bitcode of the step kernels that vboxc embeds and specialises.
+# runtime: the DEM engine as the static library libvboxrt.a (reference path, C ABI vboxrt.h).
+# vboxc compiles the same kernel sources (VBOXRT_KERNEL_SOURCES' kernels/) to the bitcode it
+# embeds and specialises (codegen/EmbedBitcode.cmake).
 #
 # Both builds of the kernels use -ffp-contract=off and no fast-math, so the reference path
 # and the specialised one give bit-identical results (TEAM.md).
@@ -59,32 +60,3 @@ foreach(part IN LISTS VBOXRT_PARTS)
   endif()
 endforeach()
 
-# Kernel bitcode (ARCHITECTURE.md §2): one .bc per kernel source, linked into
-# ${VBOXRT_KERNEL_BITCODE}. Freestanding-style flags: no exceptions, no RTTI, no OpenMP; no
-# -march, so the bitcode inlines into code generated for any x86-64 CPU.
-set(VBOXRT_KERNEL_BITCODE "${CMAKE_CURRENT_BINARY_DIR}/vboxrt_kernels.bc"
-  CACHE INTERNAL "bitcode of the step kernels for vboxc to embed")
-set(kernel_bcs "")
-foreach(src IN LISTS VBOXRT_KERNEL_SOURCES)
-  get_filename_component(name "${src}" NAME_WE)
-  set(bc "${CMAKE_CURRENT_BINARY_DIR}/kernels/${name}.bc")
-  add_custom_command(OUTPUT "${bc}"
-    COMMAND "${CMAKE_COMMAND}" -E make_directory "${CMAKE_CURRENT_BINARY_DIR}/kernels"
-    COMMAND "${VBOXC_CLANG}" -std=c++20 -O2 ${VBOXRT_FP_FLAGS}
-            -fno-exceptions -fno-rtti -emit-llvm -c
-            -I "${CMAKE_CURRENT_SOURCE_DIR}" -I "${CMAKE_CURRENT_SOURCE_DIR}/include"
-            "${CMAKE_CURRENT_SOURCE_DIR}/${src}" -o "${bc}"
-    DEPENDS "${src}" contact/HertzMindlin.h contact/LinearSpring.h contact/ShearSpring.h
-            contact/LocalDamping.h contact/ContactBond.h contact/ElasticBond.h
-            kernels/BranchFree.h
-            include/vbox_kernel.h
-    COMMENT "Kernel bitcode ${name}.bc (clang-19)"
-    VERBATIM)
-  list(APPEND kernel_bcs "${bc}")
-endforeach()
-add_custom_command(OUTPUT "${VBOXRT_KERNEL_BITCODE}"
-  COMMAND "${LLVM_TOOLS_BINARY_DIR}/llvm-link" ${kernel_bcs} -o "${VBOXRT_KERNEL_BITCODE}"
-  DEPENDS ${kernel_bcs}
-  COMMENT "Linking vboxrt_kernels.bc"
-  VERBATIM)
-add_custom_target(vboxrt_kernels_bitcode ALL DEPENDS "${VBOXRT_KERNEL_BITCODE}")
