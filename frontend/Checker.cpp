@@ -193,7 +193,7 @@ void Checker::checkRestore(const RestoreCmd &c) {
     diags_.report(c.file->range.begin, diag::note_file_made_by) << ".sav";
     return;
   }
-  facts_.restores.push_back({&c, *path, checkpoint.features, checkpoint.step});
+  facts_.restores.push_back({&c, *path, std::move(checkpoint)});
 }
 
 io::IoStatus Checker::restoredParticles(const RestoreCmd &c, const io::Checkpoint &checkpoint, const std::string &path) {

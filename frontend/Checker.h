@@ -15,6 +15,7 @@
 #include "Diagnostic.h"
 
 #include "generate/LoadXyr.h"
+#include "io/SavFormat.h"
 #include "stability/CriticalTimeStep.h"
 
 #include <map>
@@ -47,8 +48,7 @@ struct LoadFacts {
 struct RestoreFacts {
   const RestoreCmd *command = nullptr;
   std::string path;
-  std::uint64_t features = 0; // the feature bits of the program that wrote it
-  std::uint64_t step = 0;     // the step it was written at
+  io::Checkpoint checkpoint; // as decoded, for the Scene IR's analyses (ir/RestoredState.h)
 };
 
 /// A moving wall at a run's DT (stability::classifyWallSpeed).

@@ -144,12 +144,13 @@ private:
 
   void addStart(const StartCmd &) { add(StartSceneOp{}); }
   void addRestore(const RestoreCmd &c) {
-    std::string path = c.file->text;
+    // The checkpoint as the checker decoded it; one it could not read is unknown here.
+    RestoreOp op{c.file->text, std::nullopt};
     for (const RestoreFacts &r : checked_.facts.restores)
       if (r.command == &c)
-        path = r.path;
+        op = {r.path, restoredState(r.checkpoint, r.path)};
     box_.reset();
-    add(RestoreOp{path, readRestoredState(path)});
+    add(std::move(op));
   }
   void addLoad(const LoadCmd &c) {
     LoadOp op;

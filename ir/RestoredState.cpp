@@ -1,7 +1,6 @@
 // RestoredState: a RES checkpoint's state as the Scene IR analyses need it (RestoredState.h).
 #include "ir/RestoredState.h"
 
-#include "io/SavFormat.h"
 #include "io/WorldCheckpoint.h"
 #include "vbox_kernel.h"
 
@@ -68,10 +67,9 @@ bool readWalls(const io::Checkpoint &c, const std::string &path, RestoredState &
 
 } // namespace
 
-std::optional<RestoredState> readRestoredState(const std::string &path) {
-  io::Checkpoint c;
+std::optional<RestoredState> restoredState(const io::Checkpoint &c, const std::string &path) {
   // An older format cannot be resumed (restoreWorldState refuses it), so it tells nothing.
-  if (!io::readCheckpoint(path, c).ok() || c.version != io::kSavFormatVersion)
+  if (c.version != io::kSavFormatVersion)
     return std::nullopt;
   RestoredState state;
   double disk = 1;

@@ -1,7 +1,8 @@
-// RestoredState: reads a RES checkpoint at compile time for the analyses (ARCHITECTURE.md §1):
-// the materials, bonds, fixities, walls and gravity its world resumes with.
+// RestoredState: a RES checkpoint, as the checker decoded it at compile time, for the analyses
+// (ARCHITECTURE.md §1): the materials, bonds, fixities, walls and gravity its world resumes with.
 #pragma once
 
+#include "io/SavFormat.h"
 #include "ir/Scene.h"
 
 #include <optional>
@@ -9,8 +10,8 @@
 
 namespace vbox::ir {
 
-/// The state of the checkpoint at `path`, through the runtime's own reader; empty when it
-/// cannot be read as one this program could resume (the analyses then assume every feature).
-std::optional<RestoredState> readRestoredState(const std::string &path);
+/// The state of checkpoint `c` (decoded from `path` by the runtime's own reader); empty when it
+/// is not one this program could resume (the analyses then assume every feature).
+std::optional<RestoredState> restoredState(const io::Checkpoint &c, const std::string &path);
 
 } // namespace vbox::ir
