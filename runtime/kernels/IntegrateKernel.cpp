@@ -149,10 +149,9 @@ inline unsigned updateBlock(const KernelConfig config, uint64_t b, uint64_t coun
   // Without FIXITIES the flags are 0 whatever was stored: the mask says so to a compiler that
   // knows the config (the specialised kernel then has no fixed-DOF selects; it did not see
   // through the stored zeros), and costs g++'s generic kernel one AND per vector.
-  const bool fixities = (cfg->features & VBOX_FEAT_FIXITIES) != 0;
-  const uint64_t fixMask = fixities ? ~uint64_t{0} : uint64_t{0};
+  const uint64_t fixMask = (cfg->features & VBOX_FEAT_FIXITIES) ? ~uint64_t{0} : uint64_t{0};
   for (uint64_t k = 0; k < count; ++k)
-    t.fixFlags[k] = fixities ? pfix[b + k] : 0u;
+    t.fixFlags[k] = pfix[b + k];
   unsigned notFinite = 0u;
   for (uint64_t k = 0; k < count; ++k) {
     uint64_t i = b + k;
