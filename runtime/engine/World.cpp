@@ -10,8 +10,10 @@
 #include "stability/PackTimeStep.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstdio>
+#include <numeric>
 
 namespace vbox {
 
@@ -32,6 +34,8 @@ constexpr uint64_t kKineticGrowthSteps = 20;
 // Steps the deep-contact tracking goes on after the last fast-closing deep contact, so that
 // the deepest overlap of an impact (reached when it stops closing) is seen.
 constexpr uint64_t kDeepTrackingSteps = 50;
+// A kernel chunk's work per particle and per pair or wall entry of its rows (placeChunks).
+constexpr uint64_t kParticleWork = 2, kEntryWork = 3;
 
 bool finite(double v) { return std::isfinite(v); }
 
@@ -555,7 +559,7 @@ KernelConfig World::kernelConfig() const {
   KernelConfig c{};
   c.features = features();
   c.hertzWallMode = params_.hertzWallMode;
-  c.chunkSize = plan_.chunkSize;
+  c.chunkSize = chunkGranule();
   c.dt = params_.dt;
   c.gx = params_.gx;
   c.gy = params_.gy;
@@ -687,6 +691,57 @@ void World::rebuildLists() {
   list_.build(p_, walls_, bonds_, skin_, plan_.chunkSize, plan_.threads);
   walls_.markBuilt();
   listDirty_ = false;
+  placeChunks();
+}
+
+uint64_t World::chunkGranule() const {
+  return std::gcd(plan_.chunkSize, static_cast<uint64_t>(VBOX_GATHER_BLOCK));
+}
+
+// Chunks of a fixed particle count left a loop's two static shares unequal (push_10k's 9,891
+// particles: 5,120 and 4,771, and 4.6 % more work in the heavier half, measured), and the
+// lighter share's thread waited. The chunks now split the work: a step costs about 10 ns per
+// particle (integration) and 17 ns per pair or wall entry of its rows (the force kernel;
+// thread CPU time per 256 particles of the specialised push_10k), so the work before particle
+// i is counted as kParticleWork i + kEntryWork (pairOffset[i] + wallOffset[i]), and chunk c
+// starts at the multiple of the granule whose work before is nearest c / count of the whole.
+// The granule keeps the gather's blocks whole (VBOX_GATHER_BLOCK divides it, unless the plan's
+// chunks are smaller). The layout depends on the lists and the plan only, never on the thread
+// count, so every thread count sums the ledger slots of the same chunks in the same order; a
+// restored checkpoint's lists give the layout the uninterrupted run had.
+void World::placeChunks() {
+  const uint64_t n = p_.size(), g = chunkGranule();
+  chunkBegin_.assign(1, 0);
+  if (n == 0)
+    return;
+  // An even count when there are several: two threads take half of them each (an odd count
+  // leaves one chunk to one thread after the others: 5 chunks take 3 chunk times, not 2.5).
+  uint64_t count = (n + plan_.chunkSize - 1) / plan_.chunkSize;
+  count += count > 1 ? count % 2 : 0;
+  const uint64_t granules = (n + g - 1) / g;
+  auto workBefore = [&](uint64_t k) { // before granule k's first particle
+    const uint64_t i = std::min(k * g, static_cast<uint64_t>(n));
+    return kParticleWork * i + kEntryWork * (list_.pairOffset[i] + list_.wallOffset[i]);
+  };
+  const uint64_t total = workBefore(granules);
+  for (uint64_t c = 1; c < count; ++c) {
+    const uint64_t target = total * c / count;
+    // The first granule whose work before reaches the target, or the one before if nearer.
+    uint64_t lo = 0, hi = granules;
+    while (lo < hi) {
+      const uint64_t mid = lo + (hi - lo) / 2;
+      if (workBefore(mid) < target)
+        lo = mid + 1;
+      else
+        hi = mid;
+    }
+    if (lo > 0 && target - workBefore(lo - 1) < workBefore(lo) - target)
+      --lo;
+    const uint64_t begin = lo * g;
+    if (begin > chunkBegin_.back() && begin < n)
+      chunkBegin_.push_back(begin);
+  }
+  chunkBegin_.push_back(n);
 }
 
 Status World::restore(WorldState s) {
@@ -728,6 +783,8 @@ Status World::restore(WorldState s) {
     rMax = std::max(rMax, r);
   skin_ = plan_.skinFactor * rMax;
   listDirty_ = !haveLists || s.listsDirty;
+  if (!listDirty_)
+    placeChunks();
   edited_ = s.edited;
   previousKinetic_ = ledger_.kinetic;
   kineticGrowthSteps_ = 0;
@@ -880,9 +937,13 @@ Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
   if (listDirty_)
     rebuildLists();
   const std::size_t n = p_.size();
-  const uint64_t nChunks = (n + plan_.chunkSize - 1) / plan_.chunkSize;
-  chunkLedger_.assign(nChunks * VBOX_LEDGER_SLOTS, 0.0);
-  chunkStatus_.assign(nChunks * 2, 0);
+  assert(chunkBegin_.back() == n && "the chunks are placed with every list build");
+  const uint64_t nChunks = chunkBegin_.size() - 1;
+  // A chunk's slots are those of the granule it starts at (cfg.chunkSize is the granule); the
+  // others stay +0.0 and VBOX_GUARD_OK, which leave every fold and scan below as it is.
+  const uint64_t granule = chunkGranule(), nSlots = (n + granule - 1) / granule;
+  chunkLedger_.assign(nSlots * VBOX_LEDGER_SLOTS, 0.0);
+  chunkStatus_.assign(nSlots * 2, 0);
 
   KernelView v{};
   v.n = n;
@@ -934,16 +995,15 @@ Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
   v.inPairByCount = list_.inPairByCount.data();
   v.worldFeatures = cfg.features;
 
-  const uint64_t chunk = plan_.chunkSize;
   auto run = [&](vbox_chunk_kernel k) {
     parallelFor(nChunks, plan_.threads,
-                [&](uint64_t c) { k(&cfg, &v, c * chunk, std::min<uint64_t>(n, (c + 1) * chunk)); });
+                [&](uint64_t c) { k(&cfg, &v, chunkBegin_[c], chunkBegin_[c + 1]); });
   };
   run(forces);
   // The force phase's overlap trigger: the deep contacts are judged on the state it saw
   // (x^n, v^{n-1/2}), and the status is cleared so the integration can flag a non-finite value.
   bool deepTriggered = false;
-  for (uint64_t c = 0; c < nChunks; ++c)
+  for (uint64_t c = 0; c < nSlots; ++c)
     if (chunkStatus_[2 * c] == VBOX_GUARD_OVERLAP) {
       deepTriggered = true;
       chunkStatus_[2 * c] = VBOX_GUARD_OK;
@@ -956,11 +1016,11 @@ Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
   time_ += params_.dt;
   countWallCrossings();
 
-  for (uint64_t c = 0; c < nChunks; ++c)
+  for (uint64_t c = 0; c < nSlots; ++c)
     if (chunkStatus_[2 * c] != VBOX_GUARD_OK)
       return guardFailure(chunkStatus_[2 * c], chunkStatus_[2 * c + 1], DeepContact{}, step_);
 
-  ledger_.addStep(chunkLedger_.data(), nChunks, edited_);
+  ledger_.addStep(chunkLedger_.data(), nSlots, edited_);
   edited_ = false;
   // Energy created from nothing: a large positive residual while kinetic energy keeps growing.
   if (ledger_.residual() > 0.5 * ledger_.scale() && ledger_.scale() > 0.0 &&
@@ -984,7 +1044,7 @@ Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
   previousKinetic_ = ledger_.kinetic;
 
   double maxDisp2 = 0.0;
-  for (uint64_t c = 0; c < nChunks; ++c)
+  for (uint64_t c = 0; c < nSlots; ++c)
     maxDisp2 = std::max(maxDisp2, chunkLedger_[c * VBOX_LEDGER_SLOTS + VBOX_LEDGER_MAX_DISP2]);
   double disp = std::sqrt(maxDisp2);
   if (2.0 * disp > skin_ || disp + walls_.maxDisplacementSinceBuild() > skin_)

@@ -182,6 +182,9 @@ public:
   uint32_t features() const;
   /// The kernel config of the next cycle.
   KernelConfig kernelConfig() const;
+  /// Where the kernel chunks of the current lists start, and the particle count last
+  /// (placeChunks).
+  const std::vector<uint64_t> &kernelChunks() const { return chunkBegin_; }
 
 private:
   Status fail(Status s, std::string message);
@@ -191,6 +194,13 @@ private:
   void applyOrder(const std::vector<uint32_t> &order);
   void resortMorton();
   void removeOutsideBox();
+  /// Places the kernel chunks of the current lists (chunkBegin_): by work, at multiples of
+  /// chunkGranule(), as many as the plan's chunk size gives, rounded up to an even count
+  /// (docs/performance.md "Chunks placed by work").
+  void placeChunks();
+  /// The particle index every kernel chunk starts at a multiple of; a chunk's ledger and
+  /// guard slot is its begin / granule (KernelConfig::chunkSize).
+  uint64_t chunkGranule() const;
   Status stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces, vbox_chunk_kernel integrate);
   /// Restore the last good state and stop with the message for the failure in step `badStep`.
   Status guardFailure(int64_t code, int64_t particle, const DeepContact &contact, uint64_t badStep);
@@ -230,8 +240,9 @@ private:
   double skin_ = 0.0; ///< Verlet skin of the current lists, m
   bool edited_ = false;
   std::string error_;
-  std::vector<double> chunkLedger_;
-  std::vector<int64_t> chunkStatus_;
+  std::vector<uint64_t> chunkBegin_; ///< kernel chunk c is [chunkBegin_[c], chunkBegin_[c + 1])
+  std::vector<double> chunkLedger_;   ///< VBOX_LEDGER_SLOTS per granule, written at chunk starts
+  std::vector<int64_t> chunkStatus_;  ///< 2 per granule, as chunkLedger_
   double previousKinetic_ = 0.0;
   uint64_t kineticGrowthSteps_ = 0;
   uint64_t deepTracking_ = 0; ///< steps of deep-contact tracking left

@@ -73,7 +73,7 @@ enum {
 typedef struct vbox_kernel_config {
   uint32_t features;
   uint32_t hertzWallMode;  /* VBOX_HERTZ_WALL_* */
-  uint64_t chunkSize;      /* particles per chunk; chunk index = begin / chunkSize */
+  uint64_t chunkSize;      /* chunks start at multiples of it; chunk index = begin / chunkSize */
   double dt;               /* s */
   double gx, gy;           /* m/s^2 */
   double fric, damp;       /* uniform material: friction coefficient, local damping */
@@ -160,8 +160,8 @@ typedef struct vbox_kernel_view {
   double *wallFs;                          /* shear history per ball-wall entry */
   double *wallFx, *wallFy, *wallM;         /* force and moment on the ball */
 
-  double *chunkLedger;                     /* VBOX_LEDGER_SLOTS per chunk */
-  int64_t *chunkStatus;                    /* 2 per chunk: guard code, particle index */
+  double *chunkLedger;                     /* VBOX_LEDGER_SLOTS per chunk index */
+  int64_t *chunkStatus;                    /* 2 per chunk index: guard code, particle index */
 
   /* Owner of every pair entry, so the force kernel runs one flat loop over a chunk's pairs: */
   const uint32_t *pairI;                   /* the row i (body A) of pair entry k */

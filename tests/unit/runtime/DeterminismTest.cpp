@@ -60,5 +60,31 @@ TEST(Determinism, OneVersusTwoThreadsBitForBit) {
   }
 }
 
+// The kernel chunks (World::placeChunks): whole gather blocks, an even count, and the two
+// halves (a thread's share on two) of equal work to within a block; the work counted is 2 per
+// particle and 3 per pair or wall entry of its rows.
+TEST(Determinism, KernelChunksAreWholeBlocksOfEvenCountAndEqualHalves) {
+  ExecutionPlan plan;
+  plan.threads = 1;
+  World w;
+  settlingScene(w, plan);
+  ASSERT_EQ(w.cycle(800), Status::Ok) << w.lastError();
+  const std::vector<uint64_t> &c = w.kernelChunks();
+  const uint64_t n = w.particles().size();
+  ASSERT_EQ(n, 5000u);
+  ASSERT_EQ(c.size(), 7u) << "5,000 particles in chunks of 1,024: 5, rounded up to 6";
+  EXPECT_EQ(c.front(), 0u);
+  EXPECT_EQ(c.back(), n);
+  for (std::size_t k = 1; k + 1 < c.size(); ++k) {
+    EXPECT_EQ(c[k] % VBOX_GATHER_BLOCK, 0u) << "chunk " << k;
+    EXPECT_LT(c[k - 1], c[k]);
+  }
+  const VerletList &l = w.neighbours();
+  auto workBefore = [&](uint64_t i) { return 2 * i + 3 * (uint64_t{l.pairOffset[i]} + l.wallOffset[i]); };
+  const uint64_t total = workBefore(n), half = workBefore(c[3]);
+  const uint64_t blockWork = workBefore(c[3] + VBOX_GATHER_BLOCK) - half;
+  EXPECT_LE(half > total / 2 ? half - total / 2 : total / 2 - half, blockWork);
+}
+
 } // namespace
 } // namespace vbox::test

@@ -68,6 +68,37 @@ TEST(Restore, ResumedRunIsBitIdentical) {
   EXPECT_EQ(a.ledger().residual(), b.ledger().residual());
 }
 
+// Chunks placed by work (World::placeChunks) come from the restored lists: the same chunks,
+// so the same ledger bits, on 2 threads before and 1 thread after the restore.
+TEST(Restore, RestoredListsGiveTheSameKernelChunksAndLedgerBits) {
+  ExecutionPlan two;
+  two.threads = 2;
+  two.chunkSize = 100; // chunks start at multiples of 4 (and cut the gather's blocks)
+  World a;
+  a.setPlan(two);
+  pushedPile(a);
+  ASSERT_EQ(a.cycle(1500), Status::Ok) << a.lastError();
+  ASSERT_FALSE(a.listsDirty());
+  ExecutionPlan one = two;
+  one.threads = 1;
+  World b;
+  b.setPlan(one);
+  ASSERT_EQ(b.restore(stateOf(a)), Status::Ok) << b.lastError();
+  EXPECT_EQ(b.kernelChunks(), a.kernelChunks());
+  EXPECT_EQ(a.kernelChunks().size(), 5u) << "400 particles in chunks of 100";
+  ASSERT_EQ(a.cycle(1500), Status::Ok) << a.lastError();
+  ASSERT_EQ(b.cycle(1500), Status::Ok) << b.lastError();
+  EXPECT_EQ(b.kernelChunks(), a.kernelChunks());
+  const ParticleStore &pa = a.particles(), &pb = b.particles();
+  ASSERT_EQ(pa.size(), pb.size());
+  EXPECT_EQ(std::memcmp(pa.x.data(), pb.x.data(), pa.size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(pa.vy.data(), pb.vy.data(), pa.size() * sizeof(double)), 0);
+  EXPECT_EQ(a.ledger().kinetic, b.ledger().kinetic);
+  EXPECT_EQ(a.ledger().bondStrain, b.ledger().bondStrain);
+  EXPECT_EQ(a.ledger().damping, b.ledger().damping);
+  EXPECT_EQ(a.ledger().residual(), b.ledger().residual());
+}
+
 TEST(Restore, InconsistentStateIsRefused) {
   World a;
   pushedPile(a);
