@@ -174,8 +174,34 @@ struct UnbondedOutputs {
   double addStrain[kPairBlock], addSlip[kPairBlock];
 };
 
-// Pairs k0 .. k0 + kPairBlock - 1; past kEnd the block repeats pair kEnd - 1, so the loop has a
-// fixed trip count (those slots are never read). kUniformHertz: one Hertz material for all
+// The pair arrays the block reads, from its first pair on: the list's own where the block is
+// full, so they are vector loads (a clamped index made them gathers), else a copy in which
+// the slots past the chunk's last pair repeat it, so the loop keeps its fixed trip count
+// (those slots are never read).
+struct BlockPairs {
+  const uint32_t *i, *j;
+  const double *fs;
+};
+
+struct BlockPairsTail {
+  uint32_t i[kPairBlock], j[kPairBlock];
+  double fs[kPairBlock];
+};
+
+inline BlockPairs blockPairs(const KernelView *v, uint32_t k0, uint32_t kEnd,
+                             BlockPairsTail &tail) {
+  if (kEnd - k0 >= kPairBlock)
+    return {v->pairI + k0, v->pairJ + k0, v->pairFs + k0};
+  for (uint32_t t = 0; t < kPairBlock; ++t) {
+    uint32_t k = k0 + t < kEnd ? k0 + t : kEnd - 1;
+    tail.i[t] = v->pairI[k];
+    tail.j[t] = v->pairJ[k];
+    tail.fs[t] = v->pairFs[k];
+  }
+  return {tail.i, tail.j, tail.fs};
+}
+
+// Pairs k0 .. k0 + kPairBlock - 1, read through pr (blockPairs). kUniformHertz: one Hertz material for all
 // (the config's), so the material is constant and the linear law absent. kOutputs: the block
 // also fills an unbonded pair's outputs, for the scalar pass to store as they are; without it
 // the scalar pass builds every pair's outputs from the law (pairForceWithBonds). pairRows
@@ -183,19 +209,16 @@ struct UnbondedOutputs {
 template <bool kUniformHertz, bool kOutputs>
 __attribute__((always_inline)) inline void pairBlock(const KernelConfig *cfg,
                                                      const KernelView *v,
-                                                     const UniformHertz &uh, uint32_t k0,
-                                                     uint32_t kEnd, PairBlock &p,
-                                                     UnbondedOutputs &out) {
+                                                     const UniformHertz &uh, BlockPairs pr,
+                                                     PairBlock &p, UnbondedOutputs &out) {
   const bool ledgerOn = (cfg->features & VBOX_FEAT_LEDGER) != 0;
   // Which law each pair takes, widened to 64 bits first: a byte in the loop below would make
   // g++ pick 32 pairs per vector iteration and give up.
   uint64_t hertzPair[kPairBlock];
   if (!kUniformHertz)
-    for (uint32_t t = 0; t < kPairBlock; ++t) {
-      uint32_t k = k0 + t < kEnd ? k0 + t : kEnd - 1;
-      hertzPair[t] = useHertz(cfg, materialOf(cfg, v, v->pairI[k]).model,
-                              materialOf(cfg, v, v->pairJ[k]).model);
-    }
+    for (uint32_t t = 0; t < kPairBlock; ++t)
+      hertzPair[t] =
+          useHertz(cfg, materialOf(cfg, v, pr.i[t]).model, materialOf(cfg, v, pr.j[t]).model);
   // Two vectors of pairs per iteration, as g++ does: their latency chains (gathers, square
   // root, division) overlap. The bitcode's loops carry llvm.loop.unroll.disable (from
   // -fno-unroll-loops, EmbedBitcode.cmake), which also stops clang's vectoriser from
@@ -204,8 +227,7 @@ __attribute__((always_inline)) inline void pairBlock(const KernelConfig *cfg,
 #pragma clang loop interleave_count(2)
 #endif
   for (uint32_t t = 0; t < kPairBlock; ++t) {
-    uint32_t k = k0 + t < kEnd ? k0 + t : kEnd - 1;
-    uint32_t i = v->pairI[k], j = v->pairJ[k];
+    uint32_t i = pr.i[t], j = pr.j[t];
     double rA = v->radius[i], rB = v->radius[j];
     double dx = v->x[j] - v->x[i], dy = v->y[j] - v->y[i];
     double d2 = dx * dx + dy * dy;
@@ -234,7 +256,7 @@ __attribute__((always_inline)) inline void pairBlock(const KernelConfig *cfg,
       cHertz = hertzMindlin(h, hertzRadiusBallBall(rA, rB, d * inv), U);
     ContactStiffness cLinear = linearSpring(kn, ksLinear, U);
     ContactStiffness c = {hertz ? cHertz.fn : cLinear.fn, hertz ? cHertz.ks : cLinear.ks};
-    double fsOld = v->pairFs[k];
+    double fsOld = pr.fs[t];
     double fsTrial = shearIncrement(fsOld, c.ks, dUs);
     double limit = mu * c.fn;
     double fsSlid = coulombLimit(fsTrial, limit);
@@ -442,9 +464,10 @@ VBOX_PAIR_ROWS_LINKAGE void pairRows(const KernelConfig *config, KernelView *vie
   double fx = 0.0, fy = 0.0, m = 0.0;
   PairBlock p;
   UnbondedOutputs unbonded;
+  BlockPairsTail tail;
   const uint32_t kEnd = v->pairOffset[end];
   for (uint32_t k0 = v->pairOffset[begin]; k0 < kEnd; k0 += kPairBlock) {
-    pairBlock<kUniformHertz, kOutputs>(cfg, v, uh, k0, kEnd, p, unbonded);
+    pairBlock<kUniformHertz, kOutputs>(cfg, v, uh, blockPairs(v, k0, kEnd, tail), p, unbonded);
     const uint32_t tEnd = kEnd - k0 < kPairBlock ? kEnd - k0 : kPairBlock;
     for (uint32_t t = 0; t < tEnd; ++t) {
       uint32_t k = k0 + t, i = v->pairI[k];
