@@ -10,10 +10,10 @@ namespace vbox {
 /// gravity, v the latest velocity v^{n-1/2} (§6).
 inline double localDampingForce(double alpha, double force, double velocity) {
   double mag = alpha * fabs(force);
-  // -sign(v) as an exact -1, 0 or +1 and a multiply, not nested branches: the sign of v
-  // flips at random between particles. (Equal to the branches for any finite force.)
-  double minusSign = static_cast<double>(velocity < 0.0) - static_cast<double>(velocity > 0.0);
-  return mag * minusSign;
+  // mag * -sign(v) without a branch (the sign of v flips at random between particles) and
+  // without building -sign(v) as a number: mag (>= +0, alpha is in [0, 1)) with the sign of
+  // -v, or +0 where v is 0. The same value as the product for any finite force.
+  return ((velocity < 0.0) | (velocity > 0.0)) ? copysign(mag, -velocity) : 0.0;
 }
 
 } // namespace vbox

@@ -146,12 +146,15 @@ inline unsigned updateBlock(const KernelConfig config, uint64_t b, uint64_t coun
   const KernelConfig *cfg = &config;
   // The flags widened to 64 bits first: a byte in the loop below would make g++ pick 32
   // particles per vector iteration (one byte vector), which spills.
-  // Without FIXITIES the flags are 0 whatever was stored: the mask says so to a compiler that
-  // knows the config (the specialised kernel then has no fixed-DOF selects; it did not see
-  // through the stored zeros), and costs g++'s generic kernel one AND per vector.
-  const uint64_t fixMask = (cfg->features & VBOX_FEAT_FIXITIES) ? ~uint64_t{0} : uint64_t{0};
-  for (uint64_t k = 0; k < count; ++k)
-    t.fixFlags[k] = pfix[b + k];
+  // Without FIXITIES every DOF is free whatever was stored, and the flags are neither widened
+  // nor read: a compiler that knows the config then drops the fixed-DOF selects and the
+  // widening loop (the specialised kernel saw through neither the stored zeros nor a mask
+  // on them, and kept the loop's stores, which nothing read); g++'s generic kernel tests the
+  // feature once per block.
+  const bool hasFixities = (cfg->features & VBOX_FEAT_FIXITIES) != 0;
+  if (hasFixities)
+    for (uint64_t k = 0; k < count; ++k)
+      t.fixFlags[k] = pfix[b + k];
   unsigned notFinite = 0u;
   for (uint64_t k = 0; k < count; ++k) {
     uint64_t i = b + k;
@@ -166,7 +169,7 @@ inline unsigned updateBlock(const KernelConfig config, uint64_t b, uint64_t coun
     pfx[i] = fx;
     pfy[i] = fy;
 
-    uint64_t fix = t.fixFlags[k] & fixMask;
+    uint64_t fix = hasFixities ? t.fixFlags[k] : uint64_t{0};
     // An unconditional load (the array has n entries) and a select: g++ does not vectorise
     // a load under a condition here.
     double dampI = pdamp[i];

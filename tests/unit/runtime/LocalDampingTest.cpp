@@ -14,6 +14,16 @@ TEST(LocalDamping, ForceSign) {
   EXPECT_EQ(localDampingForce(0.4, 10.0, 0.0), 0.0);
 }
 
+// The signed zeros of alpha |F| * -sign(v): -0 against a positive velocity, +0 against a
+// negative one, +0 at rest (either zero), as the product gives them.
+TEST(LocalDamping, SignedZeros) {
+  EXPECT_TRUE(std::signbit(localDampingForce(0.4, 0.0, 2.0)));
+  EXPECT_TRUE(std::signbit(localDampingForce(0.0, 10.0, 2.0)));
+  EXPECT_FALSE(std::signbit(localDampingForce(0.4, 0.0, -2.0)));
+  EXPECT_FALSE(std::signbit(localDampingForce(0.4, 10.0, -0.0)));
+  EXPECT_EQ(localDampingForce(0.4, -10.0, -0.0), 0.0);
+}
+
 double firstMaxOverlap(double alpha) {
   World w;
   EXPECT_EQ(w.createWall(0, -10.0, 0.0, 10.0, 0.0, 1e7, 1e7, 0.0), Status::Ok);
