@@ -212,6 +212,11 @@ __attribute__((always_inline)) inline void pairBlock(const KernelConfig *cfg,
                                                      const UniformHertz &uh, BlockPairs pr,
                                                      PairBlock &p, UnbondedOutputs &out) {
   const bool ledgerOn = (cfg->features & VBOX_FEAT_LEDGER) != 0;
+  // Only what the scalar pass reads is stored: without bonds the flags (the outputs are in
+  // out), with bonds also the frame, the increments and the law, and a contact bond's inputs
+  // only in a scene with contact bonds. The compilers keep a store nobody reads: they cannot
+  // tell that the pass's loads of other fields never read it.
+  const bool contactBondInputs = !kOutputs && (cfg->features & VBOX_FEAT_CONTACT_BONDS) != 0;
   // Which law each pair takes, widened to 64 bits first: a byte in the loop below would make
   // g++ pick 32 pairs per vector iteration and give up.
   uint64_t hertzPair[kPairBlock];
@@ -279,22 +284,26 @@ __attribute__((always_inline)) inline void pairBlock(const KernelConfig *cfg,
     double bondMoment = 0.0;
     double fx = fn * nx + fs * -ny, fy = fn * ny + fs * nx;
     double mb = -leverB * fs + bondMoment, ma = -leverA * fs - bondMoment;
-    p.nx[t] = nx;
-    p.ny[t] = ny;
-    p.U[t] = U;
-    p.dU[t] = dU;
-    p.dUs[t] = dUs;
-    p.dTheta[t] = (v->spin[j] - v->spin[i]) * cfg->dt;
-    p.leverA[t] = leverA;
-    p.leverB[t] = leverB;
-    p.mu[t] = mu;
-    p.lawFn[t] = c.fn;
-    p.lawKs[t] = c.ks;
-    p.fsTrial[t] = fsTrial;
-    p.fn[t] = fn;
-    p.fs[t] = fs;
-    p.strain[t] = strain;
-    p.slip[t] = slip;
+    if (!kOutputs) {
+      p.nx[t] = nx;
+      p.ny[t] = ny;
+      p.dU[t] = dU;
+      p.dUs[t] = dUs;
+      p.dTheta[t] = (v->spin[j] - v->spin[i]) * cfg->dt;
+      p.leverA[t] = leverA;
+      p.leverB[t] = leverB;
+      p.fn[t] = fn;
+      p.fs[t] = fs;
+      p.strain[t] = strain;
+      p.slip[t] = slip;
+    }
+    if (contactBondInputs) {
+      p.U[t] = U;
+      p.mu[t] = mu;
+      p.lawFn[t] = c.fn;
+      p.lawKs[t] = c.ks;
+      p.fsTrial[t] = fsTrial;
+    }
     if (kOutputs) {
       out.fs[t] = apart ? 0.0 : fs;
       out.fx[t] = apart ? 0.0 : fx;
