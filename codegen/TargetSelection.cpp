@@ -81,11 +81,17 @@ void retargetModule(llvm::Module &module, const llvm::TargetMachine &machine) {
   module.setDataLayout(machine.createDataLayout());
   const std::string cpu = machine.getTargetCPU().str();
   const std::string features = machine.getTargetFeatureString().str();
+  // LLVM's x86 tuning vectorises at 256 bits even where AVX-512 exists; the kernels' blocks
+  // run faster at 512 on the host this was measured on (docs/performance.md, "The pair
+  // block's own loads"): the same operations per lane, so the same bits.
+  const bool wide = machine.getMCSubtargetInfo()->checkFeatures("+avx512f");
   for (llvm::Function &function : module) {
     if (function.isDeclaration())
       continue;
     function.addFnAttr("target-cpu", cpu);
     function.addFnAttr("tune-cpu", cpu);
+    if (wide)
+      function.addFnAttr("prefer-vector-width", "512");
     if (features.empty())
       function.removeFnAttr("target-features");
     else

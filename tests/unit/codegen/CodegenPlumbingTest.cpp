@@ -212,6 +212,21 @@ TEST(Target, RejectsAnUnknownCpu) {
             std::string::npos);
 }
 
+TEST(Target, VectorisesAt512BitsWhereTheCpuHasAvx512) {
+  for (const auto &[cpu, wide] : {std::pair{"skylake-avx512", true}, std::pair{"x86-64-v3", false}}) {
+    auto machine = unwrap(createTargetMachine(unwrap(chooseTarget(cpu))));
+    llvm::LLVMContext context;
+    llvm::Module module("width", context);
+    auto *type = llvm::FunctionType::get(llvm::Type::getVoidTy(context), false);
+    auto *function = llvm::Function::Create(type, llvm::GlobalValue::ExternalLinkage, "f", module);
+    llvm::IRBuilder<>(llvm::BasicBlock::Create(context, "entry", function)).CreateRetVoid();
+    retargetModule(module, *machine);
+    EXPECT_EQ(function->getFnAttribute("prefer-vector-width").getValueAsString(),
+              wide ? "512" : "")
+        << cpu;
+  }
+}
+
 /// JIT-compiles the specialised fixture for the host and runs it over `particles`.
 void runJitted(const SpringConfig &config, Particles &particles) {
   const TargetChoice host = unwrap(chooseTarget(""));
