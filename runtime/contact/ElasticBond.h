@@ -20,19 +20,20 @@ inline void elasticBondSection(bool slab, double rbar, double *area, double *ine
   }
 }
 
-/// The compliances 1/knA, 1/ksA, 1/knI of bond b (0 for a zero spring), kept for the strain
-/// energy so that the step needs no division.
-inline void elasticBondCompliances(vbox_bond *b) {
+/// The compliances 1/knA, 1/ksA, 1/knI of bond parameters b (0 for a zero spring), kept for the
+/// strain energy so that the step needs no division.
+inline void elasticBondCompliances(vbox_bond_params *b) {
   b->cn = b->knA > 0.0 ? 1.0 / b->knA : 0.0;
   b->cs = b->ksA > 0.0 ? 1.0 / b->ksA : 0.0;
   b->cb = b->knI > 0.0 ? 1.0 / b->knI : 0.0;
 }
 
-/// Fill the springs of bond b (section in its cold record c) between radii rA, rB (§8.2):
+/// Fill the springs of bond parameters b (section in the bond's cold record c) between radii rA,
+/// rB (§8.2):
 /// kn = Eb/(RA+RB), ks = Gb/(RA+RB), normal kn A, shear ks A, bending kn I; rbar = min(RA, RB)
 /// (lambda = 1).
-inline void elasticBondSprings(vbox_bond *b, vbox_bond_cold *c, bool slab, double rA, double rB,
-                               double eb, double gb) {
+inline void elasticBondSprings(vbox_bond_params *b, vbox_bond_cold *c, bool slab, double rA,
+                               double rB, double eb, double gb) {
   c->rbar = rA < rB ? rA : rB;
   elasticBondSection(slab, c->rbar, &c->area, &c->inertia);
   double knBar = eb / (rA + rB);
@@ -43,10 +44,11 @@ inline void elasticBondSprings(vbox_bond *b, vbox_bond_cold *c, bool slab, doubl
   elasticBondCompliances(b);
 }
 
-/// Strengths sigma_c, tau_c (Pa) of bond b (kept in its cold record c), also kept as forces
-/// over its section so that the breakage test needs no division:
+/// Strengths sigma_c, tau_c (Pa) of a bond (kept in its cold record c), also kept as forces
+/// over its section in its parameters b so that the breakage test needs no division:
 /// sigma_max >= sigma_c  <=>  -Fn + |M| A Rb / I >= sigma_c A.
-inline void elasticBondStrengths(vbox_bond *b, vbox_bond_cold *c, double sigc, double tauc) {
+inline void elasticBondStrengths(vbox_bond_params *b, vbox_bond_cold *c, double sigc,
+                                 double tauc) {
   c->sigc = sigc;
   c->tauc = tauc;
   b->fnLimit = sigc * c->area;
@@ -55,22 +57,23 @@ inline void elasticBondStrengths(vbox_bond *b, vbox_bond_cold *c, double sigc, d
 }
 
 /// Strain energy 1/2 [Fn^2/(kn A) + Fs^2/(ks A) + M^2/(kn I)] (§10), with the compliances
-/// stored at creation (no division per step).
-inline double elasticBondStrain(const vbox_bond *b) {
-  return 0.5 * (b->fn * b->fn * b->cn + b->fs * b->fs * b->cs + b->m * b->m * b->cb);
+/// stored at creation in its parameters p (no division per step).
+inline double elasticBondStrain(const vbox_bond *b, const vbox_bond_params *p) {
+  return 0.5 * (b->fn * b->fn * p->cn + b->fs * b->fs * p->cs + b->m * b->m * p->cb);
 }
 
-/// One step (§8.3-§8.4): Fn += kn A dU, Fs -= ks A dUs, M -= kn I dTheta; then break if
+/// One step of bond b with parameters p (§8.3-§8.4): Fn += kn A dU, Fs -= ks A dUs, M -= kn I dTheta; then break if
 /// sigma_max = -Fn/A + |M| Rb / I >= sigma_c or tau_max = |Fs|/A >= tau_c (>= so zero
 /// strengths break at the first load), both multiplied by A (elasticBondStrengths).
 /// Returns true when the bond broke this step; its forces are then zero. The test that the
 /// bond carries load comes second: it decides only for a zero strength (an unloaded bond never
 /// reaches a positive limit), so an intact bond's step skips it.
-inline bool elasticBondStep(vbox_bond *b, double dU, double dUs, double dTheta) {
-  b->fn += b->knA * dU;
-  b->fs -= b->ksA * dUs;
-  b->m -= b->knI * dTheta;
-  if ((-b->fn + fabs(b->m) * b->bendArm >= b->fnLimit || fabs(b->fs) >= b->fsLimit) &&
+inline bool elasticBondStep(vbox_bond *b, const vbox_bond_params *p, double dU, double dUs,
+                            double dTheta) {
+  b->fn += p->knA * dU;
+  b->fs -= p->ksA * dUs;
+  b->m -= p->knI * dTheta;
+  if ((-b->fn + fabs(b->m) * p->bendArm >= p->fnLimit || fabs(b->fs) >= p->fsLimit) &&
       (b->fn != 0.0 || b->fs != 0.0 || b->m != 0.0)) {
     b->fn = 0.0;
     b->fs = 0.0;

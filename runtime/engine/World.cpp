@@ -282,7 +282,7 @@ std::vector<stability::StiffnessSum> World::stiffnessSums() const {
       double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i];
       double u = p_.radius[i] + p_.radius[j] - std::sqrt(dx * dx + dy * dy);
       int32_t b = list_.pairBond[k];
-      const BondState *bond = b >= 0 && !bonds_.hot[b].broken ? &bonds_.hot[b] : nullptr;
+      const BondParams *bond = b >= 0 && !bonds_.hot[b].broken ? &bonds_.paramsOf(b) : nullptr;
       if (u <= 0.0 && !bond)
         continue;
       stability::PackBond packBond;
@@ -403,7 +403,7 @@ Status World::setBondSection(int slab) {
 // --- bonds -------------------------------------------------------------------------------
 
 // The one-sided creation rule of PHYSICS §7.2: bond A-B iff d <= (RA + RB) rext + tolerate,
-// both balls selected, ball-ball only. make(hot, cold) fills the parameters.
+// both balls selected, ball-ball only. make(table, k) fills the parameters of the table's bond k.
 template <typename MakeBond>
 Status World::createBonds(const Selection &sel, double tolerate, double rext, MakeBond &&make) {
   if (!finite(tolerate) || tolerate < 0.0 || !finite(rext) || rext <= 0.0)
@@ -434,8 +434,8 @@ Status World::createBonds(const Selection &sel, double tolerate, double rext, Ma
           int64_t b = bonds_.find(i, j);
           if (b < 0)
             fresh.append(i, j);
-          Status s = b >= 0 ? make(bonds_.hot[b], bonds_.cold[b])
-                            : make(fresh.hot.back(), fresh.cold.back());
+          Status s = b >= 0 ? make(bonds_, static_cast<std::size_t>(b))
+                            : make(fresh, fresh.size() - 1);
           if (s != Status::Ok)
             return s;
         }
@@ -451,15 +451,17 @@ Status World::createContactBonds(const Selection &sel, double fnc, double fsc, d
                                  double rext) {
   if (!finite(fnc) || !finite(fsc) || fnc < 0.0 || fsc < 0.0)
     return fail(Status::InvalidInput, "N_BOND and S_BOND must be finite forces >= 0 N");
-  return createBonds(sel, tolerate, rext, [&](BondState &b, BondCold &c) {
+  return createBonds(sel, tolerate, rext, [&](BondTable &t, std::size_t k) {
+    const BondCold &c = t.cold[k];
     if (p_.model[c.a] == VBOX_MODEL_HERTZ || p_.model[c.b] == VBOX_MODEL_HERTZ)
       return fail(Status::InvalidInput,
                   "contact bonds (N_BOND/S_BOND) need the linear model; the Hertz model "
                   "carries no tension (PHYSICS.md 5.4): use EBMOD/GBMOD elastic bonds");
-    if (b.kind != VBOX_BOND_CONTACT || b.broken)
-      resetBond(b, c, VBOX_BOND_CONTACT);
-    b.fnc = fnc;
-    b.fsc = fsc;
+    BondParams &law = t.kind(k) != VBOX_BOND_CONTACT || t.hot[k].broken
+                          ? t.reset(k, VBOX_BOND_CONTACT)
+                          : t.ownParams(k);
+    law.fnc = fnc;
+    law.fsc = fsc;
     return Status::Ok;
   });
 }
@@ -474,11 +476,13 @@ Status World::createElasticBonds(const Selection &sel, double eb, double gb, dou
   if (setFric && (!finite(fric) || fric < 0.0))
     return fail(Status::InvalidInput, "FRIC must be >= 0");
   bool slab = params_.bondSlab < 0 ? params_.disk : params_.bondSlab == 1;
-  Status s = createBonds(sel, tolerate, rext, [&](BondState &b, BondCold &c) {
-    if (b.kind != VBOX_BOND_ELASTIC || b.broken)
-      resetBond(b, c, VBOX_BOND_ELASTIC);
-    elasticBondSprings(&b, &c, slab, p_.radius[c.a], p_.radius[c.b], eb, gb);
-    elasticBondStrengths(&b, &c, sigc, tauc);
+  Status s = createBonds(sel, tolerate, rext, [&](BondTable &t, std::size_t k) {
+    BondParams &law = t.kind(k) != VBOX_BOND_ELASTIC || t.hot[k].broken
+                          ? t.reset(k, VBOX_BOND_ELASTIC)
+                          : t.ownParams(k);
+    BondCold &c = t.cold[k];
+    elasticBondSprings(&law, &c, slab, p_.radius[c.a], p_.radius[c.b], eb, gb);
+    elasticBondStrengths(&law, &c, sigc, tauc);
     return Status::Ok;
   });
   if (s == Status::Ok && setFric)
@@ -545,9 +549,9 @@ uint32_t World::features() const {
   }
   if (uniform)
     f |= VBOX_FEAT_UNIFORM_MATERIAL;
-  for (const BondState &b : bonds_.hot)
-    if (!b.broken)
-      f |= b.kind == VBOX_BOND_CONTACT ? VBOX_FEAT_CONTACT_BONDS : VBOX_FEAT_ELASTIC_BONDS;
+  for (std::size_t k = 0; k < bonds_.size(); ++k)
+    if (!bonds_.hot[k].broken)
+      f |= bonds_.kind(k) == VBOX_BOND_CONTACT ? VBOX_FEAT_CONTACT_BONDS : VBOX_FEAT_ELASTIC_BONDS;
   return f;
 }
 
@@ -918,6 +922,8 @@ Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
   v.inPair = list_.inPair.data();
   v.bonds = bonds_.hot.data();
   v.nBonds = bonds_.size();
+  v.bondParams = bonds_.params.data();
+  v.bondParamsByBond = bonds_.paramsByBond;
   v.walls = walls_.segments().data();
   v.nWalls = static_cast<uint32_t>(walls_.size());
   v.wallOffset = list_.wallOffset.data();

@@ -93,14 +93,23 @@ typedef struct vbox_wall_segment {
   int32_t partner2;        /* index of another wall sharing node P2, or -1 */
 } vbox_wall_segment;
 
-/* A bond is two records with the same index (docs/performance.md "Bond hot/cold split"):
- * vbox_bond, what the step reads and writes for every intact bond (104 bytes, streamed in pair
- * order; a contact bond's fields are its first 24), and vbox_bond_cold, what the step never
- * reads. A bond is one kind, so the contact bond's strengths share their slots with the elastic
- * bond's limits: both are the bond's tensile and shear strengths as forces. */
+/* A bond is two records with the same index (docs/performance.md "Bond hot/cold split") and a
+ * third it shares: vbox_bond, what the step reads and writes for every intact bond (32 bytes,
+ * streamed in pair order), vbox_bond_cold, what the step never reads, and its parameters
+ * vbox_bond_params, which depend only on the two radii and the bond material, so that a scene
+ * has few distinct ones (docs/performance.md "Bond parameters shared"). */
 typedef struct vbox_bond {
-  uint32_t kind;           /* VBOX_BOND_* */
   uint32_t broken;         /* 0 intact, 1 broken */
+  uint32_t params;         /* index of its vbox_bond_params (vbox_kernel_view.bondParams) */
+  double fn, fs, m;        /* elastic bond force (compression positive), shear force, moment */
+} vbox_bond;
+
+/* The kind, strengths and springs of a bond. A bond is one kind, so the contact bond's strengths
+ * share their slots with the elastic bond's limits: both are the bond's tensile and shear
+ * strengths as forces. Bonds with bit-identical parameters share one record. */
+typedef struct vbox_bond_params {
+  uint32_t kind;           /* VBOX_BOND_* */
+  uint32_t reserved;       /* 0 */
   union {
     double fnc;            /* contact bond: tensile strength N_BOND, N (§7) */
     double fnLimit;        /* elastic bond: sigc A, N */
@@ -111,9 +120,8 @@ typedef struct vbox_bond {
   };
   double bendArm;          /* A rbar / I, 1/m: moment to equivalent normal force */
   double knA, ksA, knI;    /* elastic bond springs: N/m, N/m, N m/rad (§8.2) */
-  double fn, fs, m;        /* elastic bond force (compression positive), shear force, moment */
   double cn, cs, cb;       /* compliances 1/knA, 1/ksA, 1/knI (0 for a zero spring), for energy */
-} vbox_bond;
+} vbox_bond_params;
 
 /* The rest of bond k: its particles a < b (indices into the store at the current ordering)
  * and the section and strengths an elastic bond was made from. */
@@ -178,6 +186,11 @@ typedef struct vbox_kernel_view {
   /* Block b's incoming entries (inPair[inOffset[b B], inOffset[min(n, (b + 1) B)])) in the
    * gather order: particle after particle as inByCount lists them, each one's in pair order. */
   const uint32_t *inPairByCount;
+
+  /* The bonds' shared parameters: bond k's are bondParams[bonds[k].params]. */
+  const vbox_bond_params *bondParams;
+  /* 1 when every bond has its own, bond k's at bondParams[k] (BondTable::paramsByBond). */
+  uint32_t bondParamsByBond;
 } vbox_kernel_view;
 
 typedef void (*vbox_chunk_kernel)(const vbox_kernel_config *cfg, vbox_kernel_view *view,
@@ -199,6 +212,7 @@ using KernelView = ::vbox_kernel_view;
 using WallSegment = ::vbox_wall_segment;
 using BondState = ::vbox_bond;
 using BondCold = ::vbox_bond_cold;
+using BondParams = ::vbox_bond_params;
 } // namespace vbox
 #endif
 

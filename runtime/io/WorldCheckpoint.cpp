@@ -29,36 +29,46 @@ struct ByteColumn {
 constexpr ByteColumn kParticleBytes[] = {
     {"model", &ParticleStore::model}, {"colour", &ParticleStore::colour}, {"fixFlags", &ParticleStore::fixFlags}};
 
-/// A column of the bond table: a field of the step's record (hot) or of the cold one.
+/// A column of the bond table: a field of the step's record (hot), of the cold one or of the
+/// bond's parameters (the file has one row per bond, whether or not bonds share parameters).
 /// `contactOnly` marks the contact strengths, whose slots an elastic bond uses for its limits;
 /// the file keeps 0 there for an elastic bond, whose limits restore derives (restoreBonds).
 template <typename T> struct BondColumn {
   const char *name;
   T BondState::*hot;
   T BondCold::*cold;
+  T BondParams::*law;
   bool contactOnly;
 };
-constexpr BondColumn<std::uint32_t> kBondInts[] = {{"a", nullptr, &BondCold::a, false},
-                                                   {"b", nullptr, &BondCold::b, false},
-                                                   {"kind", &BondState::kind, nullptr, false},
-                                                   {"broken", &BondState::broken, nullptr, false}};
+constexpr BondColumn<std::uint32_t> kBondInts[] = {
+    {"a", nullptr, &BondCold::a, nullptr, false},
+    {"b", nullptr, &BondCold::b, nullptr, false},
+    {"kind", nullptr, nullptr, &BondParams::kind, false},
+    {"broken", &BondState::broken, nullptr, nullptr, false}};
 constexpr BondColumn<double> kBondDoubles[] = {
-    {"fnc", &BondState::fnc, nullptr, true},          {"fsc", &BondState::fsc, nullptr, true},
-    {"knA", &BondState::knA, nullptr, false},         {"ksA", &BondState::ksA, nullptr, false},
-    {"knI", &BondState::knI, nullptr, false},         {"area", nullptr, &BondCold::area, false},
-    {"inertia", nullptr, &BondCold::inertia, false},  {"rbar", nullptr, &BondCold::rbar, false},
-    {"sigc", nullptr, &BondCold::sigc, false},        {"tauc", nullptr, &BondCold::tauc, false},
-    {"fn", &BondState::fn, nullptr, false},           {"fs", &BondState::fs, nullptr, false},
-    {"m", &BondState::m, nullptr, false}};
+    {"fnc", nullptr, nullptr, &BondParams::fnc, true},
+    {"fsc", nullptr, nullptr, &BondParams::fsc, true},
+    {"knA", nullptr, nullptr, &BondParams::knA, false},
+    {"ksA", nullptr, nullptr, &BondParams::ksA, false},
+    {"knI", nullptr, nullptr, &BondParams::knI, false},
+    {"area", nullptr, &BondCold::area, nullptr, false},
+    {"inertia", nullptr, &BondCold::inertia, nullptr, false},
+    {"rbar", nullptr, &BondCold::rbar, nullptr, false},
+    {"sigc", nullptr, &BondCold::sigc, nullptr, false},
+    {"tauc", nullptr, &BondCold::tauc, nullptr, false},
+    {"fn", &BondState::fn, nullptr, nullptr, false},
+    {"fs", &BondState::fs, nullptr, nullptr, false},
+    {"m", &BondState::m, nullptr, nullptr, false}};
 
-// Column c's field of bond k, in its hot or cold record (const or not, as the table).
+// Column c's field of bond k, in its hot or cold record or its parameters (const or not, as
+// the table).
 template <typename T, typename Table>
 decltype(auto) bondField(const BondColumn<T> &c, Table &t, size_t k) {
-  return c.hot ? (t.hot[k].*c.hot) : (t.cold[k].*c.cold);
+  return c.hot ? (t.hot[k].*c.hot) : c.cold ? (t.cold[k].*c.cold) : (t.params[t.hot[k].params].*c.law);
 }
 // What the SAV stores for it: contact-bond strengths of other kinds are written as 0.
 template <typename T> T bondValue(const BondColumn<T> &c, const BondTable &t, size_t k) {
-  return c.contactOnly && t.hot[k].kind != VBOX_BOND_CONTACT ? T{} : bondField(c, t, k);
+  return c.contactOnly && t.kind(k) != VBOX_BOND_CONTACT ? T{} : bondField(c, t, k);
 }
 
 template <typename T, typename Get> std::vector<T> column(size_t n, Get get) {
@@ -265,6 +275,9 @@ IoStatus restoreBonds(const Checkpoint &c, const std::string &path, BondTable &b
     return IoStatus::failure(path, "the checkpoint has no bond table");
   bonds.hot.assign(t->rows(), BondState{});
   bonds.cold.assign(t->rows(), BondCold{});
+  bonds.params.assign(t->rows(), BondParams{});
+  for (std::size_t k = 0; k < bonds.size(); ++k)
+    bonds.hot[k].params = static_cast<std::uint32_t>(k); // a row's own, shared below
   std::vector<std::uint32_t> u;
   for (const BondColumn<std::uint32_t> &col : kBondInts) {
     if (IoStatus s = t->get(col.name, u, path); !s.ok())
@@ -280,12 +293,13 @@ IoStatus restoreBonds(const Checkpoint &c, const std::string &path, BondTable &b
       bondField(col, bonds, k) = d[k];
   }
   for (std::size_t k = 0; k < bonds.size(); ++k) {
-    BondState &h = bonds.hot[k];
-    if (h.kind != VBOX_BOND_ELASTIC)
+    BondParams &law = bonds.params[k];
+    if (law.kind != VBOX_BOND_ELASTIC)
       continue;
-    elasticBondCompliances(&h);
-    elasticBondStrengths(&h, &bonds.cold[k], bonds.cold[k].sigc, bonds.cold[k].tauc);
+    elasticBondCompliances(&law);
+    elasticBondStrengths(&law, &bonds.cold[k], bonds.cold[k].sigc, bonds.cold[k].tauc);
   }
+  bonds.shareParams();
   return IoStatus::success();
 }
 

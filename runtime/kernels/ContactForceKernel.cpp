@@ -324,16 +324,28 @@ inline OwnSide unbondedPairForce(const KernelConfig *cfg, KernelView *v, uint64_
 }
 
 // The pair loop meets the bonds in table order (BondTable is sorted by (a, b), the pair
-// order), so the record kBondsAhead bonds on is the one a few pairs later: asking for both of
-// its cache lines (a 104-byte record spans two or three) hides the latency the hardware
-// prefetcher leaves on this stream (docs/performance.md, "Bond records fetched ahead"). A
-// prefetch past the table's end is only a hint: it never faults.
+// order), so the record kBondsAhead bonds on is the one a few pairs later: asking for it hides
+// the latency the hardware prefetcher leaves on this stream (docs/performance.md, "Bond
+// records fetched ahead"; a 32-byte record is half a line, so the bonds in a row ask for every
+// line). Where every bond has parameters of its own (bondParamsByBond) they are a second stream
+// in the same order, 80 bytes a bond: both of the lines kBondsAhead records on. A prefetch past
+// the end is only a hint: it never faults.
 constexpr uintptr_t kBondsAhead = 8;
 
-inline void prefetchBondsAhead(const vbox_bond *bond) {
-  uintptr_t ahead = (uintptr_t)bond + kBondsAhead * sizeof(vbox_bond);
-  __builtin_prefetch((const void *)ahead);
-  __builtin_prefetch((const void *)(ahead + 64));
+inline void prefetchBondsAhead(const KernelView *v, const vbox_bond *bond,
+                               const vbox_bond_params *law) {
+  __builtin_prefetch((const void *)(bond + kBondsAhead));
+  if (v->bondParamsByBond) {
+    __builtin_prefetch((const void *)(law + kBondsAhead));
+    __builtin_prefetch((const char *)(law + kBondsAhead) + 64);
+  }
+}
+
+// Bond k's parameters: with one record per bond the k-th, so that their loads need not wait
+// for bond k's record.
+inline const vbox_bond_params *bondParamsOf(const KernelView *v, const vbox_bond *bond) {
+  uint64_t k = v->bondParamsByBond ? (uint64_t)(bond - v->bonds) : bond->params;
+  return v->bondParams + k;
 }
 
 // Pair k of row i (A = i, B = j; n from A to B, s = (-n_y, n_x), §3.1, §3.3-§3.4), slot t of
@@ -345,8 +357,9 @@ __attribute__((always_inline)) inline OwnSide pairForceWithBonds(const KernelCon
                                                                  uint64_t i, uint32_t k,
                                                                  const PairBlock &p, uint32_t t,
                                                                  vbox_bond *bond, Sums &sums) {
+  const vbox_bond_params *law = bond ? bondParamsOf(v, bond) : 0;
   if (bond)
-    prefetchBondsAhead(bond);
+    prefetchBondsAhead(v, bond, law);
   if (!bond && p.apart[t]) {
     if (p.opened[t])
       sums.slip += openedPairRelease(cfg, v, i, k);
@@ -361,12 +374,12 @@ __attribute__((always_inline)) inline OwnSide pairForceWithBonds(const KernelCon
   if (p.runaway[t])
     flagStatus(v, chunk, VBOX_GUARD_OVERLAP, i);
   double fn = p.fn[t], fs = p.fs[t], strain = p.strain[t], slip = p.slip[t];
-  if (bond && bond->kind == VBOX_BOND_CONTACT) {
+  if (bond && law->kind == VBOX_BOND_CONTACT) {
     Material mA = materialOf(cfg, v, i), mB = materialOf(cfg, v, v->pairJ[k]);
     bool hertz = useHertz(cfg, mA.model, mB.model);
     double kn = seriesStiffness(mA.kn, mB.kn), ks = p.lawKs[t];
     double fsTrial = p.fsTrial[t];
-    ContactBondResult r = contactBond(p.lawFn[t], fsTrial, bond->fnc, bond->fsc, p.mu[t]);
+    ContactBondResult r = contactBond(p.lawFn[t], fsTrial, law->fnc, law->fsc, p.mu[t]);
     fn = r.fn;
     fs = r.fs;
     strain = 0.0;
@@ -388,19 +401,20 @@ __attribute__((always_inline)) inline OwnSide pairForceWithBonds(const KernelCon
   v->pairFs[k] = fs;
 
   double bondMoment = 0.0;
-  if ((cfg->features & VBOX_FEAT_ELASTIC_BONDS) && bond && bond->kind == VBOX_BOND_ELASTIC) {
+  if ((cfg->features & VBOX_FEAT_ELASTIC_BONDS) && bond && law->kind == VBOX_BOND_ELASTIC) {
     // The forces before the step, whose strain a break releases: the strain is taken only
     // then (the copy's unused fields fold away).
     const vbox_bond before = *bond;
-    if (elasticBondStep(bond, p.dU[t], p.dUs[t], p.dTheta[t])) {
+    if (elasticBondStep(bond, law, p.dU[t], p.dUs[t], p.dTheta[t])) {
       sums.bondsBroken += 1.0;
-      sums.bondBreak += (cfg->features & VBOX_FEAT_LEDGER) ? elasticBondStrain(&before) : 0.0;
+      sums.bondBreak +=
+          (cfg->features & VBOX_FEAT_LEDGER) ? elasticBondStrain(&before, law) : 0.0;
     } else {
       fn += bond->fn;
       fs += bond->fs;
       bondMoment = bond->m;
       if (cfg->features & VBOX_FEAT_LEDGER)
-        sums.bondStrain += elasticBondStrain(bond);
+        sums.bondStrain += elasticBondStrain(bond, law);
     }
   }
   sums.contactStrain += strain;

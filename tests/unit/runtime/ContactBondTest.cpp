@@ -71,7 +71,7 @@ TEST(ContactBond, CreationRuleAndBreakBySelection) {
   // Re-issuing overwrites strengths instead of adding bonds.
   ASSERT_EQ(w.createContactBonds(all(w), 5.0, 5.0, 1e-6, 0.9), Status::Ok);
   EXPECT_EQ(w.intactBondCount(), 2u);
-  EXPECT_EQ(w.bonds().hot[0].fnc, 5.0);
+  EXPECT_EQ(w.bonds().paramsOf(0).fnc, 5.0);
   Selection firstTwo;
   for (uint32_t i = 0; i < w.particles().size(); ++i)
     if (w.particles().x[i] < 1.0)

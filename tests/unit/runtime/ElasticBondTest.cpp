@@ -39,7 +39,7 @@ struct BondedPair {
 };
 
 TEST(ElasticBond, StiffnessV9) {
-  vbox_bond b{};
+  vbox_bond_params b{};
   vbox_bond_cold c{};
   elasticBondSprings(&b, &c, true, kR, kR, kEb, kEb);
   EXPECT_NEAR(b.knA / c.area, 1.428571e6, 1.0);

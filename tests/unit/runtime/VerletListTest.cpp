@@ -32,8 +32,7 @@ TEST(VerletList, PairsBondsAndTranspose) {
   p.add(2.1, 0.0, 0.5, m, -1, true);  // 3: within the skin of 1
   Walls walls;
   BondTable bonds;
-  bonds.append(0, 2);
-  bonds.hot[0].kind = VBOX_BOND_ELASTIC;
+  bonds.append(0, 2, VBOX_BOND_ELASTIC);
   VerletList l;
   l.build(p, walls, bonds, 0.1, 2, 2);
   ASSERT_EQ(l.pairCount(), 3u);
@@ -199,8 +198,7 @@ TEST(VerletList, MatchesBruteForceThroughRebuilds) {
   for (uint32_t a = 0; a < 400; a += 7)
     for (uint32_t b : {a + 1, a + 50})
       if (b < 400) {
-        bonds.append(a, b);
-        bonds.hot.back().kind = VBOX_BOND_ELASTIC;
+        bonds.append(a, b, VBOX_BOND_ELASTIC);
         bonds.hot.back().broken = (a % 21 == 0) ? 1 : 0;
       }
   const double skin = 0.15;
