@@ -174,8 +174,34 @@ struct UnbondedOutputs {
   double addStrain[kPairBlock], addSlip[kPairBlock];
 };
 
-// Pairs k0 .. k0 + kPairBlock - 1; past kEnd the block repeats pair kEnd - 1, so the loop has a
-// fixed trip count (those slots are never read). kUniformHertz: one Hertz material for all
+// The pair arrays the block reads, from its first pair on: the list's own where the block is
+// full, so they are vector loads (a clamped index made them gathers), else a copy in which
+// the slots past the chunk's last pair repeat it, so the loop keeps its fixed trip count
+// (those slots are never read).
+struct BlockPairs {
+  const uint32_t *i, *j;
+  const double *fs;
+};
+
+struct BlockPairsTail {
+  uint32_t i[kPairBlock], j[kPairBlock];
+  double fs[kPairBlock];
+};
+
+inline BlockPairs blockPairs(const KernelView *v, uint32_t k0, uint32_t kEnd,
+                             BlockPairsTail &tail) {
+  if (kEnd - k0 >= kPairBlock)
+    return {v->pairI + k0, v->pairJ + k0, v->pairFs + k0};
+  for (uint32_t t = 0; t < kPairBlock; ++t) {
+    uint32_t k = k0 + t < kEnd ? k0 + t : kEnd - 1;
+    tail.i[t] = v->pairI[k];
+    tail.j[t] = v->pairJ[k];
+    tail.fs[t] = v->pairFs[k];
+  }
+  return {tail.i, tail.j, tail.fs};
+}
+
+// Pairs k0 .. k0 + kPairBlock - 1, read through pr (blockPairs). kUniformHertz: one Hertz material for all
 // (the config's), so the material is constant and the linear law absent. kOutputs: the block
 // also fills an unbonded pair's outputs, for the scalar pass to store as they are; without it
 // the scalar pass builds every pair's outputs from the law (pairForceWithBonds). pairRows
@@ -183,19 +209,21 @@ struct UnbondedOutputs {
 template <bool kUniformHertz, bool kOutputs>
 __attribute__((always_inline)) inline void pairBlock(const KernelConfig *cfg,
                                                      const KernelView *v,
-                                                     const UniformHertz &uh, uint32_t k0,
-                                                     uint32_t kEnd, PairBlock &p,
-                                                     UnbondedOutputs &out) {
+                                                     const UniformHertz &uh, BlockPairs pr,
+                                                     PairBlock &p, UnbondedOutputs &out) {
   const bool ledgerOn = (cfg->features & VBOX_FEAT_LEDGER) != 0;
+  // Only what the scalar pass reads is stored: without bonds the flags (the outputs are in
+  // out), with bonds also the frame, the increments and the law, and a contact bond's inputs
+  // only in a scene with contact bonds. The compilers keep a store nobody reads: they cannot
+  // tell that the pass's loads of other fields never read it.
+  const bool contactBondInputs = !kOutputs && (cfg->features & VBOX_FEAT_CONTACT_BONDS) != 0;
   // Which law each pair takes, widened to 64 bits first: a byte in the loop below would make
   // g++ pick 32 pairs per vector iteration and give up.
   uint64_t hertzPair[kPairBlock];
   if (!kUniformHertz)
-    for (uint32_t t = 0; t < kPairBlock; ++t) {
-      uint32_t k = k0 + t < kEnd ? k0 + t : kEnd - 1;
-      hertzPair[t] = useHertz(cfg, materialOf(cfg, v, v->pairI[k]).model,
-                              materialOf(cfg, v, v->pairJ[k]).model);
-    }
+    for (uint32_t t = 0; t < kPairBlock; ++t)
+      hertzPair[t] =
+          useHertz(cfg, materialOf(cfg, v, pr.i[t]).model, materialOf(cfg, v, pr.j[t]).model);
   // Two vectors of pairs per iteration, as g++ does: their latency chains (gathers, square
   // root, division) overlap. The bitcode's loops carry llvm.loop.unroll.disable (from
   // -fno-unroll-loops, EmbedBitcode.cmake), which also stops clang's vectoriser from
@@ -204,8 +232,7 @@ __attribute__((always_inline)) inline void pairBlock(const KernelConfig *cfg,
 #pragma clang loop interleave_count(2)
 #endif
   for (uint32_t t = 0; t < kPairBlock; ++t) {
-    uint32_t k = k0 + t < kEnd ? k0 + t : kEnd - 1;
-    uint32_t i = v->pairI[k], j = v->pairJ[k];
+    uint32_t i = pr.i[t], j = pr.j[t];
     double rA = v->radius[i], rB = v->radius[j];
     double dx = v->x[j] - v->x[i], dy = v->y[j] - v->y[i];
     double d2 = dx * dx + dy * dy;
@@ -234,7 +261,7 @@ __attribute__((always_inline)) inline void pairBlock(const KernelConfig *cfg,
       cHertz = hertzMindlin(h, hertzRadiusBallBall(rA, rB, d * inv), U);
     ContactStiffness cLinear = linearSpring(kn, ksLinear, U);
     ContactStiffness c = {hertz ? cHertz.fn : cLinear.fn, hertz ? cHertz.ks : cLinear.ks};
-    double fsOld = v->pairFs[k];
+    double fsOld = pr.fs[t];
     double fsTrial = shearIncrement(fsOld, c.ks, dUs);
     double limit = mu * c.fn;
     double fsSlid = coulombLimit(fsTrial, limit);
@@ -257,22 +284,26 @@ __attribute__((always_inline)) inline void pairBlock(const KernelConfig *cfg,
     double bondMoment = 0.0;
     double fx = fn * nx + fs * -ny, fy = fn * ny + fs * nx;
     double mb = -leverB * fs + bondMoment, ma = -leverA * fs - bondMoment;
-    p.nx[t] = nx;
-    p.ny[t] = ny;
-    p.U[t] = U;
-    p.dU[t] = dU;
-    p.dUs[t] = dUs;
-    p.dTheta[t] = (v->spin[j] - v->spin[i]) * cfg->dt;
-    p.leverA[t] = leverA;
-    p.leverB[t] = leverB;
-    p.mu[t] = mu;
-    p.lawFn[t] = c.fn;
-    p.lawKs[t] = c.ks;
-    p.fsTrial[t] = fsTrial;
-    p.fn[t] = fn;
-    p.fs[t] = fs;
-    p.strain[t] = strain;
-    p.slip[t] = slip;
+    if (!kOutputs) {
+      p.nx[t] = nx;
+      p.ny[t] = ny;
+      p.dU[t] = dU;
+      p.dUs[t] = dUs;
+      p.dTheta[t] = (v->spin[j] - v->spin[i]) * cfg->dt;
+      p.leverA[t] = leverA;
+      p.leverB[t] = leverB;
+      p.fn[t] = fn;
+      p.fs[t] = fs;
+      p.strain[t] = strain;
+      p.slip[t] = slip;
+    }
+    if (contactBondInputs) {
+      p.U[t] = U;
+      p.mu[t] = mu;
+      p.lawFn[t] = c.fn;
+      p.lawKs[t] = c.ks;
+      p.fsTrial[t] = fsTrial;
+    }
     if (kOutputs) {
       out.fs[t] = apart ? 0.0 : fs;
       out.fx[t] = apart ? 0.0 : fx;
@@ -324,16 +355,28 @@ inline OwnSide unbondedPairForce(const KernelConfig *cfg, KernelView *v, uint64_
 }
 
 // The pair loop meets the bonds in table order (BondTable is sorted by (a, b), the pair
-// order), so the record kBondsAhead bonds on is the one a few pairs later: asking for both of
-// its cache lines (a 104-byte record spans two or three) hides the latency the hardware
-// prefetcher leaves on this stream (docs/performance.md, "Bond records fetched ahead"). A
-// prefetch past the table's end is only a hint: it never faults.
+// order), so the record kBondsAhead bonds on is the one a few pairs later: asking for it hides
+// the latency the hardware prefetcher leaves on this stream (docs/performance.md, "Bond
+// records fetched ahead"; a 32-byte record is half a line, so the bonds in a row ask for every
+// line). Where every bond has parameters of its own (bondParamsByBond) they are a second stream
+// in the same order, 80 bytes a bond: both of the lines kBondsAhead records on. A prefetch past
+// the end is only a hint: it never faults.
 constexpr uintptr_t kBondsAhead = 8;
 
-inline void prefetchBondsAhead(const vbox_bond *bond) {
-  uintptr_t ahead = (uintptr_t)bond + kBondsAhead * sizeof(vbox_bond);
-  __builtin_prefetch((const void *)ahead);
-  __builtin_prefetch((const void *)(ahead + 64));
+inline void prefetchBondsAhead(const KernelView *v, const vbox_bond *bond,
+                               const vbox_bond_params *law) {
+  __builtin_prefetch((const void *)(bond + kBondsAhead));
+  if (v->bondParamsByBond) {
+    __builtin_prefetch((const void *)(law + kBondsAhead));
+    __builtin_prefetch((const char *)(law + kBondsAhead) + 64);
+  }
+}
+
+// Bond k's parameters: with one record per bond the k-th, so that their loads need not wait
+// for bond k's record.
+inline const vbox_bond_params *bondParamsOf(const KernelView *v, const vbox_bond *bond) {
+  uint64_t k = v->bondParamsByBond ? (uint64_t)(bond - v->bonds) : bond->params;
+  return v->bondParams + k;
 }
 
 // Pair k of row i (A = i, B = j; n from A to B, s = (-n_y, n_x), §3.1, §3.3-§3.4), slot t of
@@ -345,8 +388,9 @@ __attribute__((always_inline)) inline OwnSide pairForceWithBonds(const KernelCon
                                                                  uint64_t i, uint32_t k,
                                                                  const PairBlock &p, uint32_t t,
                                                                  vbox_bond *bond, Sums &sums) {
+  const vbox_bond_params *law = bond ? bondParamsOf(v, bond) : 0;
   if (bond)
-    prefetchBondsAhead(bond);
+    prefetchBondsAhead(v, bond, law);
   if (!bond && p.apart[t]) {
     if (p.opened[t])
       sums.slip += openedPairRelease(cfg, v, i, k);
@@ -361,12 +405,12 @@ __attribute__((always_inline)) inline OwnSide pairForceWithBonds(const KernelCon
   if (p.runaway[t])
     flagStatus(v, chunk, VBOX_GUARD_OVERLAP, i);
   double fn = p.fn[t], fs = p.fs[t], strain = p.strain[t], slip = p.slip[t];
-  if (bond && bond->kind == VBOX_BOND_CONTACT) {
+  if (bond && law->kind == VBOX_BOND_CONTACT) {
     Material mA = materialOf(cfg, v, i), mB = materialOf(cfg, v, v->pairJ[k]);
     bool hertz = useHertz(cfg, mA.model, mB.model);
     double kn = seriesStiffness(mA.kn, mB.kn), ks = p.lawKs[t];
     double fsTrial = p.fsTrial[t];
-    ContactBondResult r = contactBond(p.lawFn[t], fsTrial, bond->fnc, bond->fsc, p.mu[t]);
+    ContactBondResult r = contactBond(p.lawFn[t], fsTrial, law->fnc, law->fsc, p.mu[t]);
     fn = r.fn;
     fs = r.fs;
     strain = 0.0;
@@ -388,19 +432,20 @@ __attribute__((always_inline)) inline OwnSide pairForceWithBonds(const KernelCon
   v->pairFs[k] = fs;
 
   double bondMoment = 0.0;
-  if ((cfg->features & VBOX_FEAT_ELASTIC_BONDS) && bond && bond->kind == VBOX_BOND_ELASTIC) {
+  if ((cfg->features & VBOX_FEAT_ELASTIC_BONDS) && bond && law->kind == VBOX_BOND_ELASTIC) {
     // The forces before the step, whose strain a break releases: the strain is taken only
     // then (the copy's unused fields fold away).
     const vbox_bond before = *bond;
-    if (elasticBondStep(bond, p.dU[t], p.dUs[t], p.dTheta[t])) {
+    if (elasticBondStep(bond, law, p.dU[t], p.dUs[t], p.dTheta[t])) {
       sums.bondsBroken += 1.0;
-      sums.bondBreak += (cfg->features & VBOX_FEAT_LEDGER) ? elasticBondStrain(&before) : 0.0;
+      sums.bondBreak +=
+          (cfg->features & VBOX_FEAT_LEDGER) ? elasticBondStrain(&before, law) : 0.0;
     } else {
       fn += bond->fn;
       fs += bond->fs;
       bondMoment = bond->m;
       if (cfg->features & VBOX_FEAT_LEDGER)
-        sums.bondStrain += elasticBondStrain(bond);
+        sums.bondStrain += elasticBondStrain(bond, law);
     }
   }
   sums.contactStrain += strain;
@@ -442,9 +487,10 @@ VBOX_PAIR_ROWS_LINKAGE void pairRows(const KernelConfig *config, KernelView *vie
   double fx = 0.0, fy = 0.0, m = 0.0;
   PairBlock p;
   UnbondedOutputs unbonded;
+  BlockPairsTail tail;
   const uint32_t kEnd = v->pairOffset[end];
   for (uint32_t k0 = v->pairOffset[begin]; k0 < kEnd; k0 += kPairBlock) {
-    pairBlock<kUniformHertz, kOutputs>(cfg, v, uh, k0, kEnd, p, unbonded);
+    pairBlock<kUniformHertz, kOutputs>(cfg, v, uh, blockPairs(v, k0, kEnd, tail), p, unbonded);
     const uint32_t tEnd = kEnd - k0 < kPairBlock ? kEnd - k0 : kPairBlock;
     for (uint32_t t = 0; t < tEnd; ++t) {
       uint32_t k = k0 + t, i = v->pairI[k];
