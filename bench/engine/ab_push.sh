@@ -16,10 +16,10 @@ run() {
   local bin="$1" help
   help="$("$bin" --help 2>&1 || true)"
   if [[ $help == *--settle* ]]; then
-    "$bin" --threads "$THREADS" --settle 4000 --push 2000 --json | head -1 |
+    "$bin" --threads "$THREADS" --settle 4000 --push 2000 --json 2>/dev/null | head -1 |
       python3 -c 'import json,sys; r=json.load(sys.stdin); print(r["push_pss"], r["push_cpu_s"], r["settle_pss"])'
   else
-    "$bin" -j "$THREADS" --out "$OUT" | python3 -c '
+    "$bin" -j "$THREADS" --out "$OUT" 2>/dev/null | python3 -c '
 import re, sys
 rows = [l for l in sys.stdin if " steps of " in l]
 rate = lambda l: float(re.search(r"s\), ([0-9.e+]+) particle-steps/s", l).group(1))
