@@ -664,14 +664,18 @@ void World::resortMorton() {
 void World::removeOutsideBox() {
   if (!hasBox_)
     return;
-  auto inside = [&](uint32_t i) {
-    return p_.x[i] >= box_[0] && p_.x[i] <= box_[2] && p_.y[i] >= box_[1] && p_.y[i] <= box_[3];
+  // The four tests combined with & (no branch per test), so the count below vectorises.
+  const double *x = p_.x.data(), *y = p_.y.data();
+  const double x0 = box_[0], y0 = box_[1], x1 = box_[2], y1 = box_[3];
+  auto inside = [=](std::size_t i) {
+    return (x[i] >= x0) & (x[i] <= x1) & (y[i] >= y0) & (y[i] <= y1);
   };
   // Every list build asks, and the answer is nearly always "none outside": count first.
+  const std::size_t n = p_.size();
   std::size_t in = 0;
-  for (uint32_t i = 0; i < p_.size(); ++i)
+  for (std::size_t i = 0; i < n; ++i)
     in += inside(i);
-  if (in == p_.size())
+  if (in == n)
     return;
   std::vector<uint32_t> keep;
   keep.reserve(in);
