@@ -361,14 +361,14 @@ inline OwnSide unbondedPairForce(const KernelConfig *cfg, KernelView *v, uint64_
 // line). Where every bond has parameters of its own (bondParamsByBond) they are a second stream
 // in the same order, 80 bytes a bond: both of the lines kBondsAhead records on. A prefetch past
 // the end is only a hint: it never faults.
-constexpr uintptr_t kBondsAhead = 8;
+constexpr uintptr_t kBondsAhead = 16, kParamsAhead = 8;
 
 inline void prefetchBondsAhead(const KernelView *v, const vbox_bond *bond,
                                const vbox_bond_params *law) {
   __builtin_prefetch((const void *)(bond + kBondsAhead));
   if (v->bondParamsByBond) {
-    __builtin_prefetch((const void *)(law + kBondsAhead));
-    __builtin_prefetch((const char *)(law + kBondsAhead) + 64);
+    __builtin_prefetch((const void *)(law + kParamsAhead));
+    __builtin_prefetch((const char *)(law + kParamsAhead) + 64);
   }
 }
 
