@@ -357,10 +357,11 @@ inline OwnSide unbondedPairForce(const KernelConfig *cfg, KernelView *v, uint64_
 // The pair loop meets the bonds in table order (BondTable is sorted by (a, b), the pair
 // order), so the record kBondsAhead bonds on is the one a few pairs later: asking for it hides
 // the latency the hardware prefetcher leaves on this stream (docs/performance.md, "Bond
-// records fetched ahead"; a 32-byte record is half a line, so the bonds in a row ask for every
-// line). Where every bond has parameters of its own (bondParamsByBond) they are a second stream
-// in the same order, 80 bytes a bond: both of the lines kBondsAhead records on. A prefetch past
-// the end is only a hint: it never faults.
+// records fetched ahead", "Bond parameters shared"; a 32-byte record is half a line, so the
+// bonds in a row ask for every line). Where every bond has parameters of its own
+// (bondParamsByBond) they are a second stream in the same order, 80 bytes a bond: both of the
+// lines kParamsAhead records on (16 was slower there). A prefetch past the end is only a hint:
+// it never faults.
 constexpr uintptr_t kBondsAhead = 16, kParamsAhead = 8;
 
 inline void prefetchBondsAhead(const KernelView *v, const vbox_bond *bond,
