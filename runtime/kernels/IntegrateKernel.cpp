@@ -213,11 +213,14 @@ struct LaneSums {
 // Adds the block's terms to the lanes: term k to lane k % kLanes (kBlock is a multiple of
 // kLanes, so that is the particle's lane in the chunk). The terms past count are first set to
 // -0.0, which leaves every sum and maximum as it is, so the loop takes whole groups of kLanes
-// and vectorises.
+// and vectorises. The lane loop is unrolled by its pragma (the kernel bitcode forbids
+// unrolling elsewhere, see IncomingForces): as a loop, clang kept the lanes on the stack, a
+// load, add and store per group of kLanes; unrolled, they stay in registers.
 inline void addToLanes(const KernelConfig *cfg, BlockTerms &t, uint64_t count, LaneSums &s) {
   for (uint64_t k = count; k % kLanes != 0; ++k)
     t.prescribed[k] = t.kinetic[k] = t.damping[k] = t.gravity[k] = t.disp2[k] = -0.0;
   for (uint64_t k = 0; k < count; k += kLanes)
+#pragma GCC unroll 8
     for (uint64_t l = 0; l < kLanes; ++l) {
       if (cfg->features & VBOX_FEAT_LEDGER) {
         s.prescribed[l] += t.prescribed[k + l];
