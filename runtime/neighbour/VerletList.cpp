@@ -39,19 +39,28 @@ void sortPartners(uint32_t *v, std::size_t count) {
   }
 }
 
-// Append to `near` the particles j > i among the grid items [begin, end) (coordinates in
-// item order) whose centres lie closer to i's than R_i + R_j + skin; returns the new count.
-// Branch-free append (write always, advance for a neighbour): the test is a coin flip for
-// the branch predictor.
+// The grid items a particle's search visits: up to three rows of three adjacent cells, each
+// row one range [first, last) of the grid's item array.
+struct RowRanges {
+  std::size_t first[3], last[3];
+  int count = 0;
+};
+
+// Append to `near` the particles j > i among the items of `rows` (coordinates in item order)
+// whose centres lie closer to i's than R_i + R_j + skin; returns their count. Branch-free
+// append (write always, advance for a neighbour): the test is a coin flip for the branch
+// predictor. One call for all rows (a call per row cost its argument set-up three times).
 __attribute__((noinline)) std::size_t collectNear(const uint32_t *__restrict id, const double *__restrict cx,
                         const double *__restrict cy, const double *__restrict cr,
-                        std::size_t begin, std::size_t end, uint32_t i, double xi, double yi,
-                        double ri, double skin, uint32_t *__restrict near, std::size_t found) {
-  for (std::size_t q = begin; q < end; ++q) {
-    double dx = cx[q] - xi, dy = cy[q] - yi, cut = ri + cr[q] + skin;
-    near[found] = id[q];
-    found += (id[q] > i) & (dx * dx + dy * dy < cut * cut);
-  }
+                        const RowRanges &rows, uint32_t i, double xi, double yi, double ri,
+                        double skin, uint32_t *__restrict near) {
+  std::size_t found = 0;
+  for (int r = 0; r < rows.count; ++r)
+    for (std::size_t q = rows.first[r]; q < rows.last[r]; ++q) {
+      double dx = cx[q] - xi, dy = cy[q] - yi, cut = ri + cr[q] + skin;
+      near[found] = id[q];
+      found += (id[q] > i) & (dx * dx + dy * dy < cut * cut);
+    }
   return found;
 }
 
@@ -152,17 +161,19 @@ void VerletList::build(const ParticleStore &p, const Walls &walls, const BondTab
       int64_t gx0 = std::max<int64_t>(0, cx - 1), gx1 = std::min(grid_.nx() - 1, cx + 1);
       int64_t gy0 = std::max<int64_t>(0, cy - 1), gy1 = std::min(grid_.ny() - 1, cy + 1);
       // The three cells of a grid row are adjacent in the grid's item array: one range.
+      RowRanges rows;
       std::size_t span = 0;
-      for (int64_t gy = gy0; gy <= gy1; ++gy)
-        span += grid_.first(gx1 + 1, gy) - grid_.first(gx0, gy);
+      for (int64_t gy = gy0; gy <= gy1; ++gy, ++rows.count) {
+        rows.first[rows.count] = grid_.first(gx0, gy);
+        rows.last[rows.count] = grid_.first(gx1 + 1, gy);
+        span += rows.last[rows.count] - rows.first[rows.count];
+      }
       if (out.near.size() < span)
         out.near.resize(span);
       uint32_t *near = out.near.data();
-      std::size_t found = 0;
-      for (int64_t gy = gy0; gy <= gy1; ++gy)
-        found = collectNear(items.data(), s.cellX.data(), s.cellY.data(), s.cellR.data(),
-                            grid_.first(gx0, gy), grid_.first(gx1 + 1, gy),
-                            static_cast<uint32_t>(i), xi, yi, ri, skin, near, found);
+      std::size_t found = collectNear(items.data(), s.cellX.data(), s.cellY.data(),
+                                      s.cellR.data(), rows, static_cast<uint32_t>(i), xi, yi,
+                                      ri, skin, near);
       sortPartners(near, found);
 
       // Merge the neighbours with the bonded partners (both ascending); a bonded neighbour
