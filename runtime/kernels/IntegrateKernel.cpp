@@ -214,8 +214,9 @@ struct LaneSums {
 // kLanes, so that is the particle's lane in the chunk). The terms past count are first set to
 // -0.0, which leaves every sum and maximum as it is, so the loop takes whole groups of kLanes
 // and vectorises. The lane loop is unrolled by its pragma (the kernel bitcode forbids
-// unrolling elsewhere, see IncomingForces): as a loop, clang kept the lanes on the stack, a
-// load, add and store per group of kLanes; unrolled, they stay in registers.
+// unrolling elsewhere, see IncomingForces): where a vector holds fewer than kLanes doubles
+// (256-bit targets) clang kept it as a loop, with the lanes on the stack, a load, add and
+// store per group of kLanes; unrolled, they stay in registers.
 inline void addToLanes(const KernelConfig *cfg, BlockTerms &t, uint64_t count, LaneSums &s) {
   for (uint64_t k = count; k % kLanes != 0; ++k)
     t.prescribed[k] = t.kinetic[k] = t.damping[k] = t.gravity[k] = t.disp2[k] = -0.0;
