@@ -201,8 +201,8 @@ inline BlockPairs blockPairs(const KernelView *v, uint32_t k0, uint32_t kEnd,
   return {tail.i, tail.j, tail.fs};
 }
 
-// Pairs k0 .. k0 + kPairBlock - 1, read through pr (blockPairs). kUniformHertz: one Hertz material for all
-// (the config's), so the material is constant and the linear law absent. kOutputs: the block
+// Pairs k0 .. k0 + kPairBlock - 1, read through pr (blockPairs). kUniformHertz: one Hertz
+// material for all (the config's), so the material is constant and the linear law absent. kOutputs: the block
 // also fills an unbonded pair's outputs, for the scalar pass to store as they are; without it
 // the scalar pass builds every pair's outputs from the law (pairForceWithBonds). pairRows
 // chooses.
