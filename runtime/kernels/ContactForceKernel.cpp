@@ -201,8 +201,8 @@ inline BlockPairs blockPairs(const KernelView *v, uint32_t k0, uint32_t kEnd,
   return {tail.i, tail.j, tail.fs};
 }
 
-// Pairs k0 .. k0 + kPairBlock - 1, read through pr (blockPairs). kUniformHertz: one Hertz material for all
-// (the config's), so the material is constant and the linear law absent. kOutputs: the block
+// Pairs k0 .. k0 + kPairBlock - 1, read through pr (blockPairs). kUniformHertz: one Hertz
+// material for all (the config's), so the material is constant and the linear law absent. kOutputs: the block
 // also fills an unbonded pair's outputs, for the scalar pass to store as they are; without it
 // the scalar pass builds every pair's outputs from the law (pairForceWithBonds). pairRows
 // chooses.
@@ -357,18 +357,19 @@ inline OwnSide unbondedPairForce(const KernelConfig *cfg, KernelView *v, uint64_
 // The pair loop meets the bonds in table order (BondTable is sorted by (a, b), the pair
 // order), so the record kBondsAhead bonds on is the one a few pairs later: asking for it hides
 // the latency the hardware prefetcher leaves on this stream (docs/performance.md, "Bond
-// records fetched ahead"; a 32-byte record is half a line, so the bonds in a row ask for every
-// line). Where every bond has parameters of its own (bondParamsByBond) they are a second stream
-// in the same order, 80 bytes a bond: both of the lines kBondsAhead records on. A prefetch past
-// the end is only a hint: it never faults.
-constexpr uintptr_t kBondsAhead = 8;
+// records fetched ahead", "Bond parameters shared"; a 32-byte record is half a line, so the
+// bonds in a row ask for every line). Where every bond has parameters of its own
+// (bondParamsByBond) they are a second stream in the same order, 80 bytes a bond: both of the
+// lines kParamsAhead records on (16 was slower there). A prefetch past the end is only a hint:
+// it never faults.
+constexpr uintptr_t kBondsAhead = 16, kParamsAhead = 8;
 
 inline void prefetchBondsAhead(const KernelView *v, const vbox_bond *bond,
                                const vbox_bond_params *law) {
   __builtin_prefetch((const void *)(bond + kBondsAhead));
   if (v->bondParamsByBond) {
-    __builtin_prefetch((const void *)(law + kBondsAhead));
-    __builtin_prefetch((const char *)(law + kBondsAhead) + 64);
+    __builtin_prefetch((const void *)(law + kParamsAhead));
+    __builtin_prefetch((const char *)(law + kParamsAhead) + 64);
   }
 }
 
