@@ -1,7 +1,9 @@
 // Determinism (ARCHITECTURE.md §3): a 5,000-particle settling scene gives bit-identical
 // particle states for 1 and 2 threads and for any chunk size (the plan never changes results).
 #include "TestScenes.h"
+#include "contact/ElasticBond.h"
 
+#include <cmath>
 #include <cstring>
 
 namespace vbox::test {
@@ -84,6 +86,63 @@ TEST(Determinism, KernelChunksAreWholeBlocksOfEvenCountAndEqualHalves) {
   const uint64_t total = workBefore(n), half = workBefore(c[3]);
   const uint64_t blockWork = workBefore(c[3] + VBOX_GATHER_BLOCK) - half;
   EXPECT_LE(half > total / 2 ? half - total / 2 : total / 2 - half, blockWork);
+}
+
+// Continuous radii give every bond parameters of its own (BondTable::paramsByBond, found by
+// the bond's index in the kernel): after the Morton re-sorts of a push, bond k's parameters are
+// still the springs and limits of its own two radii, and 1 and 2 threads move alike.
+void continuousPile(World &w, const ExecutionPlan &plan) {
+  w.setPlan(plan);
+  ASSERT_EQ(w.createWall(0, 0.0, 0.0, 30.0, 0.0, 1e9, 1e9, 0.3), Status::Ok);
+  ASSERT_EQ(w.createWall(1, 0.0, 40.0, 0.0, 0.0, 1e9, 1e9, 0.3), Status::Ok);
+  ASSERT_EQ(w.createWall(2, 30.0, 0.0, 30.0, 40.0, 1e9, 1e9, 0.3), Status::Ok);
+  Material m = linear(2500.0, 1e9, 1e9, 0.3, 0.4);
+  for (int j = 0; j < 16; ++j)
+    for (int i = 0; i < 25; ++i) {
+      double golden = 0.6180339887498949 * (25 * j + i);
+      double r = 0.42 + 0.08 * (golden - std::floor(golden)); // uniform in [0.42, 0.50) m
+      addBall(w, 1.0 + 1.1 * i + 0.3 * (j % 2), 0.5 + 1.02 * j, r, m);
+    }
+  ASSERT_EQ(w.setGravity(0.0, -9.8), Status::Ok);
+  ASSERT_EQ(w.setTimeStep(2e-4), Status::Ok);
+  ASSERT_EQ(w.cycle(8000), Status::Ok) << w.lastError(); // settle, then bond the touching pile
+  ASSERT_EQ(w.createElasticBonds(all(w), 1e8, 1e8, 1e6, 1e6, 0.1, 1.0, false, 0.0), Status::Ok);
+  ASSERT_EQ(w.setWallVelocity(1, 2.0, 0.0), Status::Ok);
+}
+
+TEST(Determinism, ContinuousRadiiBondsKeepTheirOwnParameters) {
+  ExecutionPlan one, two;
+  one.threads = 1;
+  two.threads = 2;
+  World a, b;
+  continuousPile(a, one);
+  continuousPile(b, two);
+  ASSERT_EQ(a.cycle(3000), Status::Ok) << a.lastError();
+  ASSERT_EQ(b.cycle(3000), Status::Ok) << b.lastError();
+  EXPECT_GT(a.neighbours().builds(), 20u); // Morton re-sorts happened
+  const BondTable &t = a.bonds();
+  ASSERT_GT(t.size(), 500u);
+  EXPECT_TRUE(t.paramsByBond);
+  const bool slab = a.params().bondSlab < 0 ? a.params().disk : a.params().bondSlab == 1;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    ASSERT_EQ(t.hot[k].params, k) << "bond " << k;
+    BondParams expect{};
+    BondCold cold{};
+    elasticBondSprings(&expect, &cold, slab, a.particles().radius[t.cold[k].a],
+                       a.particles().radius[t.cold[k].b], 1e8, 1e8);
+    elasticBondStrengths(&expect, &cold, 1e6, 1e6);
+    const BondParams &got = t.paramsOf(k);
+    ASSERT_EQ(got.knA, expect.knA) << "bond " << k;
+    ASSERT_EQ(got.ksA, expect.ksA) << "bond " << k;
+    ASSERT_EQ(got.knI, expect.knI) << "bond " << k;
+    ASSERT_EQ(got.fnLimit, expect.fnLimit) << "bond " << k;
+    ASSERT_EQ(got.bendArm, expect.bendArm) << "bond " << k;
+  }
+  EXPECT_EQ(a.intactBondCount(), b.intactBondCount());
+  EXPECT_LT(a.intactBondCount(), t.size()) << "the push breaks some bonds";
+  EXPECT_TRUE(sameBits(a.particles().x, b.particles().x));
+  EXPECT_TRUE(sameBits(a.particles().spin, b.particles().spin));
+  EXPECT_EQ(a.ledger().residual(), b.ledger().residual());
 }
 
 } // namespace
