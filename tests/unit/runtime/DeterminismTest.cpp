@@ -12,9 +12,7 @@ namespace {
 // 100 x 50 lattice of disks with deterministic radius jitter, falling into a walled box.
 void settlingScene(World &w, const ExecutionPlan &plan) {
   w.setPlan(plan);
-  ASSERT_EQ(w.createWall(0, 0.0, 0.0, 112.0, 0.0, 1e7, 1e7, 0.3), Status::Ok);
-  ASSERT_EQ(w.createWall(1, 0.0, 200.0, 0.0, 0.0, 1e7, 1e7, 0.3), Status::Ok);
-  ASSERT_EQ(w.createWall(2, 112.0, 0.0, 112.0, 200.0, 1e7, 1e7, 0.3), Status::Ok);
+  openBox(w, 112.0, 200.0, 1e7, 0.3);
   Material m = linear(2500.0, 1e7, 1e7, 0.3, 0.4);
   for (int j = 0; j < 50; ++j)
     for (int i = 0; i < 100; ++i) {
@@ -93,9 +91,7 @@ TEST(Determinism, KernelChunksAreWholeBlocksOfEvenCountAndEqualHalves) {
 // still the springs and limits of its own two radii, and 1 and 2 threads move alike.
 void continuousPile(World &w, const ExecutionPlan &plan) {
   w.setPlan(plan);
-  ASSERT_EQ(w.createWall(0, 0.0, 0.0, 30.0, 0.0, 1e9, 1e9, 0.3), Status::Ok);
-  ASSERT_EQ(w.createWall(1, 0.0, 40.0, 0.0, 0.0, 1e9, 1e9, 0.3), Status::Ok);
-  ASSERT_EQ(w.createWall(2, 30.0, 0.0, 30.0, 40.0, 1e9, 1e9, 0.3), Status::Ok);
+  openBox(w, 30.0, 40.0, 1e9, 0.3);
   Material m = linear(2500.0, 1e9, 1e9, 0.3, 0.4);
   for (int j = 0; j < 16; ++j)
     for (int i = 0; i < 25; ++i) {

@@ -9,9 +9,7 @@ namespace {
 
 // A bonded, walled pile of 400 linear disks, pushed by a moving wall.
 void pushedPile(World &w) {
-  ASSERT_EQ(w.createWall(0, 0.0, 0.0, 30.0, 0.0, 1e9, 1e9, 0.3), Status::Ok);
-  ASSERT_EQ(w.createWall(1, 0.0, 40.0, 0.0, 0.0, 1e9, 1e9, 0.3), Status::Ok);
-  ASSERT_EQ(w.createWall(2, 30.0, 0.0, 30.0, 40.0, 1e9, 1e9, 0.3), Status::Ok);
+  openBox(w, 30.0, 40.0, 1e9, 0.3);
   Material m = linear(2500.0, 1e9, 1e9, 0.3, 0.4);
   for (int j = 0; j < 16; ++j)
     for (int i = 0; i < 25; ++i)

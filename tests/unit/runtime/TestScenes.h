@@ -63,11 +63,17 @@ inline Selection all(const World &w) {
   return s;
 }
 
+/// An open box from (0, 0): wall 0 the floor, 1 the left side, 2 the right side, each of
+/// normal and shear stiffness k (N/m) and friction fric.
+inline void openBox(World &w, double width, double height, double k, double fric) {
+  ASSERT_EQ(w.createWall(0, 0.0, 0.0, width, 0.0, k, k, fric), Status::Ok);
+  ASSERT_EQ(w.createWall(1, 0.0, height, 0.0, 0.0, k, k, fric), Status::Ok);
+  ASSERT_EQ(w.createWall(2, width, 0.0, width, height, k, k, fric), Status::Ok);
+}
+
 // Balls dropped into a walled box: floor, left and right walls.
 inline void boxOfBalls(World &w, const Material &m, int nx, int ny) {
-  ASSERT_EQ(w.createWall(0, 0.0, 0.0, 20.0, 0.0, 1e7, 1e7, m.fric), Status::Ok);
-  ASSERT_EQ(w.createWall(1, 0.0, 30.0, 0.0, 0.0, 1e7, 1e7, m.fric), Status::Ok);
-  ASSERT_EQ(w.createWall(2, 20.0, 0.0, 20.0, 30.0, 1e7, 1e7, m.fric), Status::Ok);
+  openBox(w, 20.0, 30.0, 1e7, m.fric);
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i)
       addBall(w, 1.0 + 1.2 * i + 0.1 * (j % 2), 1.0 + 1.3 * j, 0.45 + 0.05 * ((i + j) % 3), m);
