@@ -14,11 +14,9 @@ void settlingScene(World &w, const ExecutionPlan &plan) {
   w.setPlan(plan);
   openBox(w, 112.0, 200.0, 1e7, 0.3);
   Material m = linear(2500.0, 1e7, 1e7, 0.3, 0.4);
-  for (int j = 0; j < 50; ++j)
-    for (int i = 0; i < 100; ++i) {
-      double r = 0.4 + 0.1 * static_cast<double>((i * 7919 + j * 104729) % 13) / 12.0;
-      addBall(w, 1.0 + 1.1 * i + 0.3 * (j % 2), 1.0 + 1.15 * j, r, m);
-    }
+  addStaggeredRows(w, 100, 50, 1.0, 1.15, m, [](int i, int j) {
+    return 0.4 + 0.1 * static_cast<double>((i * 7919 + j * 104729) % 13) / 12.0;
+  });
   ASSERT_EQ(w.setGravity(0.0, -9.8), Status::Ok);
   ASSERT_EQ(w.setTimeStep(1e-3), Status::Ok);
 }
@@ -93,12 +91,10 @@ void continuousPile(World &w, const ExecutionPlan &plan) {
   w.setPlan(plan);
   openBox(w, 30.0, 40.0, 1e9, 0.3);
   Material m = linear(2500.0, 1e9, 1e9, 0.3, 0.4);
-  for (int j = 0; j < 16; ++j)
-    for (int i = 0; i < 25; ++i) {
-      double golden = 0.6180339887498949 * (25 * j + i);
-      double r = 0.42 + 0.08 * (golden - std::floor(golden)); // uniform in [0.42, 0.50) m
-      addBall(w, 1.0 + 1.1 * i + 0.3 * (j % 2), 0.5 + 1.02 * j, r, m);
-    }
+  addStaggeredRows(w, 25, 16, 0.5, 1.02, m, [](int i, int j) {
+    double golden = 0.6180339887498949 * (25 * j + i);
+    return 0.42 + 0.08 * (golden - std::floor(golden)); // uniform in [0.42, 0.50) m
+  });
   ASSERT_EQ(w.setGravity(0.0, -9.8), Status::Ok);
   ASSERT_EQ(w.setTimeStep(2e-4), Status::Ok);
   ASSERT_EQ(w.cycle(8000), Status::Ok) << w.lastError(); // settle, then bond the touching pile

@@ -11,9 +11,8 @@ namespace {
 void pushedPile(World &w) {
   openBox(w, 30.0, 40.0, 1e9, 0.3);
   Material m = linear(2500.0, 1e9, 1e9, 0.3, 0.4);
-  for (int j = 0; j < 16; ++j)
-    for (int i = 0; i < 25; ++i)
-      addBall(w, 1.0 + 1.1 * i + 0.3 * (j % 2), 0.5 + 1.02 * j, 0.45 + 0.05 * ((i + j) % 2), m);
+  addStaggeredRows(w, 25, 16, 0.5, 1.02, m,
+                   [](int i, int j) { return 0.45 + 0.05 * ((i + j) % 2); });
   ASSERT_EQ(w.setGravity(0.0, -9.8), Status::Ok);
   ASSERT_EQ(w.setTimeStep(2e-4), Status::Ok);
   ASSERT_EQ(w.createElasticBonds(all(w), 1e8, 1e8, 1e6, 1e6, 0.05, 1.0, false, 0.0), Status::Ok);

@@ -71,6 +71,16 @@ inline void openBox(World &w, double width, double height, double k, double fric
   ASSERT_EQ(w.createWall(2, width, 0.0, width, height, k, k, fric), Status::Ok);
 }
 
+/// nx x ny balls of material m in staggered rows: ball (i, j) at x = 1 + 1.1 i + 0.3 (j mod 2),
+/// y = y0 + dy j (m), of radius radiusOf(i, j).
+template <typename RadiusOf>
+void addStaggeredRows(World &w, int nx, int ny, double y0, double dy, const Material &m,
+                      RadiusOf radiusOf) {
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      addBall(w, 1.0 + 1.1 * i + 0.3 * (j % 2), y0 + dy * j, radiusOf(i, j), m);
+}
+
 // Balls dropped into a walled box: floor, left and right walls.
 inline void boxOfBalls(World &w, const Material &m, int nx, int ny) {
   openBox(w, 20.0, 30.0, 1e7, m.fric);
