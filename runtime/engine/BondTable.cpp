@@ -82,6 +82,10 @@ BondParams &BondTable::reset(std::size_t k, uint32_t kind) {
   return params.back();
 }
 
+BondParams &BondTable::remakeAs(std::size_t k, uint32_t bondKind) {
+  return kind(k) != bondKind || hot[k].broken ? reset(k, bondKind) : ownParams(k);
+}
+
 void BondTable::shareParams() {
   std::unordered_map<ParamsBits, uint32_t, HashBits> shared;
   std::vector<uint32_t> renumbered(params.size(), UINT32_MAX);

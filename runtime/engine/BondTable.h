@@ -41,6 +41,10 @@ struct BondTable {
   /// Make bond k a fresh, unloaded bond of `kind` between the same particles (its cold fields
   /// but the ends zero) and return its own parameters (zero but the kind), to be filled.
   BondParams &reset(std::size_t k, uint32_t kind);
+  /// Bond k as an intact bond of `bondKind`, for its parameters to be (re)filled: one of
+  /// another kind or a broken one starts afresh (reset), an intact one of this kind keeps its
+  /// forces and gets parameters of its own (ownParams). Returns those parameters.
+  BondParams &remakeAs(std::size_t k, uint32_t bondKind);
   /// Sort by (a, b) (the pairs are unique, so the order is fully determined), then
   /// shareParams().
   void sortByEnds();

@@ -461,9 +461,7 @@ Status World::createContactBonds(const Selection &sel, double fnc, double fsc, d
       return fail(Status::InvalidInput,
                   "contact bonds (N_BOND/S_BOND) need the linear model; the Hertz model "
                   "carries no tension (PHYSICS.md 5.4): use EBMOD/GBMOD elastic bonds");
-    BondParams &law = t.kind(k) != VBOX_BOND_CONTACT || t.hot[k].broken
-                          ? t.reset(k, VBOX_BOND_CONTACT)
-                          : t.ownParams(k);
+    BondParams &law = t.remakeAs(k, VBOX_BOND_CONTACT);
     law.fnc = fnc;
     law.fsc = fsc;
     return Status::Ok;
@@ -481,9 +479,7 @@ Status World::createElasticBonds(const Selection &sel, double eb, double gb, dou
     return fail(Status::InvalidInput, "FRIC must be >= 0");
   bool slab = params_.bondSlab < 0 ? params_.disk : params_.bondSlab == 1;
   Status s = createBonds(sel, tolerate, rext, [&](BondTable &t, std::size_t k) {
-    BondParams &law = t.kind(k) != VBOX_BOND_ELASTIC || t.hot[k].broken
-                          ? t.reset(k, VBOX_BOND_ELASTIC)
-                          : t.ownParams(k);
+    BondParams &law = t.remakeAs(k, VBOX_BOND_ELASTIC);
     BondCold &c = t.cold[k];
     elasticBondSprings(&law, &c, slab, p_.radius[c.a], p_.radius[c.b], eb, gb);
     elasticBondStrengths(&law, &c, sigc, tauc);
