@@ -64,7 +64,9 @@ constexpr BondColumn<double> kBondDoubles[] = {
 // the table).
 template <typename T, typename Table>
 decltype(auto) bondField(const BondColumn<T> &c, Table &t, size_t k) {
-  return c.hot ? (t.hot[k].*c.hot) : c.cold ? (t.cold[k].*c.cold) : (t.params[t.hot[k].params].*c.law);
+  return c.hot    ? (t.hot[k].*c.hot)
+         : c.cold ? (t.cold[k].*c.cold)
+                  : (t.params[t.hot[k].params].*c.law);
 }
 // What the SAV stores for it: contact-bond strengths of other kinds are written as 0.
 template <typename T> T bondValue(const BondColumn<T> &c, const BondTable &t, size_t k) {

@@ -202,10 +202,10 @@ inline BlockPairs blockPairs(const KernelView *v, uint32_t k0, uint32_t kEnd,
 }
 
 // Pairs k0 .. k0 + kPairBlock - 1, read through pr (blockPairs). kUniformHertz: one Hertz
-// material for all (the config's), so the material is constant and the linear law absent. kOutputs: the block
-// also fills an unbonded pair's outputs, for the scalar pass to store as they are; without it
-// the scalar pass builds every pair's outputs from the law (pairForceWithBonds). pairRows
-// chooses.
+// material for all (the config's), so the material is constant and the linear law absent.
+// kOutputs: the block also fills an unbonded pair's outputs, for the scalar pass to store as
+// they are; without it the scalar pass builds every pair's outputs from the law
+// (pairForceWithBonds). pairRows chooses.
 template <bool kUniformHertz, bool kOutputs>
 __attribute__((always_inline)) inline void pairBlock(const KernelConfig *cfg,
                                                      const KernelView *v,
