@@ -24,6 +24,31 @@ template <typename F> void parallelFor(uint64_t nChunks, int threads, F &&f) {
                     const_cast<void *>(static_cast<const void *>(&f)));
 }
 
+/// Run first(closure, c) and then(closure, c) for every chunk c in [0, nChunks), where then(c)
+/// may start once first(0) .. first(c) have finished (then(c) reads what they wrote, and no
+/// first(c') reads what then(c) writes for c' > c). In a parallel session it is one loop of the
+/// team, a wavefront: a thread takes the lowest then(c) that is ready, else the next first(c),
+/// and waits only for a first(c) another thread has started. On one thread it runs first(0),
+/// then(0), first(1), then(1), ... (chunk c's data still in cache); outside a session on
+/// several threads, as two parallelFor loops. Results do not depend on the thread count where
+/// each task writes disjoint outputs; exceptions as for parallelForChunks.
+void parallelForChainedChunks(uint64_t nChunks, int threads, void (*first)(void *, uint64_t),
+                              void (*then)(void *, uint64_t), void *closure);
+
+/// Convenience over two callables `first(uint64_t chunk)` and `then(uint64_t chunk)`.
+template <typename F, typename G>
+void parallelForChained(uint64_t nChunks, int threads, F &&first, G &&then) {
+  using Fn = std::remove_reference_t<F>;
+  using Gn = std::remove_reference_t<G>;
+  struct Pair {
+    Fn *first;
+    Gn *then;
+  } pair{&first, &then};
+  parallelForChainedChunks(
+      nChunks, threads, [](void *c, uint64_t chunk) { (*static_cast<Pair *>(c)->first)(chunk); },
+      [](void *c, uint64_t chunk) { (*static_cast<Pair *>(c)->then)(chunk); }, &pair);
+}
+
 /// Run body(closure) on the calling thread with `threads` threads (0: the OpenMP default)
 /// standing by: every parallelFor it issues runs on that team, whose threads wait for the next
 /// loop by polling briefly before they sleep, instead of a new OpenMP region per loop (whose

@@ -13,6 +13,7 @@
 #include <cassert>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <numeric>
 
 namespace vbox {
@@ -38,6 +39,22 @@ constexpr uint64_t kDeepTrackingSteps = 50;
 constexpr uint64_t kParticleWork = 2, kEntryWork = 3;
 
 bool finite(double v) { return std::isfinite(v); }
+
+// The largest vx^2 + vy^2 of particles [begin, end), NaN if one is NaN: a maximum taken on the
+// bits, which order non-negative doubles as their values (and a NaN above +inf), so that g++
+// vectorises it without fast-math.
+double largestSpeed2(const double *vx, const double *vy, uint64_t begin, uint64_t end) {
+  uint64_t most = 0;
+  for (uint64_t i = begin; i < end; ++i) {
+    double s = vx[i] * vx[i] + vy[i] * vy[i];
+    uint64_t bits;
+    std::memcpy(&bits, &s, sizeof bits);
+    most = bits > most ? bits : most;
+  }
+  double s;
+  std::memcpy(&s, &most, sizeof s);
+  return s;
+}
 
 /// Overlap of a ball (centre x, y, radius r) with wall segment w from its active side (<= 0:
 /// no contact), and the unit normal from the wall to the ball.
@@ -936,8 +953,36 @@ void World::countWallCrossings() {
   }
 }
 
+void World::measureFuseBounds() {
+  speed2_ = largestSpeed2(p_.vx.data(), p_.vy.data(), 0, p_.size());
+  minRadius_ = INFINITY;
+  for (double r : p_.radius)
+    minRadius_ = std::min(minRadius_, r);
+}
+
+// A fused step integrates chunk c once the forces of chunks 0..c are done, before the later
+// chunks' contacts are seen; the deep-contact check judges the state before any particle moves,
+// so it must have nothing to do. It runs while tracking and when the force kernel flags
+// VBOX_GUARD_OVERLAP, which needs a contact closing by more than kFastClosingRatio of its
+// smaller radius within the step (runawayOverlap). A pair closes by at most
+// (|v_i| + |v_j|) dt, a wall contact by (|v_p| + |v_w|) dt; the factor 1 + 1e-6 covers the
+// kernel's rounding of the normal and the closing (a few ulps). Particles removed since the
+// bounds were measured only lower the speed and raise the radius.
+bool World::fusedStepSafe(double dt) const {
+  if (!plan_.fuseSteps || deepTracking_ > 0)
+    return false;
+  const double v = std::sqrt(speed2_);
+  double wall = 0.0;
+  for (const WallSegment &w : walls_.segments())
+    wall = std::max(wall, std::sqrt(w.vx * w.vx + w.vy * w.vy));
+  const double closing = std::max(2.0 * v, v + wall) * dt;
+  return closing * (1.0 + 1e-6) <= kFastClosingRatio * minRadius_;
+}
+
 Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
                        vbox_chunk_kernel integrate) {
+  if (edited_)
+    measureFuseBounds();
   if (listDirty_)
     rebuildLists();
   const std::size_t n = p_.size();
@@ -1001,22 +1046,40 @@ Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
   v.inPairByCount = list_.inPairByCount.data();
   v.worldFeatures = cfg.features;
 
-  auto run = [&](vbox_chunk_kernel k) {
-    parallelFor(nChunks, plan_.threads,
-                [&](uint64_t c) { k(&cfg, &v, chunkBegin_[c], chunkBegin_[c + 1]); });
+  auto forcesOf = [&](uint64_t c) { forces(&cfg, &v, chunkBegin_[c], chunkBegin_[c + 1]); };
+  chunkSpeed2_.assign(nChunks, 0.0);
+  auto integrateOf = [&](uint64_t c) {
+    integrate(&cfg, &v, chunkBegin_[c], chunkBegin_[c + 1]);
+    chunkSpeed2_[c] = largestSpeed2(v.vx, v.vy, chunkBegin_[c], chunkBegin_[c + 1]);
   };
-  run(forces);
-  // The force phase's overlap trigger: the deep contacts are judged on the state it saw
-  // (x^n, v^{n-1/2}), and the status is cleared so the integration can flag a non-finite value.
-  bool deepTriggered = false;
-  for (uint64_t c = 0; c < nSlots; ++c)
-    if (chunkStatus_[2 * c] == VBOX_GUARD_OVERLAP) {
-      deepTriggered = true;
-      chunkStatus_[2 * c] = VBOX_GUARD_OK;
-    }
-  if (Status s = trackDeepContacts(deepTriggered); s != Status::Ok)
-    return s;
-  run(integrate);
+  // Body B's forces on chunk c's particles come from rows i < j, and a row reads only its
+  // partners j > i: once chunks 0..c have their forces, chunk c may move, and no later
+  // chunk's forces read it. So both orders give the same state.
+  if (fusedStepSafe(cfg.dt)) {
+    parallelForChained(nChunks, plan_.threads, forcesOf, integrateOf);
+    ++fusedSteps_;
+#ifndef NDEBUG
+    for (uint64_t c = 0; c < nSlots; ++c)
+      assert(chunkStatus_[2 * c] != VBOX_GUARD_OVERLAP && "fusedStepSafe admitted a flagged step");
+#endif
+  } else {
+    parallelFor(nChunks, plan_.threads, forcesOf);
+    // The force phase's overlap trigger: the deep contacts are judged on the state it saw
+    // (x^n, v^{n-1/2}), and the status is cleared so the integration can flag a non-finite
+    // value.
+    bool deepTriggered = false;
+    for (uint64_t c = 0; c < nSlots; ++c)
+      if (chunkStatus_[2 * c] == VBOX_GUARD_OVERLAP) {
+        deepTriggered = true;
+        chunkStatus_[2 * c] = VBOX_GUARD_OK;
+      }
+    if (Status s = trackDeepContacts(deepTriggered); s != Status::Ok)
+      return s;
+    parallelFor(nChunks, plan_.threads, integrateOf);
+  }
+  speed2_ = 0.0;
+  for (double s2 : chunkSpeed2_)
+    speed2_ = s2 > speed2_ || std::isnan(s2) ? s2 : speed2_;
   walls_.advance(params_.dt);
   ++step_;
   time_ += params_.dt;
@@ -1068,6 +1131,7 @@ Status World::runUntil(uint64_t maxSteps, const std::function<bool()> &done) {
                            (cfg.features & ~specialisedFeatures_) == 0;
   vbox_chunk_kernel forces = specialised ? specialisedForces_ : vbox_kernel_contact_forces;
   vbox_chunk_kernel integrate = specialised ? specialisedIntegrate_ : vbox_kernel_integrate;
+  measureFuseBounds();
   saveGood();
   // One thread team for the whole run: a step's four loop hand-offs cost a short poll
   // instead of a thread wake-up each (docs/performance.md "Thread team"). A scene of one

@@ -12,6 +12,7 @@
 #include "stability/CriticalTimeStep.h"
 #include "vbox_kernel.h"
 
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -32,6 +33,9 @@ struct ExecutionPlan {
   uint64_t chunkSize = 1024;    ///< particles per kernel chunk
   double skinFactor = 0.3;      ///< Verlet skin as a fraction of the largest radius
   uint64_t resortEvery = 20;    ///< Morton re-sort every this many list builds (0: never)
+  /// A step's two kernels as one chained loop where the guard allows it (World::fusedStepSafe;
+  /// docs/performance.md "One loop per step"); the same results either way.
+  bool fuseSteps = true;
 };
 
 /// Physical parameters set by SET (PHYSICS.md §1.3, §2, §5.3, §8.1).
@@ -185,6 +189,9 @@ public:
   /// Where the kernel chunks of the current lists start, and the particle count last
   /// (placeChunks).
   const std::vector<uint64_t> &kernelChunks() const { return chunkBegin_; }
+  /// Steps run as one chained loop (forces and integration of a chunk, chunk after chunk)
+  /// since the world was made; the others ran the two loops.
+  uint64_t fusedSteps() const { return fusedSteps_; }
 
 private:
   Status fail(Status s, std::string message);
@@ -209,6 +216,15 @@ private:
   /// within kDeepTrackingSteps of the last fast-closing one): stop or count it.
   Status trackDeepContacts(bool triggered);
   void countWallCrossings();
+  /// Whether this step may integrate a chunk before the forces of the later chunks are done:
+  /// only where the force kernel cannot flag VBOX_GUARD_OVERLAP (no contact can close by
+  /// kFastClosingRatio of its smaller radius within a step of `dt`, from the particles' and
+  /// walls' speeds) and no deep contact is tracked, so that the deep-contact check, which
+  /// needs the state before any particle moves, has nothing to judge.
+  bool fusedStepSafe(double dt) const;
+  /// The bounds fusedStepSafe reads that steps do not keep: the largest speed of the
+  /// particles and their smallest radius (at the start of every engine call and after edits).
+  void measureFuseBounds();
   /// Each particle's k_tran and k_rot from its current contacts (PHYSICS §9); particles
   /// without contacts count one like contact at their own weight. Needs current lists.
   std::vector<stability::StiffnessSum> stiffnessSums() const;
@@ -248,6 +264,10 @@ private:
   uint64_t deepTracking_ = 0; ///< steps of deep-contact tracking left
   DeepOverlapLog deepLog_;
   uint64_t wallCrossings_ = 0;
+  double speed2_ = INFINITY;  ///< largest |v|^2 of the particles (NaN if any is NaN), (m/s)^2
+  double minRadius_ = 0.0;    ///< smallest radius at the last measureFuseBounds, m
+  std::vector<double> chunkSpeed2_; ///< per kernel chunk: largest |v|^2 after its integration
+  uint64_t fusedSteps_ = 0;
   std::function<void(const std::string &)> warningHook_;
 
   uint32_t specialisedFeatures_ = 0;

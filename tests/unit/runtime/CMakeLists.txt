@@ -14,6 +14,7 @@ add_executable(vboxrt_engine_tests
   ElasticBondTest.cpp
   EnergyTest.cpp
   FreeFallTest.cpp
+  FusedStepTest.cpp
   FrictionTest.cpp
   InstabilityGuardTest.cpp
   HertzMindlinTest.cpp

@@ -1,5 +1,6 @@
 // The thread team of a parallel session (runtime/ParallelFor.cpp): every chunk of every loop
-// runs exactly once, and a member that does not come leaves its chunks to the others.
+// runs exactly once, a member that does not come leaves its chunks to the others, and a
+// chained loop's then(c) starts only after first(0) .. first(c).
 #include "engine/ParallelFor.h"
 
 #include <gtest/gtest.h>
@@ -96,6 +97,68 @@ TEST(ParallelFor, ExceptionOfAnyChunkReachesTheCaller) {
     for (uint64_t c = 0; c < kChunks; ++c)
       EXPECT_EQ(runs[c].load(), 3) << "chunk " << c << ", throwing chunk " << throwing;
   }
+}
+
+// A chained loop (the fused step: forces, then integration, chunk after chunk): every first(c)
+// and then(c) once per loop, then(c) only after first(0) .. first(c) have finished, on 3
+// members (one more than the cores, so members lag), with plain loops between and chained
+// loops of growing chunk counts.
+TEST(ParallelFor, ChainedLoopStartsThenAfterEveryEarlierFirst) {
+  constexpr uint64_t kMaxChunks = 41;
+  constexpr int kLoops = 300;
+  std::vector<std::atomic<int>> firsts(kMaxChunks), thens(kMaxChunks);
+  std::vector<std::atomic<int>> firstDone(kMaxChunks); // loop number + 1 once first(c) finished
+  std::vector<int> expected(kMaxChunks, 0);
+  std::atomic<int> early{0}, plain{0};
+  parallelSession(3, [&] {
+    for (int loop = 0; loop < kLoops; ++loop) {
+      uint64_t n = 2 + static_cast<uint64_t>(loop * 11) % (kMaxChunks - 1);
+      for (uint64_t c = 0; c < n; ++c)
+        ++expected[c];
+      parallelForChained(
+          n, 3,
+          [&](uint64_t c) {
+            firsts[c].fetch_add(1);
+            firstDone[c].store(loop + 1);
+          },
+          [&](uint64_t c) {
+            for (uint64_t k = 0; k <= c; ++k)
+              if (firstDone[k].load() != loop + 1)
+                early.fetch_add(1);
+            thens[c].fetch_add(1);
+          });
+      parallelFor(3, 3, [&](uint64_t) { plain.fetch_add(1); });
+    }
+  });
+  EXPECT_EQ(early.load(), 0);
+  EXPECT_EQ(plain.load(), 3 * kLoops);
+  for (uint64_t c = 0; c < kMaxChunks; ++c) {
+    EXPECT_EQ(firsts[c].load(), expected[c]) << "chunk " << c;
+    EXPECT_EQ(thens[c].load(), expected[c]) << "chunk " << c;
+  }
+}
+
+// On one thread (and outside a session) the chained loop runs chunk after chunk, first(c) then
+// then(c), so chunk c's data is still in cache; on several threads outside a session, as two
+// loops.
+TEST(ParallelFor, ChainedLoopOnOneThreadRunsChunkAfterChunk) {
+  std::vector<int> order;
+  parallelForChained(
+      4, 1, [&](uint64_t c) { order.push_back(static_cast<int>(c)); },
+      [&](uint64_t c) { order.push_back(10 + static_cast<int>(c)); });
+  EXPECT_EQ(order, (std::vector<int>{0, 10, 1, 11, 2, 12, 3, 13}));
+  std::vector<std::atomic<int>> runs(6);
+  std::atomic<int> early{0};
+  parallelForChained(
+      6, 2, [&](uint64_t c) { runs[c].fetch_add(1); },
+      [&](uint64_t c) {
+        for (uint64_t k = 0; k <= c; ++k)
+          early += runs[k].load() % 10 != 1;
+        runs[c].fetch_add(10);
+      });
+  EXPECT_EQ(early.load(), 0);
+  for (uint64_t c = 0; c < 6; ++c)
+    EXPECT_EQ(runs[c].load(), 11) << "chunk " << c;
 }
 
 } // namespace
