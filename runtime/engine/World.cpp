@@ -999,6 +999,7 @@ Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
   v.inByCount = list_.inByCount.data();
   v.inCountStart = list_.inCountStart.data();
   v.inPairByCount = list_.inPairByCount.data();
+  v.wallI = list_.wallI.data();
   v.worldFeatures = cfg.features;
 
   auto run = [&](vbox_chunk_kernel k) {

@@ -191,6 +191,10 @@ typedef struct vbox_kernel_view {
   const vbox_bond_params *bondParams;
   /* 1 when every bond has its own, bond k's at bondParams[k] (BondTable::paramsByBond). */
   uint32_t bondParamsByBond;
+
+  /* Owner of every ball-wall entry, so the force kernel's wall loop visits only a chunk's
+   * entries, not its particles: */
+  const uint32_t *wallI;                   /* the particle of wall entry e */
 } vbox_kernel_view;
 
 typedef void (*vbox_chunk_kernel)(const vbox_kernel_config *cfg, vbox_kernel_view *view,

@@ -652,14 +652,17 @@ extern "C" void vbox_kernel_contact_forces(const vbox_kernel_config *config,
     pairRows<false, true>(cfg, v, uh, chunk, begin, end, sums);
   else
     pairRows<false, false>(cfg, v, uh, chunk, begin, end, sums);
+  // The chunk's wall entries in one flat loop (entry e belongs to particle wallI[e]): the
+  // same entries in the same order as particle by particle, without a visit to each of the
+  // particles, most of which touch no wall.
   if (cfg->features & VBOX_FEAT_WALLS)
-    for (uint64_t i = begin; i < end; ++i)
-      for (uint32_t e = v->wallOffset[i], eEnd = v->wallOffset[i + 1]; e < eEnd; ++e) {
-        wallForce(cfg, v, uh, chunk, i, e, sums);
-        v->fx[i] += v->wallFx[e];
-        v->fy[i] += v->wallFy[e];
-        v->moment[i] += v->wallM[e];
-      }
+    for (uint32_t e = v->wallOffset[begin], eEnd = v->wallOffset[end]; e < eEnd; ++e) {
+      const uint32_t i = v->wallI[e];
+      wallForce(cfg, v, uh, chunk, i, e, sums);
+      v->fx[i] += v->wallFx[e];
+      v->fy[i] += v->wallFy[e];
+      v->moment[i] += v->wallM[e];
+    }
   ledger[VBOX_LEDGER_CONTACT_STRAIN] += sums.contactStrain;
   ledger[VBOX_LEDGER_BOND_STRAIN] += sums.bondStrain;
   ledger[VBOX_LEDGER_SLIP] += sums.slip;
