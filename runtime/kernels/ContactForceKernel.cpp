@@ -633,13 +633,16 @@ extern "C" void vbox_kernel_contact_forces(const vbox_kernel_config *config,
   double *ledger = v->chunkLedger + chunk * VBOX_LEDGER_SLOTS;
   const UniformHertz uh = uniformHertz(cfg);
   // Each particle's own side, in a fixed order: its row as body A, then its walls; the
-  // integrate kernel adds the incoming pairs (body B) after it. Rows without pairs keep the
-  // 0 written first.
-  for (uint64_t i = begin; i < end; ++i) {
-    v->fx[i] = 0.0;
-    v->fy[i] = 0.0;
-    v->moment[i] = 0.0;
-  }
+  // integrate kernel adds the incoming pairs (body B) after it. pairRows writes every row
+  // that has pairs (the sum so far at each of its pairs, so the whole row at its last); the
+  // rows without pairs are set to 0 here, by masked stores: a fill of every row would write
+  // (and fetch) all of the chunk's lines once more.
+  for (uint64_t i = begin; i < end; ++i)
+    if (v->pairOffset[i] == v->pairOffset[i + 1]) {
+      v->fx[i] = 0.0;
+      v->fy[i] = 0.0;
+      v->moment[i] = 0.0;
+    }
   bool allHertz =
       (cfg->features & VBOX_FEAT_UNIFORM_MATERIAL) && useHertz(cfg, cfg->model, cfg->model);
   bool bonds = (cfg->features & (VBOX_FEAT_CONTACT_BONDS | VBOX_FEAT_ELASTIC_BONDS)) != 0;
