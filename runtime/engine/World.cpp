@@ -1044,6 +1044,7 @@ Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
   v.inByCount = list_.inByCount.data();
   v.inCountStart = list_.inCountStart.data();
   v.inPairByCount = list_.inPairByCount.data();
+  v.wallI = list_.wallI.data();
   v.worldFeatures = cfg.features;
 
   auto forcesOf = [&](uint64_t c) { forces(&cfg, &v, chunkBegin_[c], chunkBegin_[c + 1]); };
