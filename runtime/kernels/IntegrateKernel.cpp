@@ -59,14 +59,30 @@ struct IncomingForces {
   }
 };
 
-// The gather of particles [begin, end): whole gather blocks bucket by bucket (the bucket of
-// no entries has nothing to add, the last one any count), the parts of blocks at the ends of
-// the range particle by particle.
+// One whole gather block bucket by bucket (the bucket of no entries has nothing to add, the
+// last one any count): `start` holds its buckets' starts in `order`, `entries` its entries.
+__attribute__((noinline)) void gatherBlock(const IncomingForces &in, const uint32_t *__restrict order,
+                                           const uint32_t *__restrict start,
+                                           const uint32_t *__restrict entries) {
+  static_assert(VBOX_GATHER_BUCKETS == 8, "one addFixed per bucket below");
+  entries = in.addFixed<1>(order, start[1], start[2], entries);
+  entries = in.addFixed<2>(order, start[2], start[3], entries);
+  entries = in.addFixed<3>(order, start[3], start[4], entries);
+  entries = in.addFixed<4>(order, start[4], start[5], entries);
+  entries = in.addFixed<5>(order, start[5], start[6], entries);
+  entries = in.addFixed<6>(order, start[6], start[7], entries);
+  for (uint32_t t = start[7]; t < start[8]; ++t) {
+    uint32_t j = order[t], c = in.count(j);
+    in.add(j, entries, c);
+    entries += c;
+  }
+}
+
+// The gather of particles [begin, end): whole gather blocks by gatherBlock, the parts of
+// blocks at the ends of the range particle by particle.
 inline void gatherIncoming(const KernelView *v, uint64_t begin, uint64_t end) {
   const IncomingForces in{v->inOffset, v->inPair, v->pairFx, v->pairFy, v->pairMb,
                           v->fx,       v->fy,     v->moment};
-  const uint32_t *order = v->inByCount;
-  static_assert(VBOX_GATHER_BUCKETS == 8, "one addFixed per bucket below");
   for (uint64_t b = begin / VBOX_GATHER_BLOCK; b * VBOX_GATHER_BLOCK < end; ++b) {
     uint64_t bBegin = b * VBOX_GATHER_BLOCK;
     uint64_t bEnd = bBegin + VBOX_GATHER_BLOCK < v->n ? bBegin + VBOX_GATHER_BLOCK : v->n;
@@ -76,19 +92,8 @@ inline void gatherIncoming(const KernelView *v, uint64_t begin, uint64_t end) {
         in.addAll(j);
       continue;
     }
-    const uint32_t *start = v->inCountStart + b * (VBOX_GATHER_BUCKETS + 1);
-    const uint32_t *entries = v->inPairByCount + v->inOffset[bBegin];
-    entries = in.addFixed<1>(order, start[1], start[2], entries);
-    entries = in.addFixed<2>(order, start[2], start[3], entries);
-    entries = in.addFixed<3>(order, start[3], start[4], entries);
-    entries = in.addFixed<4>(order, start[4], start[5], entries);
-    entries = in.addFixed<5>(order, start[5], start[6], entries);
-    entries = in.addFixed<6>(order, start[6], start[7], entries);
-    for (uint32_t t = start[7]; t < start[8]; ++t) {
-      uint32_t j = order[t], c = in.count(j);
-      in.add(j, entries, c);
-      entries += c;
-    }
+    gatherBlock(in, v->inByCount, v->inCountStart + b * (VBOX_GATHER_BUCKETS + 1),
+                v->inPairByCount + v->inOffset[bBegin]);
   }
 }
 
