@@ -61,7 +61,10 @@ struct IncomingForces {
 
 // One whole gather block bucket by bucket (the bucket of no entries has nothing to add, the
 // last one any count): `start` holds its buckets' starts in `order`, `entries` its entries.
-__attribute__((noinline)) void gatherBlock(const IncomingForces &in, const uint32_t *__restrict order,
+// Not inlined: inside the entry clang's specialised kernel had one pointer too many for the
+// registers and reloaded it from the stack per particle (docs/performance.md).
+__attribute__((noinline)) void gatherBlock(const IncomingForces &in,
+                                           const uint32_t *__restrict order,
                                            const uint32_t *__restrict start,
                                            const uint32_t *__restrict entries) {
   static_assert(VBOX_GATHER_BUCKETS == 8, "one addFixed per bucket below");
