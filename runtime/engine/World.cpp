@@ -1021,9 +1021,7 @@ Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
   v.pairJ = list_.pairJ.data();
   v.pairFs = list_.pairFs.data();
   v.pairBond = list_.pairBond.data();
-  v.pairFx = list_.pairFx.data();
-  v.pairFy = list_.pairFy.data();
-  v.pairMb = list_.pairMb.data();
+  v.pairB = list_.pairB.data();
   v.inOffset = list_.inOffset.data();
   v.inPair = list_.inPair.data();
   v.bonds = bonds_.hot.data();

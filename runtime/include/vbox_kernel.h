@@ -132,6 +132,14 @@ typedef struct vbox_bond_cold {
   double sigc, tauc;       /* tensile and shear strength, Pa */
 } vbox_bond_cold;
 
+/* Body B's side of a pair entry: the force on the row's partner j and the moment added to it
+ * (A's side is summed in the force kernel). The incoming gather adds a record with one 4-double
+ * vector load (IntegrateKernel.cpp), whose fourth lane is the next record's fx: so the array
+ * holds one record more than the pairs (zero), and every record stays 24 bytes. */
+typedef struct vbox_pair_force {
+  double fx, fy, mb;
+} vbox_pair_force;
+
 /* The incoming gather's particle order (IntegrateKernel.cpp, VerletList::finishLists): the
  * particles are cut into blocks of VBOX_GATHER_BLOCK (block b holds [b B, min(n, (b + 1) B)))
  * and each block's particles are sorted stably by their count of incoming entries, so that
@@ -154,8 +162,7 @@ typedef struct vbox_kernel_view {
   const uint32_t *pairOffset, *pairJ;
   double *pairFs;                          /* shear-force history, N */
   const int32_t *pairBond;                 /* bond index or -1 */
-  double *pairFx, *pairFy;                 /* force on the row's partner j (body B) */
-  double *pairMb;                          /* moment added to j (B); A's side is summed in the kernel */
+  vbox_pair_force *pairB;                  /* body B's side of each pair entry, and one more */
   const uint32_t *inOffset, *inPair;       /* per particle j: the pair entries with pairJ == j */
 
   vbox_bond *bonds;
@@ -217,6 +224,7 @@ using WallSegment = ::vbox_wall_segment;
 using BondState = ::vbox_bond;
 using BondCold = ::vbox_bond_cold;
 using BondParams = ::vbox_bond_params;
+using PairForce = ::vbox_pair_force;
 } // namespace vbox
 #endif
 

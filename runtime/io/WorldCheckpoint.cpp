@@ -73,6 +73,11 @@ template <typename T> T bondValue(const BondColumn<T> &c, const BondTable &t, si
   return c.contactOnly && t.kind(k) != VBOX_BOND_CONTACT ? T{} : bondField(c, t, k);
 }
 
+// The pairs table's columns of the last step's forces on body B (fs, the shear history, is a
+// column of its own array).
+constexpr std::pair<const char *, double PairForce::*> kPairForceColumns[] = {
+    {"fx", &PairForce::fx}, {"fy", &PairForce::fy}, {"mb", &PairForce::mb}};
+
 template <typename T, typename Get> std::vector<T> column(size_t n, Get get) {
   std::vector<T> v(n);
   for (size_t i = 0; i < n; ++i)
@@ -145,10 +150,11 @@ Checkpoint captureWorld(const World &world, const std::array<std::uint64_t, 4> &
     pairs.add("i", rowOf);
     pairs.add("j", list.pairJ);
     pairs.add("bond", list.pairBond);
-    for (auto [name, v] : {std::pair{"fs", &list.pairFs}, std::pair{"fx", &list.pairFx}, std::pair{"fy", &list.pairFy},
-                           std::pair{"mb", &list.pairMb}})
-      if (v->size() == list.pairJ.size())
-        pairs.add(name, *v);
+    if (list.pairFs.size() == list.pairJ.size())
+      pairs.add("fs", list.pairFs);
+    if (list.pairB.size() == list.pairJ.size() + 1)
+      for (auto [name, field] : kPairForceColumns)
+        pairs.add(name, column<double>(list.pairJ.size(), [&](size_t k) { return list.pairB[k].*field; }));
     c.tables.push_back(std::move(pairs));
   }
   if (list.wallOffset.size() == p.size() + 1) {
@@ -326,9 +332,17 @@ IoStatus restoreLists(const Checkpoint &c, const std::string &path, std::size_t 
   if (!s.ok())
     return s;
   // The last step's forces (what HIST of a wall's force reads at the restored step).
-  for (auto [name, v] : {std::pair{"fx", &l.pairFx}, std::pair{"fy", &l.pairFy}, std::pair{"mb", &l.pairMb}})
-    if (pairs->has(name) && !(s = pairs->get(name, *v, path)).ok())
+  std::vector<double> forces;
+  for (auto [name, field] : kPairForceColumns) {
+    if (!pairs->has(name))
+      continue;
+    if (!(s = pairs->get(name, forces, path)).ok())
       return s;
+    if (l.pairB.size() != forces.size() + 1)
+      l.pairB.assign(forces.size() + 1, PairForce{});
+    for (size_t k = 0; k < forces.size(); ++k)
+      l.pairB[k].*field = forces[k];
+  }
   for (auto [name, v] : {std::pair{"fx", &l.wallFx}, std::pair{"fy", &l.wallFy}, std::pair{"m", &l.wallM}})
     if (walls->has(name) && !(s = walls->get(name, *v, path)).ok())
       return s;

@@ -10,7 +10,7 @@ std::vector<double> bondNormalForces(const World &world) {
   const VerletList &list = world.neighbours();
   std::vector<double> force(world.bonds().size(), 0.0);
   const size_t n = p.size();
-  if (list.pairOffset.size() != n + 1 || list.pairFx.size() != list.pairJ.size() ||
+  if (list.pairOffset.size() != n + 1 || list.pairB.size() != list.pairJ.size() + 1 ||
       list.pairBond.size() != list.pairJ.size())
     return force;
   for (size_t i = 0; i < n; ++i)
@@ -22,8 +22,8 @@ std::vector<double> bondNormalForces(const World &world) {
       double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], d = std::sqrt(dx * dx + dy * dy);
       if (d <= 0)
         continue;
-      // pairFx/Fy act on j: pushed away from i (along +n) means compression.
-      force[static_cast<size_t>(bond)] = -(list.pairFx[k] * dx + list.pairFy[k] * dy) / d;
+      // pairB's force acts on j: pushed away from i (along +n) means compression.
+      force[static_cast<size_t>(bond)] = -(list.pairB[k].fx * dx + list.pairB[k].fy * dy) / d;
     }
   return force;
 }

@@ -334,6 +334,13 @@ inline double openedPairRelease(const KernelConfig *cfg, const KernelView *v, ui
                              seriesStiffness(mA.ks, mB.ks), dUs);
 }
 
+// Body B's side of pair k into its record.
+inline void storePairForce(KernelView *v, uint32_t k, double fx, double fy, double mb) {
+  v->pairB[k].fx = fx;
+  v->pairB[k].fy = fy;
+  v->pairB[k].mb = mb;
+}
+
 // Unbonded pair k of row i, slot t of its block: the block's outputs, and the rare events (a
 // runaway overlap, an opened contact that still had shear force).
 inline OwnSide unbondedPairForce(const KernelConfig *cfg, KernelView *v, uint64_t chunk,
@@ -346,9 +353,7 @@ inline OwnSide unbondedPairForce(const KernelConfig *cfg, KernelView *v, uint64_
       flagStatus(v, chunk, VBOX_GUARD_OVERLAP, i);
   }
   v->pairFs[k] = out.fs[t];
-  v->pairFx[k] = out.fx[t];
-  v->pairFy[k] = out.fy[t];
-  v->pairMb[k] = out.mb[t];
+  storePairForce(v, k, out.fx[t], out.fy[t], out.mb[t]);
   sums.contactStrain += out.addStrain[t];
   sums.slip += out.addSlip[t];
   return {out.fx[t], out.fy[t], out.ma[t]};
@@ -396,9 +401,7 @@ __attribute__((always_inline)) inline OwnSide pairForceWithBonds(const KernelCon
     if (p.opened[t])
       sums.slip += openedPairRelease(cfg, v, i, k);
     v->pairFs[k] = 0.0;
-    v->pairFx[k] = 0.0;
-    v->pairFy[k] = 0.0;
-    v->pairMb[k] = 0.0;
+    storePairForce(v, k, 0.0, 0.0, 0.0);
     return {0.0, 0.0, 0.0};
   }
   double nx = p.nx[t], ny = p.ny[t];
@@ -453,9 +456,7 @@ __attribute__((always_inline)) inline OwnSide pairForceWithBonds(const KernelCon
   sums.slip += slip;
 
   double fx = fn * nx + fs * sx, fy = fn * ny + fs * sy;
-  v->pairFx[k] = fx;
-  v->pairFy[k] = fy;
-  v->pairMb[k] = -p.leverB[t] * fs + bondMoment;
+  storePairForce(v, k, fx, fy, -p.leverB[t] * fs + bondMoment);
   return {fx, fy, -p.leverA[t] * fs - bondMoment};
 }
 

@@ -17,11 +17,16 @@ inline bool allFinite(double x, double y, double w) {
   return (x - x == 0.0) & (y - y == 0.0) & (w - w == 0.0);
 }
 
+// Lanes fx, fy, mb of a PairForce record and the next record's fx: a generic vector both
+// compilers know, so the gather adds a record with one load and one add (the same three sums,
+// in the same order, as three scalar additions; the fourth lane is never read).
+typedef double Double4 __attribute__((vector_size(32), aligned(8)));
+
 // The incoming pairs (body B) onto particle j's own-side sum, in pair order: its `count`
 // entries, from `entries`.
 struct IncomingForces {
   const uint32_t *__restrict inOffset, *__restrict inPair;
-  const double *__restrict pairFx, *__restrict pairFy, *__restrict pairMb;
+  const PairForce *__restrict pairB;
   double *__restrict fx, *__restrict fy, *__restrict moment;
 
   // With a constant count (addFixed) the loop unrolls completely in both compilers. The
@@ -29,17 +34,16 @@ struct IncomingForces {
   // (codegen/EmbedBitcode.cmake), which marks every loop without one "unroll.disable", so
   // vboxc's O3 kept each bucket's fixed-count loop as a loop (g++ -O3 peels it).
   inline void add(uint64_t j, const uint32_t *__restrict entries, uint32_t count) const {
-    double gx = fx[j], gy = fy[j], gm = moment[j];
+    Double4 g = {fx[j], fy[j], moment[j], 0.0};
 #pragma GCC unroll 8
     for (uint32_t c = 0; c < count; ++c) {
-      uint32_t k = entries[c];
-      gx += pairFx[k];
-      gy += pairFy[k];
-      gm += pairMb[k];
+      Double4 entry;
+      __builtin_memcpy(&entry, pairB + entries[c], sizeof entry);
+      g += entry;
     }
-    fx[j] = gx;
-    fy[j] = gy;
-    moment[j] = gm;
+    fx[j] = g[0];
+    fy[j] = g[1];
+    moment[j] = g[2];
   }
   inline uint32_t count(uint64_t j) const { return inOffset[j + 1] - inOffset[j]; }
   // All of particle j's entries, from the transpose.
@@ -84,8 +88,7 @@ __attribute__((noinline)) void gatherBlock(const IncomingForces &in,
 // The gather of particles [begin, end): whole gather blocks by gatherBlock, the parts of
 // blocks at the ends of the range particle by particle.
 inline void gatherIncoming(const KernelView *v, uint64_t begin, uint64_t end) {
-  const IncomingForces in{v->inOffset, v->inPair, v->pairFx, v->pairFy, v->pairMb,
-                          v->fx,       v->fy,     v->moment};
+  const IncomingForces in{v->inOffset, v->inPair, v->pairB, v->fx, v->fy, v->moment};
   for (uint64_t b = begin / VBOX_GATHER_BLOCK; b * VBOX_GATHER_BLOCK < end; ++b) {
     uint64_t bBegin = b * VBOX_GATHER_BLOCK;
     uint64_t bEnd = bBegin + VBOX_GATHER_BLOCK < v->n ? bBegin + VBOX_GATHER_BLOCK : v->n;

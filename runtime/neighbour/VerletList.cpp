@@ -268,8 +268,8 @@ void VerletList::build(const ParticleStore &p, const Walls &walls, const BondTab
 // the offsets, the gather order (inByCount, inCountStart) from inOffset.
 void VerletList::finishLists(std::size_t n, int threads) {
   const std::size_t nPairs = pairJ.size(), nWall = wallIndex.size();
-  for (std::vector<double> *a : {&pairFx, &pairFy, &pairMb})
-    a->resize(nPairs);
+  pairB.resize(nPairs + 1);
+  pairB[nPairs] = PairForce{};
   for (std::vector<double> *a : {&wallFx, &wallFy, &wallM})
     a->resize(nWall);
   inPair.resize(nPairs);
@@ -286,9 +286,7 @@ void VerletList::finishLists(std::size_t n, int threads) {
   std::vector<uint32_t> runTotal(runs + 1, 0);
   parallelFor(runs, threads, [&](uint64_t r) {
     std::size_t b = first(r), e = first(r + 1);
-    std::fill(pairFx.begin() + pairOffset[b], pairFx.begin() + pairOffset[e], 0.0);
-    std::fill(pairFy.begin() + pairOffset[b], pairFy.begin() + pairOffset[e], 0.0);
-    std::fill(pairMb.begin() + pairOffset[b], pairMb.begin() + pairOffset[e], 0.0);
+    std::fill(pairB.begin() + pairOffset[b], pairB.begin() + pairOffset[e], PairForce{});
     std::fill(wallFx.begin() + wallOffset[b], wallFx.begin() + wallOffset[e], 0.0);
     std::fill(wallFy.begin() + wallOffset[b], wallFy.begin() + wallOffset[e], 0.0);
     std::fill(wallM.begin() + wallOffset[b], wallM.begin() + wallOffset[e], 0.0);
@@ -392,12 +390,15 @@ bool VerletList::completeRestore(std::size_t n, std::size_t nBonds, std::size_t 
     return false;
   }
   // The last step's forces, when saved, survive (HIST of a wall's force at the restored step).
-  std::vector<double> *forces[] = {&pairFx, &pairFy, &pairMb, &wallFx, &wallFy, &wallM};
-  std::vector<double> saved[6];
-  for (int k = 0; k < 6; ++k)
+  std::vector<PairForce> savedPairs = std::move(pairB);
+  std::vector<double> *forces[] = {&wallFx, &wallFy, &wallM};
+  std::vector<double> saved[3];
+  for (int k = 0; k < 3; ++k)
     saved[k] = std::move(*forces[k]);
   finishLists(n, 1);
-  for (int k = 0; k < 6; ++k)
+  if (savedPairs.size() == pairB.size())
+    pairB = std::move(savedPairs);
+  for (int k = 0; k < 3; ++k)
     if (saved[k].size() == forces[k]->size())
       *forces[k] = std::move(saved[k]);
   builds_ = builds;

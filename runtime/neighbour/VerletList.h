@@ -31,7 +31,10 @@ public:
   std::vector<uint32_t> inByCount, inCountStart;
   /// Each block's incoming entries in that order (vbox_kernel.h), so the gather streams them.
   std::vector<uint32_t> inPairByCount;
-  std::vector<double> pairFs, pairFx, pairFy, pairMb;
+  std::vector<double> pairFs;
+  /// Body B's side of each pair entry (force on j, moment added to j), one record a pair
+  /// and one more (zero) after them, which the gather's vector load of the last one reads.
+  std::vector<PairForce> pairB;
   std::vector<int32_t> pairBond;
   std::vector<uint32_t> wallOffset, wallIndex;
   /// Owner (particle) of wall entry e, derived from wallOffset like pairI.
@@ -53,7 +56,7 @@ public:
   void clear();
 
   /// After a SAV restore filled pairOffset, pairJ, pairFs, pairBond, wallOffset, wallIndex,
-  /// wallFs, x0 and y0 as saved (and optionally the last forces pairFx ... wallM): check them
+  /// wallFs, x0 and y0 as saved (and optionally the last forces pairB ... wallM): check them
   /// against n particles, nBonds bonds and nWalls walls, rebuild the transpose and the force
   /// arrays not given, and set the build count. False (lists cleared) if anything is
   /// inconsistent.

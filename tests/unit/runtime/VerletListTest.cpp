@@ -156,7 +156,7 @@ void expectLists(const VerletList &l, const ExpectedLists &e, History history) {
       EXPECT_EQ(l.pairBond[k], e.pairs[i][q].second);
       EXPECT_EQ(l.pairI[k], i);
       EXPECT_EQ(l.pairFs[k], history(i, l.pairJ[k]));
-      EXPECT_EQ(l.pairFx[k], 0.0);
+      EXPECT_EQ(l.pairB[k].fx, 0.0);
       ++incoming[l.pairJ[k]];
     }
     ASSERT_EQ(l.wallOffset[i + 1] - l.wallOffset[i], e.walls[i].size()) << "wall row " << i;
