@@ -183,7 +183,7 @@ struct Team {
   void (*then)(void *, uint64_t) = nullptr; // a chained loop's second task
   void *closure = nullptr;
   std::atomic<bool> quit{false};
-  PollWindow posterWindow; // thread 0's, for the waits on the others within and at the end of its loops
+  PollWindow posterWindow; // thread 0's, for its waits on the others (in and at the end of loops)
   FirstFailure failure;     // of the current loop
 
   // A chained loop's claims, tagged with the loop as the shares are: the next first(c) and
