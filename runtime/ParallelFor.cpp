@@ -15,7 +15,6 @@
 #include <chrono>
 #include <exception>
 #include <memory>
-#include <vector>
 
 namespace vbox {
 
@@ -157,11 +156,6 @@ struct FirstFailure {
 // or its vCPU paused by the host) costs no wait: the others run its chunks, and the poster
 // waits only for chunks already claimed. Which thread runs a chunk never changes a result
 // (chunks write disjoint outputs).
-// A chained loop (parallelForChainedChunks) is one loop of the team with two tasks a chunk:
-// the members claim from one sequence, the lowest then(c) whose first(c) is done (first(0) ..
-// first(c - 1) are, since then(c - 1) was claimed), else the next first(c); a member that finds
-// neither waits for the first(c) another member runs. One claim order for all, so no member
-// waits for a chunk nobody has started.
 struct Team {
   // A share's next chunk, tagged with the loop it belongs to (loop << 32 | chunk), so that a
   // member still reading a finished loop's share cannot claim a chunk of the next one.
@@ -169,8 +163,6 @@ struct Team {
     std::atomic<uint64_t> next{0};
   };
   static constexpr uint64_t kChunkMask = 0xffffffffu;
-  // The shape's flag of a chained loop (its chunk count takes the bits below).
-  static constexpr uint64_t kChained = 0x80000000u;
 
   explicit Team(int members) : size(members), shares(new Share[static_cast<size_t>(members)]) {}
 
@@ -180,21 +172,10 @@ struct Team {
   std::atomic<uint64_t> shape{0}; // the current loop: loop << 32 | its number of chunks
   std::unique_ptr<Share[]> shares;
   void (*task)(void *, uint64_t) = nullptr;
-  void (*then)(void *, uint64_t) = nullptr; // a chained loop's second task
   void *closure = nullptr;
   std::atomic<bool> quit{false};
-  PollWindow posterWindow; // thread 0's, for its waits on the others (in and at the end of loops)
+  PollWindow posterWindow; // thread 0's, for the end of its loops
   FirstFailure failure;     // of the current loop
-
-  // A chained loop's claims, tagged with the loop as the shares are: the next first(c) and
-  // the next then(c); done[c] is the number of the loop whose first(c) has finished. Arrays
-  // outgrown by a larger loop stay allocated for the session: a member still reading a
-  // finished loop may hold one (its claims then fail on the tags).
-  Share nextFirst, nextThen;
-  std::atomic<std::atomic<uint32_t> *> done{nullptr};
-  uint64_t doneCapacity = 0;
-  std::vector<std::unique_ptr<std::atomic<uint32_t>[]>> doneArrays;
-  WaitWord progress; // value: first(c) tasks finished; wakes the members waiting for one
 
   uint64_t shareBegin(uint64_t n, int member) const {
     return n * static_cast<uint64_t>(member) / static_cast<uint64_t>(size);
@@ -223,73 +204,25 @@ struct Team {
       finished.wake();
   }
 
-  // Run chunks of chained loop `loop` (n chunks) until every then(c) is claimed; counted as
-  // work() counts, by then(c) tasks.
-  void workChained(uint32_t loop, uint64_t n, PollWindow &window) {
-    std::atomic<uint32_t> *const isDone = done.load();
-    uint32_t ran = 0;
-    for (;;) {
-      uint64_t t = nextThen.next.load();
-      if (static_cast<uint32_t>(t >> 32) != loop || (t & kChunkMask) >= n)
-        break;
-      const uint64_t c = t & kChunkMask;
-      if (isDone[c].load() == loop) {
-        if (nextThen.next.compare_exchange_weak(t, t + 1)) {
-          failure.run(then, closure, c);
-          ++ran;
-        }
-        continue;
-      }
-      uint64_t f = nextFirst.next.load();
-      if (static_cast<uint32_t>(f >> 32) == loop && (f & kChunkMask) < n) {
-        if (nextFirst.next.compare_exchange_weak(f, f + 1)) {
-          failure.run(task, closure, f & kChunkMask);
-          isDone[f & kChunkMask].store(loop);
-          progress.value.fetch_add(1);
-          progress.wake();
-        }
-        continue;
-      }
-      progress.waitUntil(window,
-                         [&] { return isDone[c].load() == loop || nextThen.next.load() != t; });
-    }
-    if (ran > 0 && finished.value.fetch_add(ran) + ran == n)
-      finished.wake();
-  }
-
-  void post(void (*f)(void *, uint64_t), void (*g)(void *, uint64_t), void *c, uint64_t n) {
-    assert(n < kChained);
+  void post(void (*f)(void *, uint64_t), void *c, uint64_t n) {
+    assert(n <= kChunkMask);
     task = f;
-    then = g;
     closure = c;
     finished.value.store(0);
     const uint32_t loop = start.value.load() + 1;
-    if (g) {
-      if (n > doneCapacity) {
-        doneArrays.emplace_back(new std::atomic<uint32_t>[n]());
-        doneCapacity = n;
-        done.store(doneArrays.back().get());
-      }
-      nextFirst.next.store(uint64_t{loop} << 32);
-      nextThen.next.store(uint64_t{loop} << 32);
-    } else {
-      for (int m = 0; m < size; ++m)
-        shares[m].next.store(uint64_t{loop} << 32 | shareBegin(n, m));
-    }
-    shape.store(uint64_t{loop} << 32 | (g ? kChained : 0) | n);
+    for (int m = 0; m < size; ++m)
+      shares[m].next.store(uint64_t{loop} << 32 | shareBegin(n, m));
+    shape.store(uint64_t{loop} << 32 | n);
     start.value.store(loop);
     start.wake();
-    if (g)
-      workChained(loop, n, posterWindow);
-    else
-      work(loop, n, 0);
+    work(loop, n, 0);
     finished.waitUntil(posterWindow, [&] { return finished.value.load() == n; });
     failure.rethrow();
   }
 
   void serve(int member) {
     uint32_t seen = 0;
-    PollWindow window, chainWindow; // for the next loop; for first(c) within chained loops
+    PollWindow window;
     for (;;) {
       start.waitUntil(window, [&] { return start.value.load() != seen; });
       seen = start.value.load();
@@ -297,12 +230,8 @@ struct Team {
         return;
       // The loop may be over already (and the next one posted: then start moved on too).
       uint64_t s = shape.load();
-      if (static_cast<uint32_t>(s >> 32) != seen)
-        continue;
-      if (s & kChained)
-        workChained(seen, s & (kChained - 1), chainWindow);
-      else
-        work(seen, s & (kChained - 1), member);
+      if (static_cast<uint32_t>(s >> 32) == seen)
+        work(seen, s & kChunkMask, member);
     }
   }
 
@@ -322,7 +251,7 @@ void parallelForChunks(uint64_t nChunks, int threads, void (*task)(void *, uint6
                        void *closure) {
   int64_t n = static_cast<int64_t>(nChunks);
   if (postingTeam && n > 1 && threads != 1) {
-    postingTeam->post(task, nullptr, closure, nChunks);
+    postingTeam->post(task, closure, nChunks);
     return;
   }
   if (threads == 1 || n <= 1 || teamWorker) {
@@ -338,12 +267,12 @@ void parallelForChunks(uint64_t nChunks, int threads, void (*task)(void *, uint6
   failure.rethrow();
 }
 
+// On several threads a chained loop is two loops: a wavefront on the team (then(c) once
+// first(0..c) are done, each member taking the lowest ready chunk) was measured slower on
+// two threads (docs/performance.md "One loop per step"): a chunk then changes threads from
+// step to step and its particles leave the cache of the core that had them.
 void parallelForChainedChunks(uint64_t nChunks, int threads, void (*first)(void *, uint64_t),
                               void (*then)(void *, uint64_t), void *closure) {
-  if (postingTeam && nChunks > 1 && threads != 1) {
-    postingTeam->post(first, then, closure, nChunks);
-    return;
-  }
   if (threads == 1 || nChunks <= 1 || teamWorker) {
     for (uint64_t c = 0; c < nChunks; ++c) {
       first(closure, c);

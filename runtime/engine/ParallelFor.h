@@ -26,12 +26,10 @@ template <typename F> void parallelFor(uint64_t nChunks, int threads, F &&f) {
 
 /// Run first(closure, c) and then(closure, c) for every chunk c in [0, nChunks), where then(c)
 /// may start once first(0) .. first(c) have finished (then(c) reads what they wrote, and no
-/// first(c') reads what then(c) writes for c' > c). In a parallel session it is one loop of the
-/// team, a wavefront: a thread takes the lowest then(c) that is ready, else the next first(c),
-/// and waits only for a first(c) another thread has started. On one thread it runs first(0),
-/// then(0), first(1), then(1), ... (chunk c's data still in cache); outside a session on
-/// several threads, as two parallelFor loops. Results do not depend on the thread count where
-/// each task writes disjoint outputs; exceptions as for parallelForChunks.
+/// first(c') reads what then(c) writes for c' > c). On one thread it runs first(0), then(0),
+/// first(1), then(1), ... (chunk c's data still in cache); on several, as two parallelFor
+/// loops (see ParallelFor.cpp). Results do not depend on the thread count where each task
+/// writes disjoint outputs; exceptions as for parallelForChunks.
 void parallelForChainedChunks(uint64_t nChunks, int threads, void (*first)(void *, uint64_t),
                               void (*then)(void *, uint64_t), void *closure);
 

@@ -33,7 +33,8 @@ struct ExecutionPlan {
   uint64_t chunkSize = 1024;    ///< particles per kernel chunk
   double skinFactor = 0.3;      ///< Verlet skin as a fraction of the largest radius
   uint64_t resortEvery = 20;    ///< Morton re-sort every this many list builds (0: never)
-  /// A step's two kernels as one chained loop where the guard allows it (World::fusedStepSafe;
+  /// A step's two kernels chunk after chunk (parallelForChained: on one thread, each chunk
+  /// integrated right after its forces) where the guard allows it (World::fusedStepSafe;
   /// docs/performance.md "One loop per step"); the same results either way.
   bool fuseSteps = true;
 };
@@ -189,8 +190,8 @@ public:
   /// Where the kernel chunks of the current lists start, and the particle count last
   /// (placeChunks).
   const std::vector<uint64_t> &kernelChunks() const { return chunkBegin_; }
-  /// Steps run as one chained loop (forces and integration of a chunk, chunk after chunk)
-  /// since the world was made; the others ran the two loops.
+  /// Steps run by parallelForChained (fusedStepSafe held) since the world was made; the
+  /// others ran the two loops with the deep-contact check between them.
   uint64_t fusedSteps() const { return fusedSteps_; }
 
 private:

@@ -99,10 +99,10 @@ TEST(ParallelFor, ExceptionOfAnyChunkReachesTheCaller) {
   }
 }
 
-// A chained loop (the fused step: forces, then integration, chunk after chunk): every first(c)
-// and then(c) once per loop, then(c) only after first(0) .. first(c) have finished, on 3
-// members (one more than the cores, so members lag), with plain loops between and chained
-// loops of growing chunk counts.
+// A chained loop (the fused step: forces, then integration): every first(c) and then(c) once
+// per loop, then(c) only after first(0) .. first(c) have finished, on a team of 3 members
+// (one more than the cores, so members lag), with plain loops between and chained loops of
+// varying chunk counts.
 TEST(ParallelFor, ChainedLoopStartsThenAfterEveryEarlierFirst) {
   constexpr uint64_t kMaxChunks = 41;
   constexpr int kLoops = 300;
@@ -138,9 +138,8 @@ TEST(ParallelFor, ChainedLoopStartsThenAfterEveryEarlierFirst) {
   }
 }
 
-// On one thread (and outside a session) the chained loop runs chunk after chunk, first(c) then
-// then(c), so chunk c's data is still in cache; on several threads outside a session, as two
-// loops.
+// On one thread the chained loop runs chunk after chunk, first(c) then then(c), so chunk c's
+// data is still in cache; on several threads, as two loops.
 TEST(ParallelFor, ChainedLoopOnOneThreadRunsChunkAfterChunk) {
   std::vector<int> order;
   parallelForChained(
