@@ -14,9 +14,7 @@ void settlingScene(World &w, const ExecutionPlan &plan) {
   w.setPlan(plan);
   openBox(w, 112.0, 200.0, 1e7, 0.3);
   Material m = linear(2500.0, 1e7, 1e7, 0.3, 0.4);
-  addStaggeredRows(w, 100, 50, 1.0, 1.15, m, [](int i, int j) {
-    return 0.4 + 0.1 * static_cast<double>((i * 7919 + j * 104729) % 13) / 12.0;
-  });
+  addStaggeredRows(w, 100, 50, 1.0, 1.15, m, jitteredRadius);
   ASSERT_EQ(w.setGravity(0.0, -9.8), Status::Ok);
   ASSERT_EQ(w.setTimeStep(1e-3), Status::Ok);
 }

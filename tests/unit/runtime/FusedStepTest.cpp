@@ -124,9 +124,7 @@ StepRun settlingPile(bool fuse, int threads) {
   w.setPlan(planOf(fuse, threads, 64));
   openBox(w, 46.0, 60.0, 1e7, 0.3);
   Material m = linear(2500.0, 1e7, 1e7, 0.3, 0.2);
-  addStaggeredRows(w, 40, 12, 1.0, 1.05, m, [](int i, int j) {
-    return 0.4 + 0.1 * static_cast<double>((i * 7919 + j * 104729) % 13) / 12.0;
-  });
+  addStaggeredRows(w, 40, 12, 1.0, 1.05, m, jitteredRadius);
   EXPECT_EQ(w.setGravity(0.0, -9.8), Status::Ok);
   EXPECT_EQ(w.setTimeStep(1e-3), Status::Ok);
   Status status = w.cycle(1500);

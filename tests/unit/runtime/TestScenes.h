@@ -81,6 +81,12 @@ void addStaggeredRows(World &w, int nx, int ny, double y0, double dy, const Mate
       addBall(w, 1.0 + 1.1 * i + 0.3 * (j % 2), y0 + dy * j, radiusOf(i, j), m);
 }
 
+/// A radius of 0.4-0.5 m for ball (i, j), scattered over the lattice without a pattern the
+/// chunks or the grid could line up with.
+inline double jitteredRadius(int i, int j) {
+  return 0.4 + 0.1 * static_cast<double>((i * 7919 + j * 104729) % 13) / 12.0;
+}
+
 // Balls dropped into a walled box: floor, left and right walls.
 inline void boxOfBalls(World &w, const Material &m, int nx, int ny) {
   openBox(w, 20.0, 30.0, 1e7, m.fric);
