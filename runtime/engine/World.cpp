@@ -494,7 +494,7 @@ Status World::createElasticBonds(const Selection &sel, double eb, double gb, dou
                 "EBMOD and GBMOD must be > 0 Pa, TSTRENGTH and SSTRENGTH >= 0 Pa");
   if (setFric && (!finite(fric) || fric < 0.0))
     return fail(Status::InvalidInput, "FRIC must be >= 0");
-  bool slab = params_.bondSlab < 0 ? params_.disk : params_.bondSlab == 1;
+  bool slab = params_.slabBonds();
   Status s = createBonds(sel, tolerate, rext, [&](BondTable &t, std::size_t k) {
     BondParams &law = t.remakeAs(k, VBOX_BOND_ELASTIC);
     BondCold &c = t.cold[k];

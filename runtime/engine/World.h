@@ -47,6 +47,8 @@ struct WorldParams {
   unsigned hertzWallMode = VBOX_HERTZ_WALL_A;
   /// Elastic-bond cross-section: -1 follows SET DISK (slab when on), 0 circle, 1 slab.
   int bondSlab = -1;
+  /// Whether elastic bonds made now get a slab's cross-section (else a circle's).
+  bool slabBonds() const { return bondSlab < 0 ? disk : bondSlab == 1; }
 };
 
 /// Material fields a PROP command sets (bit per field of Material).

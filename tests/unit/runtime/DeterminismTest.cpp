@@ -113,7 +113,7 @@ TEST(Determinism, ContinuousRadiiBondsKeepTheirOwnParameters) {
   const BondTable &t = a.bonds();
   ASSERT_GT(t.size(), 500u);
   EXPECT_TRUE(t.paramsByBond);
-  const bool slab = a.params().bondSlab < 0 ? a.params().disk : a.params().bondSlab == 1;
+  const bool slab = a.params().slabBonds();
   for (std::size_t k = 0; k < t.size(); ++k) {
     ASSERT_EQ(t.hot[k].params, k) << "bond " << k;
     BondParams expect{};
