@@ -365,10 +365,15 @@ double World::criticalTimeStep() {
   return best;
 }
 
-double World::movingWallTimeStep() const {
-  double minRadius = INFINITY;
+double World::smallestRadius() const {
+  double smallest = INFINITY;
   for (double r : p_.radius)
-    minRadius = std::min(minRadius, r);
+    smallest = std::min(smallest, r);
+  return smallest;
+}
+
+double World::movingWallTimeStep() const {
+  const double minRadius = smallestRadius();
   double best = INFINITY;
   for (const WallSegment &w : walls_.segments())
     best = std::min(best, stability::wallSpeedTimeStep(std::hypot(w.vx, w.vy), minRadius));
@@ -955,9 +960,7 @@ void World::countWallCrossings() {
 
 void World::measureFuseBounds() {
   speed2_ = largestSpeed2(p_.vx.data(), p_.vy.data(), 0, p_.size());
-  minRadius_ = INFINITY;
-  for (double r : p_.radius)
-    minRadius_ = std::min(minRadius_, r);
+  minRadius_ = smallestRadius();
 }
 
 // A fused step integrates chunk c once the forces of chunks 0..c are done, before the later

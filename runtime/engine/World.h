@@ -228,6 +228,8 @@ private:
   /// The bounds fusedStepSafe reads that steps do not keep: the largest speed of the
   /// particles and their smallest radius (at the start of every engine call and after edits).
   void measureFuseBounds();
+  /// The smallest particle radius, m (+inf without particles).
+  double smallestRadius() const;
   /// Each particle's k_tran and k_rot from its current contacts (PHYSICS §9); particles
   /// without contacts count one like contact at their own weight. Needs current lists.
   std::vector<stability::StiffnessSum> stiffnessSums() const;
