@@ -63,9 +63,9 @@ inline double elasticBondStrain(const vbox_bond *b, const vbox_bond_params *p) {
 }
 
 /// One step of bond b with parameters p (§8.3-§8.4): Fn += kn A dU, Fs -= ks A dUs,
-/// M -= kn I dTheta; then break if
-/// sigma_max = -Fn/A + |M| Rb / I >= sigma_c or tau_max = |Fs|/A >= tau_c (>= so zero
-/// strengths break at the first load), both multiplied by A (elasticBondStrengths).
+/// M -= kn I dTheta; then break if sigma_max = -Fn/A + |M| Rb / I >= sigma_c or
+/// tau_max = |Fs|/A >= tau_c (>= so zero strengths break at the first load), both multiplied
+/// by A (elasticBondStrengths).
 /// Returns true when the bond broke this step; its forces are then zero. The test that the
 /// bond carries load comes second: it decides only for a zero strength (an unloaded bond never
 /// reaches a positive limit), so an intact bond's step skips it.
