@@ -120,6 +120,17 @@ struct WaitWord {
     if (sleepers.load() > 0)
       futexWakeAll(value);
   }
+
+  // For a word whose waiters test other memory (ready() reads it, not value): after that
+  // memory changed, bump the value so that a sleeper's FUTEX_WAIT does not miss the change,
+  // and wake. Only when someone sleeps: a sleeper counts itself before it tests ready(), so a
+  // changer that sees no sleeper has made its change visible to every later test.
+  void notify() {
+    if (sleepers.load() > 0) {
+      value.fetch_add(1);
+      futexWakeAll(value);
+    }
+  }
 };
 
 // The first exception a loop's tasks threw, on whichever thread: an exception must not leave
@@ -156,22 +167,43 @@ struct FirstFailure {
 // or its vCPU paused by the host) costs no wait: the others run its chunks, and the poster
 // waits only for chunks already claimed. Which thread runs a chunk never changes a result
 // (chunks write disjoint outputs).
+//
+// A chained loop (first(c), then then(c) once first(0..c) are done) is one loop of 2 n tasks:
+// each member runs the firsts of its share, then its share's thens, so both phases of a chunk
+// stay on the thread (and core cache) that had them in the previous step, and only a member
+// whose share has lower neighbours waits, once, for their firsts (docs/performance.md "Each
+// thread's share chained on the team"). Then it takes the others' leftovers, share by share,
+// as in a plain loop.
 struct Team {
-  // A share's next chunk, tagged with the loop it belongs to (loop << 32 | chunk), so that a
-  // member still reading a finished loop's share cannot claim a chunk of the next one.
+  // A share's next chunk for the loop's (first) tasks and for a chained loop's thens, each
+  // tagged with the loop it belongs to (loop << 32 | chunk), so that a member still reading
+  // a finished loop's share cannot claim a chunk of the next one.
   struct alignas(64) Share {
     std::atomic<uint64_t> next{0};
+    std::atomic<uint64_t> thenNext{0};
   };
   static constexpr uint64_t kChunkMask = 0xffffffffu;
+  // shape: loop << 32 | kChained if the loop is chained | its number of chunks.
+  static constexpr uint64_t kChained = uint64_t{1} << 31;
+  static constexpr uint64_t kCountMask = kChained - 1;
 
   explicit Team(int members) : size(members), shares(new Share[static_cast<size_t>(members)]) {}
 
   const int size;
   WaitWord start;    // value: loops posted (the current loop's number)
-  WaitWord finished; // value: chunks of the current loop done
-  std::atomic<uint64_t> shape{0}; // the current loop: loop << 32 | its number of chunks
+  WaitWord finished; // value: tasks of the current loop done
+  // Waited on for firstDoneIn, notified after each first of a chained loop (a line of its
+  // own: a member loads its sleeper count after every first).
+  alignas(64) WaitWord firstDone;
+  std::atomic<uint64_t> shape{0};
   std::unique_ptr<Share[]> shares;
+  // Per chunk: the number of the last chained loop whose first(c) has finished. Read and
+  // written only by members that hold an unfinished task of that loop, so the poster may
+  // replace the array between loops.
+  std::unique_ptr<std::atomic<uint32_t>[]> firstDoneIn;
+  uint64_t firstDoneCapacity = 0;
   void (*task)(void *, uint64_t) = nullptr;
+  void (*then)(void *, uint64_t) = nullptr; // a chained loop's second task
   void *closure = nullptr;
   std::atomic<bool> quit{false};
   PollWindow posterWindow; // thread 0's, for the end of its loops
@@ -179,6 +211,17 @@ struct Team {
 
   uint64_t shareBegin(uint64_t n, int member) const {
     return n * static_cast<uint64_t>(member) / static_cast<uint64_t>(size);
+  }
+
+  // Claim the next chunk of `next` (loop `loop`, below `end`) into *chunk.
+  static bool claim(std::atomic<uint64_t> &next, uint32_t loop, uint64_t end, uint64_t *chunk) {
+    uint64_t w = next.load();
+    while (static_cast<uint32_t>(w >> 32) == loop && (w & kChunkMask) < end)
+      if (next.compare_exchange_weak(w, w + 1)) {
+        *chunk = w & kChunkMask;
+        return true;
+      }
+    return false;
   }
 
   // Run chunks of loop `loop` (n chunks) until no share has one left. A chunk's task and
@@ -189,34 +232,103 @@ struct Team {
     uint32_t ran = 0;
     for (int k = 0; k < size; ++k) {
       const int owner = (member + k) % size;
-      std::atomic<uint64_t> &next = shares[owner].next;
-      const uint64_t end = shareBegin(n, owner + 1);
-      uint64_t w = next.load();
-      while (static_cast<uint32_t>(w >> 32) == loop && (w & kChunkMask) < end) {
-        if (!next.compare_exchange_weak(w, w + 1))
-          continue;
-        failure.run(task, closure, w & kChunkMask);
+      uint64_t c;
+      while (claim(shares[owner].next, loop, shareBegin(n, owner + 1), &c)) {
+        failure.run(task, closure, c);
         ++ran;
-        w = next.load();
       }
     }
-    if (ran > 0 && finished.value.fetch_add(ran) + ran == n)
+    countDone(ran, n);
+  }
+
+  void countDone(uint32_t ran, uint64_t tasks) {
+    if (ran > 0 && finished.value.fetch_add(ran) + ran == tasks)
       finished.wake();
   }
 
-  void post(void (*f)(void *, uint64_t), void *c, uint64_t n) {
-    assert(n <= kChunkMask);
+  // The firsts of `owner`'s share that nobody has claimed yet. A first never waits, so whoever
+  // claimed one of a share's firsts goes on to claim the rest of them.
+  void runFirsts(uint32_t loop, uint64_t n, int owner, uint32_t &ran) {
+    uint64_t c;
+    while (claim(shares[owner].next, loop, shareBegin(n, owner + 1), &c)) {
+      failure.run(task, closure, c); // a first that threw counts as done: the loop rethrows
+      firstDoneIn[c].store(loop);
+      firstDone.notify();
+      ++ran;
+    }
+  }
+
+  // Wait until first(0) .. first(c) of loop `loop` are done; *readyBelow (the member's count
+  // of leading chunks known done) grows to c + 1. The firsts of a share nobody has started
+  // are run here (its owner may be asleep or paused); those of a started share are left to
+  // whoever started it, which runs them without waiting: so the wait ends, and a share's
+  // firsts stay on its owner's core when the owner is there.
+  void awaitFirsts(uint32_t loop, uint64_t n, uint64_t c, uint64_t *readyBelow,
+                   PollWindow &window, uint32_t &ran) {
+    if (*readyBelow > c)
+      return;
+    for (int s = 0; s < size && shareBegin(n, s) <= c; ++s)
+      if (shares[s].next.load() == (uint64_t{loop} << 32 | shareBegin(n, s)))
+        runFirsts(loop, n, s, ran);
+    firstDone.waitUntil(window, [&] {
+      while (*readyBelow <= c && firstDoneIn[*readyBelow].load() == loop)
+        ++*readyBelow;
+      return *readyBelow > c;
+    });
+  }
+
+  // A chained loop: for each share from the member's own on, its remaining firsts, then its
+  // remaining thens, each once the firsts up to its chunk are done.
+  void workChained(uint32_t loop, uint64_t n, int member, PollWindow &window) {
+    uint32_t ran = 0;
+    uint64_t readyBelow = 0;
+    for (int k = 0; k < size; ++k) {
+      const int owner = (member + k) % size;
+      runFirsts(loop, n, owner, ran);
+      uint64_t c;
+      while (claim(shares[owner].thenNext, loop, shareBegin(n, owner + 1), &c)) {
+        awaitFirsts(loop, n, c, &readyBelow, window, ran);
+        failure.run(then, closure, c);
+        ++ran;
+      }
+    }
+    countDone(ran, 2 * n);
+  }
+
+  void run(uint32_t loop, uint64_t s, int member, PollWindow &window) {
+    if (s & kChained)
+      workChained(loop, s & kCountMask, member, window);
+    else
+      work(loop, s & kCountMask, member);
+  }
+
+  // Post a loop of n chunks (then: a chained loop's second task, or null), take part in it,
+  // and return once all of its tasks are done.
+  void post(void (*f)(void *, uint64_t), void (*g)(void *, uint64_t), void *c, uint64_t n) {
+    assert(n <= kCountMask);
     task = f;
+    then = g;
     closure = c;
     finished.value.store(0);
     const uint32_t loop = start.value.load() + 1;
-    for (int m = 0; m < size; ++m)
+    if (g && n > firstDoneCapacity) {
+      firstDoneIn.reset(new std::atomic<uint32_t>[n]);
+      for (uint64_t k = 0; k < n; ++k)
+        firstDoneIn[k].store(0);
+      firstDoneCapacity = n;
+    }
+    for (int m = 0; m < size; ++m) {
       shares[m].next.store(uint64_t{loop} << 32 | shareBegin(n, m));
-    shape.store(uint64_t{loop} << 32 | n);
+      if (g)
+        shares[m].thenNext.store(uint64_t{loop} << 32 | shareBegin(n, m));
+    }
+    const uint64_t s = uint64_t{loop} << 32 | (g ? kChained : 0) | n;
+    shape.store(s);
     start.value.store(loop);
     start.wake();
-    work(loop, n, 0);
-    finished.waitUntil(posterWindow, [&] { return finished.value.load() == n; });
+    run(loop, s, 0, posterWindow);
+    const uint64_t tasks = g ? 2 * n : n;
+    finished.waitUntil(posterWindow, [&] { return finished.value.load() == tasks; });
     failure.rethrow();
   }
 
@@ -231,7 +343,7 @@ struct Team {
       // The loop may be over already (and the next one posted: then start moved on too).
       uint64_t s = shape.load();
       if (static_cast<uint32_t>(s >> 32) == seen)
-        work(seen, s & kChunkMask, member);
+        run(seen, s, member, window);
     }
   }
 
@@ -251,7 +363,7 @@ void parallelForChunks(uint64_t nChunks, int threads, void (*task)(void *, uint6
                        void *closure) {
   int64_t n = static_cast<int64_t>(nChunks);
   if (postingTeam && n > 1 && threads != 1) {
-    postingTeam->post(task, closure, nChunks);
+    postingTeam->post(task, nullptr, closure, nChunks);
     return;
   }
   if (threads == 1 || n <= 1 || teamWorker) {
@@ -267,10 +379,8 @@ void parallelForChunks(uint64_t nChunks, int threads, void (*task)(void *, uint6
   failure.rethrow();
 }
 
-// On several threads a chained loop is two loops: a wavefront on the team (then(c) once
-// first(0..c) are done, each member taking the lowest ready chunk) was measured slower on
-// two threads (docs/performance.md "One loop per step"): a chunk then changes threads from
-// step to step and its particles leave the cache of the core that had them.
+// On a team a chained loop is one loop of the team (Team::workChained); on several threads
+// without one, two OpenMP loops.
 void parallelForChainedChunks(uint64_t nChunks, int threads, void (*first)(void *, uint64_t),
                               void (*then)(void *, uint64_t), void *closure) {
   if (threads == 1 || nChunks <= 1 || teamWorker) {
@@ -278,6 +388,10 @@ void parallelForChainedChunks(uint64_t nChunks, int threads, void (*first)(void 
       first(closure, c);
       then(closure, c);
     }
+    return;
+  }
+  if (postingTeam) {
+    postingTeam->post(first, then, closure, nChunks);
     return;
   }
   parallelForChunks(nChunks, threads, first, closure);

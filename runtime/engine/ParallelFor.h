@@ -27,9 +27,13 @@ template <typename F> void parallelFor(uint64_t nChunks, int threads, F &&f) {
 /// Run first(closure, c) and then(closure, c) for every chunk c in [0, nChunks), where then(c)
 /// may start once first(0) .. first(c) have finished (then(c) reads what they wrote, and no
 /// first(c') reads what then(c) writes for c' > c). On one thread it runs first(0), then(0),
-/// first(1), then(1), ... (chunk c's data still in cache); on several, as two parallelFor
-/// loops (see ParallelFor.cpp). Results do not depend on the thread count where each task
-/// writes disjoint outputs; exceptions as for parallelForChunks.
+/// first(1), then(1), ... (chunk c's data still in cache). In a parallel session it is one loop
+/// of the team: each thread runs the firsts of its static share of the chunks, then the
+/// share's thens, each once the firsts up to its chunk are done, so a chunk keeps its thread
+/// for both (see ParallelFor.cpp); on several threads outside a session, two parallelFor
+/// loops. Results do not depend on the thread count where each task writes disjoint outputs.
+/// An exception a task throws is rethrown here: in a session once every task has run, on one
+/// thread at once, as two loops after the loop it was thrown in.
 void parallelForChainedChunks(uint64_t nChunks, int threads, void (*first)(void *, uint64_t),
                               void (*then)(void *, uint64_t), void *closure);
 

@@ -34,7 +34,8 @@ struct ExecutionPlan {
   double skinFactor = 0.3;      ///< Verlet skin as a fraction of the largest radius
   uint64_t resortEvery = 20;    ///< Morton re-sort every this many list builds (0: never)
   /// A step's two kernels chunk after chunk (parallelForChained: on one thread, each chunk
-  /// integrated right after its forces) where the guard allows it (World::fusedStepSafe;
+  /// integrated right after its forces; on a thread team, each thread its share's forces,
+  /// then their integrations) where the guard allows it (World::fusedStepSafe;
   /// docs/performance.md "One loop per step"); the same results either way.
   bool fuseSteps = true;
 };

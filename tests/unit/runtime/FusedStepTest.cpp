@@ -1,7 +1,8 @@
 // One loop per step (World::stepOnce, docs/performance.md "One loop per step"): steps that
 // integrate each chunk right after the forces of the chunks up to it give the bits of the two
-// loops, also on scenes where the deep-contact guard triggers, counts and stops, on 1 and 2
-// threads.
+// loops, also on scenes where the deep-contact guard triggers, counts and stops, on 1, 2 and 3
+// threads (on several, the team's chained loop: each thread its share's forces, then their
+// integrations).
 #include "TestScenes.h"
 
 #include <cstring>
@@ -102,6 +103,9 @@ TEST(FusedStep, DeepImpactsGiveTheTwoLoopsBits) {
   expectSameRun(fused2, loops2, "fused against two loops, 2 threads");
   expectSameRun(fused2, latticeImpacts(1.8, true, 1, 600), "fused, 2 threads against 1");
   expectSameRun(fused2, latticeImpacts(1.8, false, 1, 600), "fused against two loops, 1 thread");
+  StepRun fused3 = latticeImpacts(1.8, true, 3, 600);
+  EXPECT_EQ(fused3.fused, fused2.fused);
+  expectSameRun(fused3, loops2, "fused, 3 threads against two loops");
 }
 
 // A fall of 20 m reaches 200 m/s: the centre would reach the other ball within a step, so the
@@ -115,6 +119,7 @@ TEST(FusedStep, StopByTheDeepContactGuardIsTheTwoLoops) {
   EXPECT_GT(fused2.fused, 0u);
   expectSameRun(fused2, latticeImpacts(20.0, false, 2, 600), "fused against two loops");
   expectSameRun(fused2, latticeImpacts(20.0, true, 1, 600), "fused, 2 threads against 1");
+  expectSameRun(fused2, latticeImpacts(20.0, true, 3, 600), "fused, 3 threads against 2");
 }
 
 // A settling pile of 480 free disks (chunks of 64, 8 of them): every pair across a chunk
@@ -138,6 +143,9 @@ TEST(FusedStep, SettlingPileGivesTheTwoLoopsBits) {
   EXPECT_EQ(fused2.p.size(), 480u);
   expectSameRun(fused2, settlingPile(false, 2), "fused against two loops, 2 threads");
   expectSameRun(fused2, settlingPile(true, 1), "fused, 2 threads against 1");
+  StepRun fused3 = settlingPile(true, 3);
+  EXPECT_EQ(fused3.fused, 1500u);
+  expectSameRun(fused3, settlingPile(false, 3), "fused against two loops, 3 threads");
 }
 
 } // namespace

@@ -1,6 +1,6 @@
 // The thread team of a parallel session (runtime/ParallelFor.cpp): every chunk of every loop
 // runs exactly once, a member that does not come leaves its chunks to the others, and a
-// chained loop's then(c) starts only after first(0) .. first(c).
+// chained loop's then(c) starts only after first(0) .. first(c) and waits for nothing else.
 #include "engine/ParallelFor.h"
 
 #include <gtest/gtest.h>
@@ -138,8 +138,138 @@ TEST(ParallelFor, ChainedLoopStartsThenAfterEveryEarlierFirst) {
   }
 }
 
+// In a session the chained loop is one team loop: a member runs its share's firsts, then its
+// share's thens, and then(c) waits for first(0) .. first(c) only. Here the worker holds its
+// first chunk until the caller has run then() of the chunk just below the worker's share: a
+// loop that waited for every first before any then (two loops), or that ran a member's thens
+// before its firsts, would never get there. Each worker chunk waits at most 2 s, and says so.
+TEST(ParallelFor, ChainedLoopInASessionWaitsOnlyForTheFirstsBelow) {
+  for (int threads : {2, 3}) {
+    constexpr uint64_t kChunks = 12;
+    const std::thread::id caller = std::this_thread::get_id();
+    const uint64_t below = kChunks / static_cast<uint64_t>(threads) - 1; // caller's last chunk
+    std::vector<std::atomic<int>> firsts(kChunks), thens(kChunks);
+    std::atomic<int> early{0}, timedOut{0}, heldBack{0};
+    parallelSession(threads, [&] {
+      parallelForChained(
+          kChunks, threads,
+          [&](uint64_t c) {
+            if (std::this_thread::get_id() != caller && c > below) {
+              auto until = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+              while (thens[below].load() == 0 && std::chrono::steady_clock::now() < until)
+                std::this_thread::yield();
+              heldBack.fetch_add(1);
+              timedOut += thens[below].load() == 0;
+            }
+            firsts[c].fetch_add(1);
+          },
+          [&](uint64_t c) {
+            for (uint64_t k = 0; k <= c; ++k)
+              early += firsts[k].load() != 1;
+            thens[c].fetch_add(1);
+          });
+    });
+    EXPECT_EQ(timedOut.load(), 0) << threads << " threads, " << heldBack.load() << " held back";
+    EXPECT_EQ(early.load(), 0) << threads << " threads";
+    for (uint64_t c = 0; c < kChunks; ++c) {
+      EXPECT_EQ(firsts[c].load(), 1) << "chunk " << c << ", " << threads << " threads";
+      EXPECT_EQ(thens[c].load(), 1) << "chunk " << c << ", " << threads << " threads";
+    }
+  }
+}
+
+// A member that stalls in the first chunk of its share (a descheduled thread) keeps only that
+// chunk: the caller runs the share's other firsts, and the share's thens start once the
+// stalled first is done.
+TEST(ParallelFor, ChainedLoopLeavesAStalledMembersShareToTheOthers) {
+  constexpr uint64_t kChunks = 8;
+  const std::thread::id caller = std::this_thread::get_id();
+  std::vector<std::thread::id> firstOn(kChunks), thenOn(kChunks);
+  std::mutex m;
+  std::atomic<bool> stalled{false};
+  std::atomic<int> early{0};
+  std::vector<std::atomic<int>> firsts(kChunks);
+  parallelSession(2, [&] {
+    parallelForChained(
+        kChunks, 2,
+        [&](uint64_t c) {
+          if (std::this_thread::get_id() != caller) {
+            if (!stalled.exchange(true))
+              std::this_thread::sleep_for(std::chrono::milliseconds(200));
+          } else if (c == 0) {
+            // Hold the caller until the worker has come (for at most a second), so that the
+            // worker, not the caller, starts its share.
+            auto until = std::chrono::steady_clock::now() + std::chrono::seconds(1);
+            while (!stalled.load() && std::chrono::steady_clock::now() < until)
+              std::this_thread::yield();
+          }
+          std::lock_guard<std::mutex> lock(m);
+          firstOn[c] = std::this_thread::get_id();
+          firsts[c].fetch_add(1);
+        },
+        [&](uint64_t c) {
+          for (uint64_t k = 0; k <= c; ++k)
+            early += firsts[k].load() != 1;
+          std::lock_guard<std::mutex> lock(m);
+          thenOn[c] = std::this_thread::get_id();
+        });
+  });
+  EXPECT_EQ(early.load(), 0);
+  int firstsByCaller = 0, thens = 0;
+  for (uint64_t c = 0; c < kChunks; ++c) {
+    EXPECT_EQ(firsts[c].load(), 1) << "chunk " << c;
+    firstsByCaller += firstOn[c] == caller;
+    thens += thenOn[c] != std::thread::id{};
+  }
+  // Of the firsts the stalled worker ran only the one it stalled in, the first of its share;
+  // the thens of its share waited for it (then by whichever member came first).
+  EXPECT_EQ(firstsByCaller, static_cast<int>(kChunks) - 1);
+  EXPECT_NE(firstOn[kChunks / 2], caller);
+  EXPECT_EQ(thens, static_cast<int>(kChunks));
+}
+
+// An exception of a chained loop's task, first or then, on whichever member: rethrown to the
+// caller once every task has run once, and the team serves the next loop.
+TEST(ParallelFor, ChainedLoopExceptionReachesTheCaller) {
+  constexpr uint64_t kChunks = 9;
+  for (int threads : {2, 3})
+    for (uint64_t throwing : {uint64_t{0}, uint64_t{4}, kChunks - 1, kChunks + 4}) {
+      std::vector<std::atomic<int>> firsts(kChunks), thens(kChunks);
+      int caught = 0;
+      parallelSession(threads, [&] {
+        try {
+          parallelForChained(
+              kChunks, threads,
+              [&](uint64_t c) {
+                firsts[c].fetch_add(1);
+                if (c == throwing)
+                  throw std::runtime_error("first " + std::to_string(c));
+              },
+              [&](uint64_t c) {
+                thens[c].fetch_add(1);
+                if (c + kChunks == throwing)
+                  throw std::runtime_error("then " + std::to_string(c));
+              });
+        } catch (const std::runtime_error &e) {
+          EXPECT_EQ(std::string(e.what()), throwing < kChunks
+                                               ? "first " + std::to_string(throwing)
+                                               : "then " + std::to_string(throwing - kChunks));
+          ++caught;
+        }
+        parallelForChained(
+            kChunks, threads, [&](uint64_t c) { firsts[c].fetch_add(1); },
+            [&](uint64_t c) { thens[c].fetch_add(1); });
+      });
+      EXPECT_EQ(caught, 1) << threads << " threads, throwing task " << throwing;
+      for (uint64_t c = 0; c < kChunks; ++c) {
+        EXPECT_EQ(firsts[c].load(), 2) << "chunk " << c << ", throwing task " << throwing;
+        EXPECT_EQ(thens[c].load(), 2) << "chunk " << c << ", throwing task " << throwing;
+      }
+    }
+}
+
 // On one thread the chained loop runs chunk after chunk, first(c) then then(c), so chunk c's
-// data is still in cache; on several threads, as two loops.
+// data is still in cache; on several threads outside a session, as two loops.
 TEST(ParallelFor, ChainedLoopOnOneThreadRunsChunkAfterChunk) {
   std::vector<int> order;
   parallelForChained(
