@@ -15,6 +15,7 @@
 #include <chrono>
 #include <exception>
 #include <memory>
+#include <vector>
 
 namespace vbox {
 
@@ -168,19 +169,27 @@ struct FirstFailure {
 // waits only for chunks already claimed. Which thread runs a chunk never changes a result
 // (chunks write disjoint outputs).
 //
-// A chained loop (first(c), then then(c) once first(0..c) are done) is one loop of 2 n tasks:
-// each member runs the firsts of its share, then its share's thens, so both phases of a chunk
-// stay on the thread (and core cache) that had them in the previous step, and only a member
-// whose share has lower neighbours waits, once, for their firsts (docs/performance.md "Each
-// thread's share chained on the team"). Then it takes the others' leftovers, share by share,
-// as in a plain loop.
+// A chained loop (then(c) once first(needed(c)) .. first(c) are done) is one loop of 2 n tasks:
+// each member runs the firsts of its share in order, each followed by its then where that is
+// ready without waiting (the lower chunks it needs are the member's own: a chunk integrated
+// right after its forces, as on one thread), and then the share's thens left over, waiting
+// for the other members' firsts they need. So both phases of a chunk stay on the thread (and
+// core cache) that had them in the previous step, and a member waits only where its share
+// has lower neighbours (docs/performance.md "Each thread's share chained on the team"). Then
+// it takes the others' leftovers, share by share, as in a plain loop.
 struct Team {
-  // A share's next chunk for the loop's (first) tasks and for a chained loop's thens, each
-  // tagged with the loop it belongs to (loop << 32 | chunk), so that a member still reading
-  // a finished loop's share cannot claim a chunk of the next one.
+  // A share's next chunk for the loop's (first) tasks, tagged with the loop it belongs to
+  // (loop << 32 | chunk), so that a member still reading a finished loop's share cannot claim
+  // a chunk of the next one.
   struct alignas(64) Share {
     std::atomic<uint64_t> next{0};
-    std::atomic<uint64_t> thenNext{0};
+  };
+  // A chunk of a chained loop: its then's claim (loop << 1, set by the poster; | 1 once
+  // claimed: so a member still in a finished loop cannot claim the next loop's), and the
+  // number of the last chained loop whose first(c) has finished.
+  struct ChunkState {
+    std::atomic<uint64_t> then{0};
+    std::atomic<uint32_t> firstDoneIn{0};
   };
   static constexpr uint64_t kChunkMask = 0xffffffffu;
   // shape: loop << 32 | kChained if the loop is chained | its number of chunks.
@@ -192,18 +201,19 @@ struct Team {
   const int size;
   WaitWord start;    // value: loops posted (the current loop's number)
   WaitWord finished; // value: tasks of the current loop done
-  // Waited on for firstDoneIn, notified after each first of a chained loop (a line of its
-  // own: a member loads its sleeper count after every first).
+  // Waited on for the firsts a then needs, notified after each first of a chained loop (a
+  // line of its own: a member loads its sleeper count after every first).
   alignas(64) WaitWord firstDone;
   std::atomic<uint64_t> shape{0};
   std::unique_ptr<Share[]> shares;
-  // Per chunk: the number of the last chained loop whose first(c) has finished. Read and
-  // written only by members that hold an unfinished task of that loop, so the poster may
-  // replace the array between loops.
-  std::unique_ptr<std::atomic<uint32_t>[]> firstDoneIn;
-  uint64_t firstDoneCapacity = 0;
+  // The chained loops' chunk states; a larger array replaces the current one, and the old ones
+  // stay until the team ends, since a member still in a finished loop may read them.
+  std::atomic<ChunkState *> chunks{nullptr};
+  std::vector<std::unique_ptr<ChunkState[]>> chunkArrays;
+  uint64_t chunkCapacity = 0;
   void (*task)(void *, uint64_t) = nullptr;
   void (*then)(void *, uint64_t) = nullptr; // a chained loop's second task
+  const uint64_t *needed = nullptr;         // its then(c) needs first(needed[c]) .. first(c)
   void *closure = nullptr;
   std::atomic<bool> quit{false};
   PollWindow posterWindow; // thread 0's, for the end of its loops
@@ -246,51 +256,66 @@ struct Team {
       finished.wake();
   }
 
-  // The firsts of `owner`'s share that nobody has claimed yet. A first never waits, so whoever
-  // claimed one of a share's firsts goes on to claim the rest of them.
-  void runFirsts(uint32_t loop, uint64_t n, int owner, uint32_t &ran) {
+  static bool claimThen(ChunkState &chunk, uint32_t loop) {
+    uint64_t unclaimed = uint64_t{loop} << 1;
+    return chunk.then.compare_exchange_strong(unclaimed, unclaimed | 1);
+  }
+
+  // Whether first(d) of loop `loop` is done for every d from *from to c; *from moves past
+  // those found done. Read only while holding an unfinished task of the loop.
+  static bool firstsDone(ChunkState *cs, uint32_t loop, uint64_t *from, uint64_t c) {
+    while (*from <= c && cs[*from].firstDoneIn.load() == loop)
+      ++*from;
+    return *from > c;
+  }
+
+  // The firsts of `owner`'s share that nobody has claimed yet, each followed by its then if
+  // the firsts that needs are done. Neither ever waits, so whoever claimed one of a share's
+  // firsts goes on to claim the rest of them.
+  void runFirsts(uint32_t loop, uint64_t n, int owner, ChunkState *cs, uint32_t &ran) {
     uint64_t c;
     while (claim(shares[owner].next, loop, shareBegin(n, owner + 1), &c)) {
       failure.run(task, closure, c); // a first that threw counts as done: the loop rethrows
-      firstDoneIn[c].store(loop);
+      cs[c].firstDoneIn.store(loop);
       firstDone.notify();
       ++ran;
-    }
-  }
-
-  // Wait until first(0) .. first(c) of loop `loop` are done; *readyBelow (the member's count
-  // of leading chunks known done) grows to c + 1. The firsts of a share nobody has started
-  // are run here (its owner may be asleep or paused); those of a started share are left to
-  // whoever started it, which runs them without waiting: so the wait ends, and a share's
-  // firsts stay on its owner's core when the owner is there.
-  void awaitFirsts(uint32_t loop, uint64_t n, uint64_t c, uint64_t *readyBelow,
-                   PollWindow &window, uint32_t &ran) {
-    if (*readyBelow > c)
-      return;
-    for (int s = 0; s < size && shareBegin(n, s) <= c; ++s)
-      if (shares[s].next.load() == (uint64_t{loop} << 32 | shareBegin(n, s)))
-        runFirsts(loop, n, s, ran);
-    firstDone.waitUntil(window, [&] {
-      while (*readyBelow <= c && firstDoneIn[*readyBelow].load() == loop)
-        ++*readyBelow;
-      return *readyBelow > c;
-    });
-  }
-
-  // A chained loop: for each share from the member's own on, its remaining firsts, then its
-  // remaining thens, each once the firsts up to its chunk are done.
-  void workChained(uint32_t loop, uint64_t n, int member, PollWindow &window) {
-    uint32_t ran = 0;
-    uint64_t readyBelow = 0;
-    for (int k = 0; k < size; ++k) {
-      const int owner = (member + k) % size;
-      runFirsts(loop, n, owner, ran);
-      uint64_t c;
-      while (claim(shares[owner].thenNext, loop, shareBegin(n, owner + 1), &c)) {
-        awaitFirsts(loop, n, c, &readyBelow, window, ran);
+      uint64_t from = needed ? needed[c] : 0;
+      if (firstsDone(cs, loop, &from, c) && claimThen(cs[c], loop)) {
         failure.run(then, closure, c);
         ++ran;
       }
+    }
+  }
+
+  // Wait until the firsts then(c) needs are done. Those of a share nobody has started are
+  // run here (its owner may be asleep or paused); those of a started share are left to
+  // whoever started it, which runs them without waiting: so the wait ends, and a share's
+  // firsts stay on its owner's core when the owner is there.
+  void awaitFirsts(uint32_t loop, uint64_t n, uint64_t c, ChunkState *cs, PollWindow &window,
+                   uint32_t &ran) {
+    const uint64_t lowest = needed ? needed[c] : 0;
+    for (int s = 0; s < size && shareBegin(n, s) <= c; ++s)
+      if (shareBegin(n, s + 1) > lowest &&
+          shares[s].next.load() == (uint64_t{loop} << 32 | shareBegin(n, s)))
+        runFirsts(loop, n, s, cs, ran);
+    uint64_t from = lowest;
+    firstDone.waitUntil(window, [&] { return firstsDone(cs, loop, &from, c); });
+  }
+
+  // A chained loop: for each share from the member's own on, its remaining firsts (with the
+  // thens that are ready at once), then its remaining thens, each once its firsts are done.
+  void workChained(uint32_t loop, uint64_t n, int member, PollWindow &window) {
+    ChunkState *cs = chunks.load();
+    uint32_t ran = 0;
+    for (int k = 0; k < size; ++k) {
+      const int owner = (member + k) % size;
+      runFirsts(loop, n, owner, cs, ran);
+      for (uint64_t c = shareBegin(n, owner); c < shareBegin(n, owner + 1); ++c)
+        if (claimThen(cs[c], loop)) {
+          awaitFirsts(loop, n, c, cs, window, ran);
+          failure.run(then, closure, c);
+          ++ran;
+        }
     }
     countDone(ran, 2 * n);
   }
@@ -302,26 +327,30 @@ struct Team {
       work(loop, s & kCountMask, member);
   }
 
-  // Post a loop of n chunks (then: a chained loop's second task, or null), take part in it,
-  // and return once all of its tasks are done.
-  void post(void (*f)(void *, uint64_t), void (*g)(void *, uint64_t), void *c, uint64_t n) {
+  // Post a loop of n chunks (then: a chained loop's second task, or null; need: its then(c)
+  // needs first(need[c]) .. first(c), null: first(0) .. first(c)), take part in it, and return
+  // once all of its tasks are done.
+  void post(void (*f)(void *, uint64_t), void (*g)(void *, uint64_t), const uint64_t *need,
+            void *c, uint64_t n) {
     assert(n <= kCountMask);
     task = f;
     then = g;
+    needed = need;
     closure = c;
     finished.value.store(0);
     const uint32_t loop = start.value.load() + 1;
-    if (g && n > firstDoneCapacity) {
-      firstDoneIn.reset(new std::atomic<uint32_t>[n]);
+    if (g) {
+      if (n > chunkCapacity) {
+        chunkCapacity = std::max(n, 2 * chunkCapacity);
+        chunkArrays.emplace_back(new ChunkState[chunkCapacity]);
+        chunks.store(chunkArrays.back().get());
+      }
+      ChunkState *cs = chunks.load();
       for (uint64_t k = 0; k < n; ++k)
-        firstDoneIn[k].store(0);
-      firstDoneCapacity = n;
+        cs[k].then.store(uint64_t{loop} << 1);
     }
-    for (int m = 0; m < size; ++m) {
+    for (int m = 0; m < size; ++m)
       shares[m].next.store(uint64_t{loop} << 32 | shareBegin(n, m));
-      if (g)
-        shares[m].thenNext.store(uint64_t{loop} << 32 | shareBegin(n, m));
-    }
     const uint64_t s = uint64_t{loop} << 32 | (g ? kChained : 0) | n;
     shape.store(s);
     start.value.store(loop);
@@ -363,7 +392,7 @@ void parallelForChunks(uint64_t nChunks, int threads, void (*task)(void *, uint6
                        void *closure) {
   int64_t n = static_cast<int64_t>(nChunks);
   if (postingTeam && n > 1 && threads != 1) {
-    postingTeam->post(task, nullptr, closure, nChunks);
+    postingTeam->post(task, nullptr, nullptr, closure, nChunks);
     return;
   }
   if (threads == 1 || n <= 1 || teamWorker) {
@@ -382,7 +411,8 @@ void parallelForChunks(uint64_t nChunks, int threads, void (*task)(void *, uint6
 // On a team a chained loop is one loop of the team (Team::workChained); on several threads
 // without one, two OpenMP loops.
 void parallelForChainedChunks(uint64_t nChunks, int threads, void (*first)(void *, uint64_t),
-                              void (*then)(void *, uint64_t), void *closure) {
+                              void (*then)(void *, uint64_t), void *closure,
+                              const uint64_t *firstNeeded) {
   if (threads == 1 || nChunks <= 1 || teamWorker) {
     for (uint64_t c = 0; c < nChunks; ++c) {
       first(closure, c);
@@ -391,7 +421,7 @@ void parallelForChainedChunks(uint64_t nChunks, int threads, void (*first)(void 
     return;
   }
   if (postingTeam) {
-    postingTeam->post(first, then, closure, nChunks);
+    postingTeam->post(first, then, firstNeeded, closure, nChunks);
     return;
   }
   parallelForChunks(nChunks, threads, first, closure);

@@ -25,21 +25,25 @@ template <typename F> void parallelFor(uint64_t nChunks, int threads, F &&f) {
 }
 
 /// Run first(closure, c) and then(closure, c) for every chunk c in [0, nChunks), where then(c)
-/// may start once first(0) .. first(c) have finished (then(c) reads what they wrote, and no
-/// first(c') reads what then(c) writes for c' > c). On one thread it runs first(0), then(0),
-/// first(1), then(1), ... (chunk c's data still in cache). In a parallel session it is one loop
-/// of the team: each thread runs the firsts of its static share of the chunks, then the
-/// share's thens, each once the firsts up to its chunk are done, so a chunk keeps its thread
-/// for both (see ParallelFor.cpp); on several threads outside a session, two parallelFor
-/// loops. Results do not depend on the thread count where each task writes disjoint outputs.
-/// An exception a task throws is rethrown here: in a session once every task has run, on one
-/// thread at once, as two loops after the loop it was thrown in.
+/// may start once first(d) has finished for every d from firstNeeded[c] (<= c; null: 0) to c
+/// (then(c) reads what they wrote, and no other first(c') reads what then(c) writes or writes
+/// what it reads). On one thread it runs first(0), then(0), first(1), then(1), ... (chunk c's
+/// data still in cache). In a parallel session it is one loop of the team: each thread runs
+/// the firsts of its static share of the chunks in order, each followed by its then where the
+/// firsts that needs are done, and then the share's other thens, waiting for the firsts they
+/// need, so a chunk keeps its thread for both (see ParallelFor.cpp); on several threads
+/// outside a session, two parallelFor loops. Results do not depend on the thread count where
+/// each task writes disjoint outputs. An exception a task throws is rethrown here: in a
+/// session once every task has run, on one thread at once, as two loops after the loop it
+/// was thrown in.
 void parallelForChainedChunks(uint64_t nChunks, int threads, void (*first)(void *, uint64_t),
-                              void (*then)(void *, uint64_t), void *closure);
+                              void (*then)(void *, uint64_t), void *closure,
+                              const uint64_t *firstNeeded = nullptr);
 
 /// Convenience over two callables `first(uint64_t chunk)` and `then(uint64_t chunk)`.
 template <typename F, typename G>
-void parallelForChained(uint64_t nChunks, int threads, F &&first, G &&then) {
+void parallelForChained(uint64_t nChunks, int threads, F &&first, G &&then,
+                        const uint64_t *firstNeeded = nullptr) {
   using Fn = std::remove_reference_t<F>;
   using Gn = std::remove_reference_t<G>;
   struct Pair {
@@ -48,7 +52,8 @@ void parallelForChained(uint64_t nChunks, int threads, F &&first, G &&then) {
   } pair{&first, &then};
   parallelForChainedChunks(
       nChunks, threads, [](void *c, uint64_t chunk) { (*static_cast<Pair *>(c)->first)(chunk); },
-      [](void *c, uint64_t chunk) { (*static_cast<Pair *>(c)->then)(chunk); }, &pair);
+      [](void *c, uint64_t chunk) { (*static_cast<Pair *>(c)->then)(chunk); }, &pair,
+      firstNeeded);
 }
 
 /// Run body(closure) on the calling thread with `threads` threads (0: the OpenMP default)

@@ -768,6 +768,19 @@ void World::placeChunks() {
       chunkBegin_.push_back(begin);
   }
   chunkBegin_.push_back(n);
+  // The lowest chunk with a row that reaches into chunk c: the incoming entries of a particle
+  // are in pair order, so its first one has its lowest row. A fused step integrates chunk c
+  // once the forces of chunks chunkNeeds_[c] .. c are done (stepOnce).
+  const uint64_t nChunks = chunkBegin_.size() - 1;
+  chunkNeeds_.assign(nChunks, 0);
+  for (uint64_t c = 0; c < nChunks; ++c) {
+    uint64_t lowest = chunkBegin_[c];
+    for (uint64_t j = chunkBegin_[c]; j < chunkBegin_[c + 1]; ++j)
+      if (list_.inOffset[j + 1] > list_.inOffset[j])
+        lowest = std::min<uint64_t>(lowest, list_.pairI[list_.inPair[list_.inOffset[j]]]);
+    chunkNeeds_[c] = static_cast<uint64_t>(
+        std::upper_bound(chunkBegin_.begin(), chunkBegin_.end(), lowest) - chunkBegin_.begin() - 1);
+  }
 }
 
 Status World::restore(WorldState s) {
@@ -1056,9 +1069,12 @@ Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
   };
   // Body B's forces on chunk c's particles come from rows i < j, and a row reads only its
   // partners j > i: once chunks 0..c have their forces, chunk c may move, and no later
-  // chunk's forces read it. So both orders give the same state.
+  // chunk's forces read it. So both orders give the same state. Of the chunks below c only
+  // those from chunkNeeds_[c] on have rows reaching into c (their partners are the only
+  // particles of c a lower chunk's forces read, and their rows the only body-B entries of c),
+  // so chunk c waits for those.
   if (fusedStepSafe(cfg.dt)) {
-    parallelForChained(nChunks, plan_.threads, forcesOf, integrateOf);
+    parallelForChained(nChunks, plan_.threads, forcesOf, integrateOf, chunkNeeds_.data());
     ++fusedSteps_;
 #ifndef NDEBUG
     for (uint64_t c = 0; c < nSlots; ++c)

@@ -193,6 +193,9 @@ public:
   /// Where the kernel chunks of the current lists start, and the particle count last
   /// (placeChunks).
   const std::vector<uint64_t> &kernelChunks() const { return chunkBegin_; }
+  /// Per kernel chunk c: the lowest chunk with a row that has a partner in c (c if none), so
+  /// a fused step integrates c once the forces of those chunks up to c are done.
+  const std::vector<uint64_t> &kernelChunkNeeds() const { return chunkNeeds_; }
   /// Steps run by parallelForChained (fusedStepSafe held) since the world was made; the
   /// others ran the two loops with the deep-contact check between them.
   uint64_t fusedSteps() const { return fusedSteps_; }
@@ -263,6 +266,7 @@ private:
   bool edited_ = false;
   std::string error_;
   std::vector<uint64_t> chunkBegin_; ///< kernel chunk c is [chunkBegin_[c], chunkBegin_[c + 1])
+  std::vector<uint64_t> chunkNeeds_; ///< per chunk: the lowest chunk with a row reaching into it
   std::vector<double> chunkLedger_;   ///< VBOX_LEDGER_SLOTS per granule, written at chunk starts
   std::vector<int64_t> chunkStatus_;  ///< 2 per granule, as chunkLedger_
   double previousKinetic_ = 0.0;

@@ -136,6 +136,42 @@ StepRun settlingPile(bool fuse, int threads) {
   return finish(w, status, {});
 }
 
+// The chunks a fused step's integration of chunk c waits for: from the lowest chunk with a
+// row that has a partner in c, found here from the rows themselves (pairOffset, pairJ).
+TEST(FusedStep, ChunkNeedsAreTheLowestChunksReachingIn) {
+  World w;
+  w.setPlan(planOf(true, 2, 64));
+  openBox(w, 46.0, 60.0, 1e7, 0.3);
+  Material m = linear(2500.0, 1e7, 1e7, 0.3, 0.2);
+  addStaggeredRows(w, 40, 12, 1.0, 1.05, m, jitteredRadius);
+  EXPECT_EQ(w.setGravity(0.0, -9.8), Status::Ok);
+  EXPECT_EQ(w.setTimeStep(1e-3), Status::Ok);
+  for (int run = 0; run < 3; ++run) {
+    ASSERT_EQ(w.cycle(300), Status::Ok);
+    const std::vector<uint64_t> &begin = w.kernelChunks();
+    const VerletList &list = w.neighbours();
+    const uint64_t nChunks = begin.size() - 1;
+    auto chunkOf = [&](uint64_t i) {
+      uint64_t c = 0;
+      while (begin[c + 1] <= i)
+        ++c;
+      return c;
+    };
+    std::vector<uint64_t> expected(nChunks);
+    for (uint64_t c = 0; c < nChunks; ++c)
+      expected[c] = c;
+    uint64_t below = 0; // pairs whose row is in a lower chunk than the partner
+    for (uint64_t i = 0; i < begin.back(); ++i)
+      for (uint32_t k = list.pairOffset[i]; k < list.pairOffset[i + 1]; ++k) {
+        const uint64_t cj = chunkOf(list.pairJ[k]), ci = chunkOf(i);
+        expected[cj] = std::min(expected[cj], ci);
+        below += ci < cj;
+      }
+    EXPECT_GT(below, 0u) << "the pile has pairs across chunk boundaries";
+    EXPECT_EQ(w.kernelChunkNeeds(), expected) << "after run " << run;
+  }
+}
+
 TEST(FusedStep, SettlingPileGivesTheTwoLoopsBits) {
   StepRun fused2 = settlingPile(true, 2);
   ASSERT_EQ(fused2.status, Status::Ok) << fused2.error;

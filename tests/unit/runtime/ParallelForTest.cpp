@@ -178,6 +178,72 @@ TEST(ParallelFor, ChainedLoopInASessionWaitsOnlyForTheFirstsBelow) {
   }
 }
 
+// With firstNeeded a then waits only for the firsts from firstNeeded[c] to c: here the
+// worker's chunks need none below their own, so the worker runs all of its share, firsts and
+// thens, while the caller is held in first(0) until the worker's last then has run (at most
+// 2 s). Then random needs on 3 threads: every then(c) finds first(needed[c] .. c) done.
+TEST(ParallelFor, ChainedLoopWaitsOnlyForTheFirstsItNeeds) {
+  constexpr uint64_t kChunks = 8;
+  const std::thread::id caller = std::this_thread::get_id();
+  std::vector<uint64_t> own(kChunks);
+  for (uint64_t c = 0; c < kChunks; ++c)
+    own[c] = c;
+  std::atomic<int> workerThens{0}, early{0};
+  std::vector<std::atomic<int>> firsts(kChunks);
+  bool timedOut = false, workerCame = false;
+  parallelSession(2, [&] {
+    parallelForChained(
+        kChunks, 2,
+        [&](uint64_t c) {
+          if (c == 0 && std::this_thread::get_id() == caller) {
+            auto until = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+            while (workerThens.load() < static_cast<int>(kChunks / 2) &&
+                   std::chrono::steady_clock::now() < until)
+              std::this_thread::yield();
+            timedOut = workerThens.load() < static_cast<int>(kChunks / 2);
+          }
+          firsts[c].fetch_add(1);
+        },
+        [&](uint64_t c) {
+          early += firsts[c].load() != 1;
+          if (std::this_thread::get_id() != caller) {
+            workerCame = true;
+            workerThens.fetch_add(1);
+          }
+        },
+        own.data());
+  });
+  EXPECT_EQ(early.load(), 0);
+  // A worker that never came (the caller ran every chunk) proves nothing either way.
+  if (workerCame)
+    EXPECT_FALSE(timedOut) << workerThens.load() << " of the worker's thens ran";
+
+  constexpr uint64_t kMaxChunks = 29;
+  constexpr int kLoops = 200;
+  std::vector<std::atomic<int>> firstDone(kMaxChunks); // loop number + 1 once first(c) finished
+  std::vector<uint64_t> needed(kMaxChunks);
+  std::atomic<int> thens{0};
+  uint64_t expectedThens = 0;
+  parallelSession(3, [&] {
+    for (int loop = 0; loop < kLoops; ++loop) {
+      uint64_t n = 2 + static_cast<uint64_t>(loop * 13) % (kMaxChunks - 1);
+      for (uint64_t c = 0; c < n; ++c)
+        needed[c] = c - std::min<uint64_t>(c, static_cast<uint64_t>(loop + 7 * c) % 4);
+      expectedThens += n;
+      parallelForChained(
+          n, 3, [&](uint64_t c) { firstDone[c].store(loop + 1); },
+          [&](uint64_t c) {
+            for (uint64_t k = needed[c]; k <= c; ++k)
+              early += firstDone[k].load() != loop + 1;
+            thens.fetch_add(1);
+          },
+          needed.data());
+    }
+  });
+  EXPECT_EQ(early.load(), 0);
+  EXPECT_EQ(thens.load(), static_cast<int>(expectedThens));
+}
+
 // A member that stalls in the first chunk of its share (a descheduled thread) keeps only that
 // chunk: the caller runs the share's other firsts, and the share's thens start once the
 // stalled first is done.
