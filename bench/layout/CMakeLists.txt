@@ -4,9 +4,12 @@
 # both on the captured state of vboxsim's scene. Built by the normal build; the timing run is
 # by hand (bench/layout/run.sh), ctest runs only the bit check on a small scene.
 set(layout_flags -O3 -march=native -ffp-contract=off -fno-math-errno)
+# vboxc vectorises the specialised kernels at 512 bits on an AVX-512 host
+# (codegen/TargetSelection.cpp); clang's x86 tuning alone would prefer 256.
+set(layout_clang_flags -mprefer-vector-width=512 -Wno-invalid-feature-combination)
 set(layout_clang_obj "${CMAKE_CURRENT_BINARY_DIR}/LayoutKernels.clang.o")
 add_custom_command(OUTPUT "${layout_clang_obj}"
-  COMMAND "${VBOXC_CLANG}" -std=c++20 ${layout_flags} -fno-exceptions -fno-rtti -fPIE
+  COMMAND "${VBOXC_CLANG}" -std=c++20 ${layout_flags} ${layout_clang_flags} -fno-exceptions -fno-rtti -fPIE
           -DLAYOUT_COMPILER=clang
           "-I${PROJECT_SOURCE_DIR}/runtime" "-I${PROJECT_SOURCE_DIR}/runtime/include"
           -c "${CMAKE_CURRENT_SOURCE_DIR}/LayoutKernels.cpp" -o "${layout_clang_obj}"

@@ -297,12 +297,6 @@ __attribute__((always_inline)) inline void csrRows(const KernelConfig *config,
 
 constexpr uint32_t C = kLayoutLanes;
 
-// One column's results, lane by lane, before they are stored to its slots.
-struct SliceColumn {
-  double fs[C], fx[C], fy[C], mb[C], bondFn[C], bondFs[C], bondM[C], fsOld[C];
-  uint64_t intact[C], opened[C], rare[C];
-};
-
 // Slice s: the rows' own fields once, then each column as one vector of C pairs (the law, the
 // bond step, the outputs and the lanes' row sums), without a branch; the rare events (an
 // opened unbonded contact that still had shear force, a runaway overlap) in a scalar pass of
@@ -347,14 +341,22 @@ __attribute__((always_inline)) inline void slicedRows(const KernelConfig *config
       // The column's results go to the stack first and to the slots in a loop of their own:
       // stores through the view's pointers in the loop with the gathers would make the
       // vectorisers prove that they never alias the particle arrays (they cannot).
-      SliceColumn k;
+      // Arrays of their own, not one struct: clang's alias analysis stops following the uses
+      // of a stack object after about 100 (capture tracking), and then cannot bound the
+      // gathers (docs/performance.md, "The clang-built pair block as fast as g++'s").
+      double colFs[C], colFx[C], colFy[C], colMb[C], colBondFn[C], colBondFs[C], colBondM[C];
+      double colFsOld[C];
+      uint64_t colIntact[C], colOpened[C], colRare[C];
+#if defined(__clang__)
+#pragma clang loop vectorize(enable) interleave_count(1)
+#endif
       for (uint32_t l = 0; l < C; ++l) {
         const uint32_t q = qc + l, j = v->slotJ[q];
         const bool valid = col < len[l];
         Body a = {ax[l], ay[l], avx[l], avy[l], aspin[l], ar[l]};
         Body b = bodyOf(v->x, v->y, v->vx, v->vy, v->spin, v->radius, j);
         const double fsOld = v->slotFs[q];
-        k.fsOld[l] = fsOld;
+        colFsOld[l] = fsOld;
         PairLaw L = pairLaw(c, a, b, fsOld);
         bool bonded = false, keep = false, broke = false;
         double fn = L.fn, fs = L.fs, bondMoment = 0.0;
@@ -373,10 +375,10 @@ __attribute__((always_inline)) inline void slicedRows(const KernelConfig *config
           keep = bonded & !broke;
           double strainAfter = elasticBondStrain(&after, law);
           double strainBefore = elasticBondStrain(&before, law);
-          k.bondFn[l] = keep ? after.fn : (broke ? 0.0 : before.fn);
-          k.bondFs[l] = keep ? after.fs : (broke ? 0.0 : before.fs);
-          k.bondM[l] = keep ? after.m : (broke ? 0.0 : before.m);
-          k.intact[l] = keep;
+          colBondFn[l] = keep ? after.fn : (broke ? 0.0 : before.fn);
+          colBondFs[l] = keep ? after.fs : (broke ? 0.0 : before.fs);
+          colBondM[l] = keep ? after.m : (broke ? 0.0 : before.m);
+          colIntact[l] = keep;
           fn = keep ? L.fn + after.fn : L.fn;
           fs = keep ? L.fs + after.fs : L.fs;
           bondMoment = keep ? after.m : 0.0;
@@ -391,44 +393,44 @@ __attribute__((always_inline)) inline void slicedRows(const KernelConfig *config
         fy = unbondedApart ? 0.0 : fy;
         mb = unbondedApart ? 0.0 : mb;
         ma = unbondedApart ? 0.0 : ma;
-        k.fs[l] = unbondedApart ? 0.0 : L.fs;
-        k.fx[l] = fx;
-        k.fy[l] = fy;
-        k.mb[l] = mb;
+        colFs[l] = unbondedApart ? 0.0 : L.fs;
+        colFx[l] = fx;
+        colFy[l] = fy;
+        colMb[l] = mb;
         const bool adds = valid & !unbondedApart;
         laneStrain[l] += adds ? L.strain : -0.0;
         laneSlip[l] += adds ? L.slip : -0.0;
         sumFx[l] = valid ? sumFx[l] - fx : sumFx[l];
         sumFy[l] = valid ? sumFy[l] - fy : sumFy[l];
         sumM[l] = valid ? sumM[l] + ma : sumM[l];
-        k.opened[l] = valid & unbondedApart & L.opened;
-        k.rare[l] = k.opened[l] | (valid & !unbondedApart & L.runaway);
+        colOpened[l] = valid & unbondedApart & L.opened;
+        colRare[l] = colOpened[l] | (valid & !unbondedApart & L.runaway);
       }
       for (uint32_t l = 0; l < C; ++l) {
         const uint32_t q = qc + l;
-        v->slotFs[q] = k.fs[l];
-        v->slotBx[q] = k.fx[l];
-        v->slotBy[q] = k.fy[l];
-        v->slotBm[q] = k.mb[l];
+        v->slotFs[q] = colFs[l];
+        v->slotBx[q] = colFx[l];
+        v->slotBy[q] = colFy[l];
+        v->slotBm[q] = colMb[l];
         if (kBonds) {
-          v->bondFn[q] = k.bondFn[l];
-          v->bondFs[q] = k.bondFs[l];
-          v->bondM[q] = k.bondM[l];
-          v->bondIntact[q] = k.intact[l];
+          v->bondFn[q] = colBondFn[l];
+          v->bondFs[q] = colBondFs[l];
+          v->bondM[q] = colBondM[l];
+          v->bondIntact[q] = colIntact[l];
         }
       }
       uint64_t any = 0;
       for (uint32_t l = 0; l < C; ++l)
-        any |= k.rare[l];
+        any |= colRare[l];
       if (any)
         for (uint32_t l = 0; l < C; ++l) {
-          if (!k.rare[l])
+          if (!colRare[l])
             continue;
           const uint32_t j = v->slotJ[qc + l];
-          if (k.opened[l]) {
+          if (colOpened[l]) {
             Body a = {ax[l], ay[l], avx[l], avy[l], aspin[l], ar[l]};
             Body b = bodyOf(v->x, v->y, v->vx, v->vy, v->spin, v->radius, j);
-            laneSlip[l] += openedRelease(c, a, b, k.fsOld[l]);
+            laneSlip[l] += openedRelease(c, a, b, colFsOld[l]);
           } else {
             flag(s, rows[l]);
           }
