@@ -295,13 +295,11 @@ __attribute__((always_inline)) inline void csrRows(const KernelConfig *config,
 
 // ---- (b) slices of kLayoutLanes rows, column by column ------------------------------------
 
-constexpr uint32_t C = kLayoutLanes;
-
 // Slice s: the rows' own fields once, then each column as one vector of C pairs (the law, the
 // bond step, the outputs and the lanes' row sums), without a branch; the rare events (an
 // opened unbonded contact that still had shear force, a runaway overlap) in a scalar pass of
 // the column where any lane has one. The ledger sums are per lane, added up at the end.
-template <bool kBonds>
+template <uint32_t C, bool kBonds, bool kSlotParams, bool kContiguousRows>
 __attribute__((always_inline)) inline void slicedRows(const KernelConfig *config,
                                                       layout_sliced_view *view,
                                                       uint32_t sBegin, uint32_t sEnd,
@@ -324,7 +322,7 @@ __attribute__((always_inline)) inline void slicedRows(const KernelConfig *config
     double ax[C], ay[C], avx[C], avy[C], aspin[C], ar[C];
     double sumFx[C], sumFy[C], sumM[C];
     for (uint32_t l = 0; l < C; ++l) {
-      uint32_t i = rows[l];
+      uint32_t i = kContiguousRows ? sl * C + l : rows[l];
       ax[l] = v->x[i];
       ay[l] = v->y[i];
       avx[l] = v->vx[i];
@@ -348,7 +346,7 @@ __attribute__((always_inline)) inline void slicedRows(const KernelConfig *config
       double colFsOld[C];
       uint64_t colIntact[C], colOpened[C], colRare[C];
 #if defined(__clang__)
-#pragma clang loop vectorize(enable) interleave_count(1)
+#pragma clang loop vectorize(enable) vectorize_width(8)
 #endif
       for (uint32_t l = 0; l < C; ++l) {
         const uint32_t q = qc + l, j = v->slotJ[q];
@@ -362,7 +360,23 @@ __attribute__((always_inline)) inline void slicedRows(const KernelConfig *config
         double fn = L.fn, fs = L.fs, bondMoment = 0.0;
         if (kBonds) {
           bonded = v->bondIntact[q] != 0;
-          const vbox_bond_params *law = v->bondParams + v->bondParamIndex[q];
+          vbox_bond_params params;
+          if (kSlotParams) { // the fields the step reads, from their slot arrays
+            const double *f = v->slotParams;
+            const uint64_t n = v->slots;
+            params.fnLimit = f[q];
+            params.fsLimit = f[n + q];
+            params.bendArm = f[2 * n + q];
+            params.knA = f[3 * n + q];
+            params.ksA = f[4 * n + q];
+            params.knI = f[5 * n + q];
+            params.cn = f[6 * n + q];
+            params.cs = f[7 * n + q];
+            params.cb = f[8 * n + q];
+          } else {
+            params = v->bondParams[v->bondParamIndex[q]];
+          }
+          const vbox_bond_params *law = &params;
           vbox_bond before = {0u, 0u, v->bondFn[q], v->bondFs[q], v->bondM[q]};
           vbox_bond after = before;
           after.fn += law->knA * L.dU;
@@ -436,11 +450,19 @@ __attribute__((always_inline)) inline void slicedRows(const KernelConfig *config
           }
         }
     }
-    const uint32_t real = v->sliceRealRows[sl];
-    for (uint32_t l = 0; l < real; ++l) {
-      v->fx[rows[l]] = sumFx[l];
-      v->fy[rows[l]] = sumFy[l];
-      v->moment[rows[l]] = sumM[l];
+    if (kContiguousRows) { // padded lanes write their own unused positions
+      for (uint32_t l = 0; l < C; ++l) {
+        v->fx[sl * C + l] = sumFx[l];
+        v->fy[sl * C + l] = sumFy[l];
+        v->moment[sl * C + l] = sumM[l];
+      }
+    } else {
+      const uint32_t real = v->sliceRealRows[sl];
+      for (uint32_t l = 0; l < real; ++l) {
+        v->fx[rows[l]] = sumFx[l];
+        v->fy[rows[l]] = sumFy[l];
+        v->moment[rows[l]] = sumM[l];
+      }
     }
   }
   for (uint32_t l = 0; l < C; ++l) {
@@ -451,6 +473,27 @@ __attribute__((always_inline)) inline void slicedRows(const KernelConfig *config
     s.bondsBroken += laneBroken[l];
   }
   *out = s;
+}
+
+template <uint32_t C>
+void slicedMode(const KernelConfig *cfg, layout_sliced_view *v, uint32_t sBegin, uint32_t sEnd,
+                int mode, layout_sums *out) {
+  switch (mode) {
+  case LAYOUT_BONDED | LAYOUT_SLOT_PARAMS:
+    slicedRows<C, true, true, false>(cfg, v, sBegin, sEnd, out);
+    break;
+  case LAYOUT_BONDED | LAYOUT_CONTIGUOUS_ROWS:
+    slicedRows<C, true, false, true>(cfg, v, sBegin, sEnd, out);
+    break;
+  case LAYOUT_BONDED:
+    slicedRows<C, true, false, false>(cfg, v, sBegin, sEnd, out);
+    break;
+  case LAYOUT_CONTIGUOUS_ROWS:
+    slicedRows<C, false, false, true>(cfg, v, sBegin, sEnd, out);
+    break;
+  default:
+    slicedRows<C, false, false, false>(cfg, v, sBegin, sEnd, out);
+  }
 }
 
 } // namespace
@@ -466,9 +509,9 @@ extern "C" void LAYOUT_FN(layout_csr_forces)(const vbox_kernel_config *cfg,
 
 extern "C" void LAYOUT_FN(layout_sliced_forces)(const vbox_kernel_config *cfg,
                                                 layout_sliced_view *v, uint32_t sBegin,
-                                                uint32_t sEnd, int bonded, layout_sums *out) {
-  if (bonded)
-    slicedRows<true>(cfg, v, sBegin, sEnd, out);
+                                                uint32_t sEnd, int mode, layout_sums *out) {
+  if (v->lanes == 16)
+    slicedMode<16>(cfg, v, sBegin, sEnd, mode, out);
   else
-    slicedRows<false>(cfg, v, sBegin, sEnd, out);
+    slicedMode<8>(cfg, v, sBegin, sEnd, mode, out);
 }

@@ -15,7 +15,9 @@
 extern "C" {
 #endif
 
-enum { kLayoutLanes = 8 }; /* C: rows per slice, a 512-bit vector of doubles */
+/* C, the rows per slice (layout_sliced_view.lanes): 8, one 512-bit vector of doubles per
+ * column, or 16, two (whose latency chains overlap). */
+enum { kLayoutLanesMax = 16 };
 
 /* A chunk's ledger sums and the lowest particle a runaway overlap was flagged at (-1: none). */
 typedef struct layout_sums {
@@ -29,6 +31,8 @@ typedef struct layout_sums {
  * sliceStart[s] + c C + l, row l's partner c (in the row's order, j ascending) for
  * c < rowLen[s C + l], padding otherwise (slotJ = the lane's row, never read). */
 typedef struct layout_sliced_view {
+  uint32_t lanes; /* C: 8 or 16 */
+  uint32_t reserved;
   const double *x, *y, *vx, *vy, *spin, *radius;
   double *fx, *fy, *moment; /* the rows' own sides (row sums as body A) */
   const uint32_t *sliceStart, *sliceRows, *sliceRealRows, *rowLen;
@@ -41,6 +45,11 @@ typedef struct layout_sliced_view {
   const uint32_t *bondParamIndex;
   double *bondFn, *bondFs, *bondM;
   const vbox_bond_params *bondParams;
+  /* The same parameters copied per slot (for bonded == 2): field f of slot q at
+   * slotParams[f slots + q], f in the order fnLimit, fsLimit, bendArm, knA, ksA, knI, cn, cs,
+   * cb; a vector load each instead of a gather from bondParams. */
+  const double *slotParams;
+  uint64_t slots;
 } layout_sliced_view;
 
 /* (a) Rows [begin, end) of the CSR view v, as vbox_kernel_contact_forces without walls
@@ -49,11 +58,18 @@ void layout_csr_forces_gcc(const vbox_kernel_config *cfg, vbox_kernel_view *v, u
                            uint64_t end, int bonded, layout_sums *out);
 void layout_csr_forces_clang(const vbox_kernel_config *cfg, vbox_kernel_view *v,
                              uint64_t begin, uint64_t end, int bonded, layout_sums *out);
-/* (b) Slices [sBegin, sEnd) of the sliced view v. */
+/* The sliced pass's modes (bits): elastic bonds; their parameters from slotParams instead of
+ * bondParams (bonded only); the particle arrays stored in slice order, so that slice s's rows
+ * are positions s C .. s C + C - 1 (one vector load per field; sliceRows keeps the rows'
+ * original indices, which a runaway overlap reports). */
+enum { LAYOUT_BONDED = 1, LAYOUT_SLOT_PARAMS = 2, LAYOUT_CONTIGUOUS_ROWS = 4 };
+
+/* (b) Slices [sBegin, sEnd) of the sliced view v in a mode of LAYOUT_* bits (without
+ * LAYOUT_BONDED only LAYOUT_CONTIGUOUS_ROWS; not both of the others). */
 void layout_sliced_forces_gcc(const vbox_kernel_config *cfg, layout_sliced_view *v,
-                              uint32_t sBegin, uint32_t sEnd, int bonded, layout_sums *out);
+                              uint32_t sBegin, uint32_t sEnd, int mode, layout_sums *out);
 void layout_sliced_forces_clang(const vbox_kernel_config *cfg, layout_sliced_view *v,
-                                uint32_t sBegin, uint32_t sEnd, int bonded, layout_sums *out);
+                                uint32_t sBegin, uint32_t sEnd, int mode, layout_sums *out);
 
 #ifdef __cplusplus
 }

@@ -28,13 +28,15 @@ struct Options {
   int columns = 250, rows = 40;
   uint64_t settleSteps = 4000, pushSteps = 100; // the push state is captured at this step
   int reps = 300;
-  std::vector<uint32_t> sigmas = {1, 16, 64, 1024};
+  std::vector<uint32_t> lanes = {8, 16};
+  std::vector<uint32_t> sigmas = {1, 64, 1024};
+  std::string only; // time only the engine and the variants whose name contains this
 };
 
 [[noreturn]] void usage(const char *argv0) {
   std::fprintf(stderr,
                "usage: %s [--columns N] [--rows N] [--settle STEPS] [--push STEPS] "
-               "[--reps N] [--sigmas S1,S2,...]\n",
+               "[--reps N] [--lanes 8,16] [--sigmas S1,S2,...] [--only NAME]\n",
                argv0);
   std::exit(2);
 }
@@ -54,18 +56,23 @@ Options parse(int argc, char **argv) {
     else if (a == "--settle" && number) o.settleSteps = static_cast<uint64_t>(n);
     else if (a == "--push" && number) o.pushSteps = static_cast<uint64_t>(n);
     else if (a == "--reps" && number) o.reps = static_cast<int>(n);
-    else if (a == "--sigmas") {
-      o.sigmas.clear();
+    else if (a == "--only") o.only = value;
+    else if (a == "--sigmas" || a == "--lanes") {
+      std::vector<uint32_t> &list = a == "--sigmas" ? o.sigmas : o.lanes;
+      list.clear();
       for (const char *p = value; *p;) {
         long long s = std::strtoll(p, &end, 10);
         if (end == p || s <= 0 || (*end != ',' && *end != '\0'))
           usage(argv[0]);
-        o.sigmas.push_back(static_cast<uint32_t>(s));
+        list.push_back(static_cast<uint32_t>(s));
         p = *end ? end + 1 : end;
       }
     } else usage(argv[0]);
   }
-  if (o.columns < 2 || o.sigmas.empty())
+  bool lanesOk = !o.lanes.empty();
+  for (uint32_t l : o.lanes)
+    lanesOk = lanesOk && (l == 8 || l == 16);
+  if (o.columns < 2 || o.sigmas.empty() || !lanesOk)
     usage(argv[0]);
   return o;
 }
@@ -212,14 +219,16 @@ struct CsrState {
   }
 };
 
-constexpr uint32_t C = kLayoutLanes;
 constexpr uint32_t kNoSlot = UINT32_MAX;
 
 // The sliced layout of a captured state: rows grouped per chunk into windows of sigma rows,
 // sorted by length (longest first, stable) inside each window, cut into slices of C rows.
 struct SlicedState {
   const Captured *in;
+  const uint32_t C; // rows per slice
   uint32_t sigma;
+  bool slotParamsOn; // the bonds' parameters copied per slot (layout_sliced_view::slotParams)
+  bool contiguous;   // the particle arrays copied in slice order (LAYOUT_CONTIGUOUS_ROWS)
   vbox_kernel_config cfg;
   layout_sliced_view view{};
   std::vector<uint32_t> sliceStart, sliceRows, sliceRealRows, rowLen, slotJ, bondParamIndex;
@@ -229,9 +238,15 @@ struct SlicedState {
   std::vector<uint64_t> bondIntact0;
   std::vector<double> slotFs, slotBx, slotBy, slotBm, bondFn, bondFs, bondM, fx, fy, moment;
   std::vector<uint64_t> bondIntact;
+  std::vector<double> slotParams;
   std::vector<layout_sums> sums;
+  std::vector<uint32_t> posOf; // particle -> its position in the arrays the pass reads
+  std::vector<double> px, py, pvx, pvy, pspin, pradius; // the particles in slice order
 
-  SlicedState(const Captured &c, uint32_t sigmaRows) : in(&c), sigma(sigmaRows), cfg(c.cfg) {
+  SlicedState(const Captured &c, uint32_t lanes, uint32_t sigmaRows, bool perSlotParams,
+              bool sliceOrder)
+      : in(&c), C(lanes), sigma(sigmaRows), slotParamsOn(perSlotParams), contiguous(sliceOrder),
+        cfg(c.cfg) {
     slotOf.assign(c.pairs, kNoSlot);
     sliceStart.push_back(0);
     for (auto [begin, end] : c.chunks) {
@@ -283,19 +298,46 @@ struct SlicedState {
     }
     chunkSlice.push_back(static_cast<uint32_t>(sliceRows.size() / C));
     const size_t slots = sliceStart.back();
+    posOf.resize(c.n);
+    std::iota(posOf.begin(), posOf.end(), 0u);
+    const size_t positions = contiguous ? sliceRows.size() : c.n;
+    if (contiguous) {
+      // Position s C + l holds slice s's row l (a padded lane: a copy of the slice's first
+      // row, never read as a row); every slot's partner is renamed to its position.
+      for (size_t p = 0; p < sliceRows.size(); ++p)
+        if (p % C < sliceRealRows[p / C])
+          posOf[sliceRows[p]] = static_cast<uint32_t>(p);
+      auto inSliceOrder = [&](const std::vector<double> &a) {
+        std::vector<double> r(positions);
+        for (size_t p = 0; p < positions; ++p)
+          r[p] = a[sliceRows[p]];
+        return r;
+      };
+      px = inSliceOrder(c.x);
+      py = inSliceOrder(c.y);
+      pvx = inSliceOrder(c.vx);
+      pvy = inSliceOrder(c.vy);
+      pspin = inSliceOrder(c.spin);
+      pradius = inSliceOrder(c.radius);
+      for (size_t sl = 0; sl < sliceRealRows.size(); ++sl)
+        for (uint32_t q = sliceStart[sl]; q < sliceStart[sl + 1]; ++q) {
+          uint32_t l = (q - sliceStart[sl]) % C, col = (q - sliceStart[sl]) / C;
+          slotJ[q] = col < rowLen[sl * C + l] ? posOf[slotJ[q]] : static_cast<uint32_t>(sl * C + l);
+        }
+    }
     slotBx.assign(slots, 0.0);
     slotBy.assign(slots, 0.0);
     slotBm.assign(slots, 0.0);
-    fx.assign(c.n, 0.0);
-    fy.assign(c.n, 0.0);
-    moment.assign(c.n, 0.0);
+    fx.assign(positions, 0.0);
+    fy.assign(positions, 0.0);
+    moment.assign(positions, 0.0);
     sums.assign(c.chunks.size(), layout_sums{});
-    view.x = c.x.data();
-    view.y = c.y.data();
-    view.vx = c.vx.data();
-    view.vy = c.vy.data();
-    view.spin = c.spin.data();
-    view.radius = c.radius.data();
+    view.x = contiguous ? px.data() : c.x.data();
+    view.y = contiguous ? py.data() : c.y.data();
+    view.vx = contiguous ? pvx.data() : c.vx.data();
+    view.vy = contiguous ? pvy.data() : c.vy.data();
+    view.spin = contiguous ? pspin.data() : c.spin.data();
+    view.radius = contiguous ? pradius.data() : c.radius.data();
     view.fx = fx.data();
     view.fy = fy.data();
     view.moment = moment.data();
@@ -309,7 +351,28 @@ struct SlicedState {
     view.slotBm = slotBm.data();
     view.bondParamIndex = bondParamIndex.data();
     view.bondParams = c.bondParams.data();
+    view.lanes = C;
+    if (slotParamsOn) {
+      slotParams.assign(9 * slots, 0.0);
+      for (size_t q = 0; q < slots; ++q) {
+        const vbox_bond_params &p = c.bondParams.empty() ? vbox_bond_params{} : c.bondParams[bondParamIndex[q]];
+        const double fields[9] = {p.fnLimit, p.fsLimit, p.bendArm, p.knA, p.ksA,
+                                  p.knI,     p.cn,      p.cs,      p.cb};
+        for (size_t f = 0; f < 9; ++f)
+          slotParams[f * slots + q] = fields[f];
+      }
+      view.slotParams = slotParams.data();
+    }
+    view.slots = slots;
     restore();
+  }
+  std::string name() const {
+    return "C" + std::to_string(C) + "_sigma" + std::to_string(sigma) + (slotParamsOn ? "_slotparams" : "") +
+           (contiguous ? "_sliceorder" : "");
+  }
+  int mode(int bonded) const {
+    return (bonded ? LAYOUT_BONDED : 0) | (slotParamsOn ? LAYOUT_SLOT_PARAMS : 0) |
+           (contiguous ? LAYOUT_CONTIGUOUS_ROWS : 0);
   }
   size_t slots() const { return sliceStart.back(); }
   void restore() {
@@ -336,10 +399,11 @@ uint64_t slicedMismatches(const SlicedState &s, const CsrState &ref) {
   const Outputs &r = ref.out;
   uint64_t bad = 0;
   for (uint64_t i = 0; i < c.n; ++i) {
-    bad += !sameBits(s.fx[i], r.fx[i]) + !sameBits(s.fy[i], r.fy[i]) +
-           !sameBits(s.moment[i], r.moment[i]);
+    const uint32_t p = s.posOf[i];
+    bad += !sameBits(s.fx[p], r.fx[i]) + !sameBits(s.fy[p], r.fy[i]) +
+           !sameBits(s.moment[p], r.moment[i]);
     double tx = r.fx[i], ty = r.fy[i], tm = r.moment[i];
-    double ux = s.fx[i], uy = s.fy[i], um = s.moment[i];
+    double ux = s.fx[p], uy = s.fy[p], um = s.moment[p];
     for (uint32_t e = c.inOffset[i]; e < c.inOffset[i + 1]; ++e) {
       uint32_t k = c.inPair[e], q = s.slotOf[k];
       tx += r.pairB[k].fx;
@@ -438,10 +502,15 @@ uint64_t study(const char *phase, const Captured &c, const Options &o) {
   CsrState engine(c), csrGcc(c), csrClang(c);
   // One state per variant (each view points at its own arrays).
   std::vector<std::unique_ptr<SlicedState>> sliced, slicedClang;
-  for (uint32_t sigma : o.sigmas) {
-    sliced.push_back(std::make_unique<SlicedState>(c, sigma));
-    slicedClang.push_back(std::make_unique<SlicedState>(c, sigma));
-  }
+  // Per C and sigma the rows where they are; for the last sigma also the particles in slice
+  // order and (bonded) the bonds' parameters per slot.
+  for (uint32_t lanes : o.lanes)
+    for (uint32_t sigma : o.sigmas)
+      for (int kind = 0; kind < (sigma == o.sigmas.back() ? (bonded ? 3 : 2) : 1); ++kind) {
+        sliced.push_back(std::make_unique<SlicedState>(c, lanes, sigma, kind == 2, kind == 1));
+        slicedClang.push_back(
+            std::make_unique<SlicedState>(c, lanes, sigma, kind == 2, kind == 1));
+      }
 
   std::vector<Variant> variants;
   auto csrVariant = [&](const char *name, CsrState &st, auto kernel) {
@@ -463,14 +532,13 @@ uint64_t study(const char *phase, const Captured &c, const Options &o) {
     variants.push_back({name, [&st] { st.restore(); }, [&st, &c, kernel, bonded] {
                           for (size_t k = 0; k < c.chunks.size(); ++k)
                             kernel(&st.cfg, &st.view, st.chunkSlice[k], st.chunkSlice[k + 1],
-                                   bonded, &st.sums[k]);
+                                   st.mode(bonded), &st.sums[k]);
                         }, {}});
   };
   for (size_t s = 0; s < sliced.size(); ++s) {
-    slicedVariant("sliced_gcc_sigma" + std::to_string(sliced[s]->sigma), *sliced[s],
-                  layout_sliced_forces_gcc);
-    slicedVariant("sliced_clang_sigma" + std::to_string(slicedClang[s]->sigma),
-                  *slicedClang[s], layout_sliced_forces_clang);
+    slicedVariant("sliced_gcc_" + sliced[s]->name(), *sliced[s], layout_sliced_forces_gcc);
+    slicedVariant("sliced_clang_" + slicedClang[s]->name(), *slicedClang[s],
+                  layout_sliced_forces_clang);
   }
 
   // The checks, on one run of each from the captured inputs.
@@ -491,24 +559,31 @@ uint64_t study(const char *phase, const Captured &c, const Options &o) {
     for (const auto &owned : *set) {
       const SlicedState &s = *owned;
       const char *cc = set == &sliced ? "gcc" : "clang";
-      report("sliced_" + std::string(cc) + "_sigma" + std::to_string(s.sigma) + " == engine_gcc",
+      report("sliced_" + std::string(cc) + "_" + s.name() + " == engine_gcc",
              slicedMismatches(s, engine));
       bool countsAgree = false;
       double rel = ledgerDifference(s, engine, &countsAgree);
-      std::printf("{\"phase\": \"%s\", \"sliced\": \"%s_sigma%u\", \"ledger_max_rel_diff\": %.3e, "
+      std::printf("{\"phase\": \"%s\", \"sliced\": \"%s_%s\", \"ledger_max_rel_diff\": %.3e, "
                   "\"ledger_counts_agree\": %s}\n",
-                  phase, cc, s.sigma, rel, countsAgree ? "true" : "false");
+                  phase, cc, s.name().c_str(), rel, countsAgree ? "true" : "false");
       if (!countsAgree)
         ++bad;
     }
   for (const auto &s : sliced)
-    std::printf("{\"phase\": \"%s\", \"sigma\": %u, \"slots\": %zu, \"padding\": %.4f, "
-                "\"slices\": %zu}\n",
-                phase, s->sigma, s->slots(), 1.0 - static_cast<double>(c.pairs) / s->slots(),
+    if (!s->slotParamsOn && !s->contiguous)
+      std::printf("{\"phase\": \"%s\", \"C\": %u, \"sigma\": %u, \"slots\": %zu, "
+                "\"padding\": %.4f, \"slices\": %zu}\n",
+                phase, s->C, s->sigma, s->slots(), 1.0 - static_cast<double>(c.pairs) / s->slots(),
                 s->sliceRealRows.size());
 
   // The timings: every repetition runs each variant once from the restored inputs, in an
   // order rotated by one each repetition.
+  if (!o.only.empty())
+    variants.erase(std::remove_if(variants.begin() + 1, variants.end(),
+                                  [&](const Variant &v) {
+                                    return v.name.find(o.only) == std::string::npos;
+                                  }),
+                   variants.end());
   for (int r = 0; r < o.reps; ++r)
     for (size_t m = 0; m < variants.size(); ++m) {
       Variant &v = variants[(m + r) % variants.size()];
