@@ -515,3 +515,41 @@ extern "C" void LAYOUT_FN(layout_sliced_forces)(const vbox_kernel_config *cfg,
   else
     slicedMode<8>(cfg, v, sBegin, sEnd, mode, out);
 }
+
+// The incoming side that integrate adds (its gather, in the engine's order): particle i's
+// total is its own side plus the records of its incoming pair entries in pair order.
+extern "C" void LAYOUT_FN(layout_gather_records)(uint64_t n, const uint32_t *inOffset,
+                                                 const uint32_t *in,
+                                                 const vbox_pair_force *records,
+                                                 const double *own, double *total) {
+  for (uint64_t i = 0; i < n; ++i) {
+    double fx = own[3 * i], fy = own[3 * i + 1], m = own[3 * i + 2];
+    for (uint32_t e = inOffset[i]; e < inOffset[i + 1]; ++e) {
+      const vbox_pair_force &r = records[in[e]];
+      fx += r.fx;
+      fy += r.fy;
+      m += r.mb;
+    }
+    total[3 * i] = fx;
+    total[3 * i + 1] = fy;
+    total[3 * i + 2] = m;
+  }
+}
+
+extern "C" void LAYOUT_FN(layout_gather_slots)(uint64_t n, const uint32_t *inOffset,
+                                               const uint32_t *inSlot, const double *bx,
+                                               const double *by, const double *bm,
+                                               const double *own, double *total) {
+  for (uint64_t i = 0; i < n; ++i) {
+    double fx = own[3 * i], fy = own[3 * i + 1], m = own[3 * i + 2];
+    for (uint32_t e = inOffset[i]; e < inOffset[i + 1]; ++e) {
+      const uint32_t q = inSlot[e];
+      fx += bx[q];
+      fy += by[q];
+      m += bm[q];
+    }
+    total[3 * i] = fx;
+    total[3 * i + 1] = fy;
+    total[3 * i + 2] = m;
+  }
+}

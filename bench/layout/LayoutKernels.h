@@ -71,6 +71,22 @@ void layout_sliced_forces_gcc(const vbox_kernel_config *cfg, layout_sliced_view 
 void layout_sliced_forces_clang(const vbox_kernel_config *cfg, layout_sliced_view *v,
                                 uint32_t sBegin, uint32_t sEnd, int mode, layout_sums *out);
 
+/* Integrate's incoming gather in the engine's order, for both layouts: total[3 i + d] =
+ * own[3 i + d] + the fx, fy, mb of particle i's incoming entries in[inOffset[i] ..
+ * inOffset[i + 1]) (CSR pair entries, as 24-byte records) or inSlot (slots, three arrays). */
+void layout_gather_records_gcc(uint64_t n, const uint32_t *inOffset, const uint32_t *in,
+                               const vbox_pair_force *records, const double *own,
+                               double *total);
+void layout_gather_records_clang(uint64_t n, const uint32_t *inOffset, const uint32_t *in,
+                                 const vbox_pair_force *records, const double *own,
+                                 double *total);
+void layout_gather_slots_gcc(uint64_t n, const uint32_t *inOffset, const uint32_t *inSlot,
+                             const double *bx, const double *by, const double *bm,
+                             const double *own, double *total);
+void layout_gather_slots_clang(uint64_t n, const uint32_t *inOffset, const uint32_t *inSlot,
+                               const double *bx, const double *by, const double *bm,
+                               const double *own, double *total);
+
 #ifdef __cplusplus
 }
 #endif

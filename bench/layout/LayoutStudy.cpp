@@ -541,12 +541,47 @@ uint64_t study(const char *phase, const Captured &c, const Options &o) {
                   layout_sliced_forces_clang);
   }
 
+  // Integrate's gather of the incoming records, from the CSR records and from the slots of
+  // the first sliced state (the same sums in the same order).
+  std::vector<double> own(3 * c.n), totalRecords(3 * c.n), totalSlots(3 * c.n);
+  std::vector<uint32_t> inSlot(c.pairs);
+  const SlicedState &firstSliced = *sliced.front();
+  for (uint64_t e = 0; e < c.pairs; ++e)
+    inSlot[e] = firstSliced.slotOf[c.inPair[e]];
+  auto recordsVariant = [&](const char *name, auto gather) {
+    variants.push_back({name, [] {}, [&, gather] {
+                          gather(c.n, c.inOffset.data(), c.inPair.data(),
+                                 csrGcc.out.pairB.data(), own.data(), totalRecords.data());
+                        }, {}});
+  };
+  auto slotsVariant = [&](const char *name, auto gather) {
+    variants.push_back({name, [] {}, [&, gather] {
+                          gather(c.n, c.inOffset.data(), inSlot.data(),
+                                 firstSliced.slotBx.data(), firstSliced.slotBy.data(),
+                                 firstSliced.slotBm.data(), own.data(), totalSlots.data());
+                        }, {}});
+  };
+  if (!firstSliced.contiguous) {
+    recordsVariant("gather_records_gcc", layout_gather_records_gcc);
+    recordsVariant("gather_records_clang", layout_gather_records_clang);
+    slotsVariant("gather_slots_gcc", layout_gather_slots_gcc);
+    slotsVariant("gather_slots_clang", layout_gather_slots_clang);
+  }
+
   // The checks, on one run of each from the captured inputs.
   for (Variant &v : variants) {
     v.restore();
     v.run();
   }
   engine.engineSums();
+  for (uint64_t i = 0; i < c.n; ++i) { // the gathers ran before the passes: again
+    own[3 * i] = csrGcc.out.fx[i];
+    own[3 * i + 1] = csrGcc.out.fy[i];
+    own[3 * i + 2] = csrGcc.out.moment[i];
+  }
+  for (Variant &v : variants)
+    if (v.name.rfind("gather_", 0) == 0)
+      v.run();
   uint64_t bad = 0;
   auto report = [&](const std::string &what, uint64_t mismatches) {
     bad += mismatches;
@@ -555,6 +590,10 @@ uint64_t study(const char *phase, const Captured &c, const Options &o) {
   };
   report("csr_gcc == engine_gcc", csrMismatches(csrGcc, engine));
   report("csr_clang == engine_gcc", csrMismatches(csrClang, engine));
+  uint64_t gatherBad = 0;
+  for (size_t e = 0; e < totalRecords.size(); ++e)
+    gatherBad += !sameBits(totalRecords[e], totalSlots[e]);
+  report("gather_slots == gather_records", gatherBad);
   for (auto *set : {&sliced, &slicedClang})
     for (const auto &owned : *set) {
       const SlicedState &s = *owned;

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# bench/layout/run.sh [BUILD_DIR] [RUNS] [REPS]: the pair-list layout study's timings
+# (docs/performance.md, "The pair list sliced by rows (study)"). Each run captures vboxsim's
+# 10,000-particle settling and push states, checks every pass bit for bit against the engine
+# kernel and times all of them interleaved on one core (taskset -c 1); the JSON lines go to
+# stdout, then per run and phase each pass's median over csr_clang's (the CSR pass as the
+# specialised path's clang builds it).
+set -euo pipefail
+build=${1:-build}
+runs=${2:-3}
+reps=${3:-300}
+for r in $(seq "$runs"); do
+  echo "# run $r at $(date -u +%H:%M:%S) UTC, load $(cut -d' ' -f1-3 /proc/loadavg)"
+  out=$(taskset -c 1 "$build/bin/layout_study" --reps "$reps")
+  echo "$out"
+  echo "$out" | python3 -c '
+import json, sys
+median = {}
+for line in sys.stdin:
+    j = json.loads(line)
+    if "variant" in j:
+        median[(j["phase"], j["variant"])] = j["median_us"]
+for phase in ("settling", "push"):
+    base = median[(phase, "csr_clang")]
+    print("# %s, median over csr_clang: " % phase + ", ".join(
+        "%s %.3f" % (v, t / base) for (p, v), t in median.items() if p == phase))
+'
+done
