@@ -31,12 +31,17 @@ struct Options {
   std::vector<uint32_t> lanes = {8, 16};
   std::vector<uint32_t> sigmas = {1, 64, 1024};
   std::string only; // time only the engine and the variants whose name contains this
+  // Before each timed run: "cold" sweeps a buffer of twice the L2 size through the cache, so
+  // every pass starts with its data in L3 as in the engine's step (whose working set of about
+  // 3.6 MB for 10,000 particles is larger than the 2 MB L2); "warm" runs the pass once first.
+  bool warm = false;
 };
 
 [[noreturn]] void usage(const char *argv0) {
   std::fprintf(stderr,
                "usage: %s [--columns N] [--rows N] [--settle STEPS] [--push STEPS] "
-               "[--reps N] [--lanes 8,16] [--sigmas S1,S2,...] [--only NAME]\n",
+               "[--reps N] [--lanes 8,16] [--sigmas S1,S2,...] [--only NAME] "
+               "[--cache cold|warm]\n",
                argv0);
   std::exit(2);
 }
@@ -57,6 +62,8 @@ Options parse(int argc, char **argv) {
     else if (a == "--push" && number) o.pushSteps = static_cast<uint64_t>(n);
     else if (a == "--reps" && number) o.reps = static_cast<int>(n);
     else if (a == "--only") o.only = value;
+    else if (a == "--cache" && (std::string(value) == "cold" || std::string(value) == "warm"))
+      o.warm = std::string(value) == "warm";
     else if (a == "--sigmas" || a == "--lanes") {
       std::vector<uint32_t> &list = a == "--sigmas" ? o.sigmas : o.lanes;
       list.clear();
@@ -623,15 +630,28 @@ uint64_t study(const char *phase, const Captured &c, const Options &o) {
                                     return v.name.find(o.only) == std::string::npos;
                                   }),
                    variants.end());
+  std::vector<double> sweep(2 * 2 * 1024 * 1024 / sizeof(double), 1.0); // 2 x the 2 MB L2
+  double sink = 0.0;
   for (int r = 0; r < o.reps; ++r)
     for (size_t m = 0; m < variants.size(); ++m) {
       Variant &v = variants[(m + r) % variants.size()];
+      if (o.warm) {
+        v.restore();
+        v.run();
+      } else {
+        for (double &x : sweep) {
+          sink += x;
+          x = sink * 0.0 + 1.0;
+        }
+      }
       v.restore();
       auto t0 = std::chrono::steady_clock::now();
       v.run();
       auto t1 = std::chrono::steady_clock::now();
       v.seconds.push_back(std::chrono::duration<double>(t1 - t0).count());
     }
+  if (sink < 0.0)
+    std::printf("%g\n", sink); // keeps the sweep
   const double base = median(variants[0].seconds);
   for (const Variant &v : variants) {
     double med = median(v.seconds), best = *std::min_element(v.seconds.begin(), v.seconds.end());

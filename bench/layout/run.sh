@@ -1,17 +1,19 @@
 #!/usr/bin/env bash
-# bench/layout/run.sh [BUILD_DIR] [RUNS] [REPS]: the pair-list layout study's timings
+# bench/layout/run.sh [BUILD_DIR] [RUNS] [REPS] [CACHE]: the pair-list layout study's timings
 # (docs/performance.md, "The pair list sliced by rows (study)"). Each run captures vboxsim's
 # 10,000-particle settling and push states, checks every pass bit for bit against the engine
-# kernel and times all of them interleaved on one core (taskset -c 1); the JSON lines go to
+# kernel and times all of them interleaved on one core (taskset -c 1), each run from an L2
+# swept clean (CACHE cold, the default) or after a run of its own (warm); the JSON lines go to
 # stdout, then per run and phase each pass's median over csr_clang's (the CSR pass as the
 # specialised path's clang builds it).
 set -euo pipefail
 build=${1:-build}
 runs=${2:-3}
 reps=${3:-300}
+cache=${4:-cold}
 for r in $(seq "$runs"); do
-  echo "# run $r at $(date -u +%H:%M:%S) UTC, load $(cut -d' ' -f1-3 /proc/loadavg)"
-  out=$(taskset -c 1 "$build/bin/layout_study" --reps "$reps")
+  echo "# run $r ($cache) at $(date -u +%H:%M:%S) UTC, load $(cut -d' ' -f1-3 /proc/loadavg)"
+  out=$(taskset -c 1 "$build/bin/layout_study" --reps "$reps" --cache "$cache")
   echo "$out"
   echo "$out" | python3 -c '
 import json, sys
