@@ -548,6 +548,17 @@ uint64_t study(const char *phase, const Captured &c, const Options &o) {
                   layout_sliced_forces_clang);
   }
 
+  // What slicing one list costs here (the study's construction, std::stable_sort per window:
+  // an upper bound for a list build's counting sort by row length and slot fill).
+  {
+    auto t0 = std::chrono::steady_clock::now();
+    SlicedState timed(c, o.lanes.back(), o.sigmas.back(), false, false);
+    auto t1 = std::chrono::steady_clock::now();
+    std::printf("{\"phase\": \"%s\", \"slice_build_us\": %.1f, \"C\": %u, \"sigma\": %u}\n",
+                phase, 1e6 * std::chrono::duration<double>(t1 - t0).count(), timed.C,
+                timed.sigma);
+  }
+
   // Integrate's gather of the incoming records, from the CSR records and from the slots of
   // the first sliced state (the same sums in the same order).
   std::vector<double> own(3 * c.n), totalRecords(3 * c.n), totalSlots(3 * c.n);
