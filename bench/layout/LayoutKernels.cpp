@@ -510,7 +510,9 @@ extern "C" void LAYOUT_FN(layout_csr_forces)(const vbox_kernel_config *cfg,
 extern "C" void LAYOUT_FN(layout_sliced_forces)(const vbox_kernel_config *cfg,
                                                 layout_sliced_view *v, uint32_t sBegin,
                                                 uint32_t sEnd, int mode, layout_sums *out) {
-  if (v->lanes == 16)
+  if (v->lanes == 32)
+    slicedMode<32>(cfg, v, sBegin, sEnd, mode, out);
+  else if (v->lanes == 16)
     slicedMode<16>(cfg, v, sBegin, sEnd, mode, out);
   else
     slicedMode<8>(cfg, v, sBegin, sEnd, mode, out);

@@ -16,8 +16,8 @@ extern "C" {
 #endif
 
 /* C, the rows per slice (layout_sliced_view.lanes): 8, one 512-bit vector of doubles per
- * column, or 16, two (whose latency chains overlap). */
-enum { kLayoutLanesMax = 16 };
+ * column, or 16 or 32, two or four (whose latency chains overlap). */
+enum { kLayoutLanesMax = 32 };
 
 /* A chunk's ledger sums and the lowest particle a runaway overlap was flagged at (-1: none). */
 typedef struct layout_sums {
@@ -31,7 +31,7 @@ typedef struct layout_sums {
  * sliceStart[s] + c C + l, row l's partner c (in the row's order, j ascending) for
  * c < rowLen[s C + l], padding otherwise (slotJ = the lane's row, never read). */
 typedef struct layout_sliced_view {
-  uint32_t lanes; /* C: 8 or 16 */
+  uint32_t lanes; /* C: 8, 16 or 32 */
   uint32_t reserved;
   const double *x, *y, *vx, *vy, *spin, *radius;
   double *fx, *fy, *moment; /* the rows' own sides (row sums as body A) */

@@ -40,7 +40,7 @@ struct Options {
 [[noreturn]] void usage(const char *argv0) {
   std::fprintf(stderr,
                "usage: %s [--columns N] [--rows N] [--settle STEPS] [--push STEPS] "
-               "[--reps N] [--lanes 8,16] [--sigmas S1,S2,...] [--only NAME] "
+               "[--reps N] [--lanes 8,16,32] [--sigmas S1,S2,...] [--only NAME] "
                "[--cache cold|warm]\n",
                argv0);
   std::exit(2);
@@ -78,7 +78,7 @@ Options parse(int argc, char **argv) {
   }
   bool lanesOk = !o.lanes.empty();
   for (uint32_t l : o.lanes)
-    lanesOk = lanesOk && (l == 8 || l == 16);
+    lanesOk = lanesOk && (l == 8 || l == 16 || l == 32);
   if (o.columns < 2 || o.sigmas.empty() || !lanesOk)
     usage(argv[0]);
   return o;
