@@ -299,7 +299,7 @@ __attribute__((always_inline)) inline void csrRows(const KernelConfig *config,
 // bond step, the outputs and the lanes' row sums), without a branch; the rare events (an
 // opened unbonded contact that still had shear force, a runaway overlap) in a scalar pass of
 // the column where any lane has one. The ledger sums are per lane, added up at the end.
-template <uint32_t C, bool kBonds, bool kSlotParams, bool kContiguousRows>
+template <uint32_t C, bool kBonds, bool kSlotParams, bool kContiguousRows, bool kBondTable>
 __attribute__((always_inline)) inline void slicedRows(const KernelConfig *config,
                                                       layout_sliced_view *view,
                                                       uint32_t sBegin, uint32_t sEnd,
@@ -344,7 +344,8 @@ __attribute__((always_inline)) inline void slicedRows(const KernelConfig *config
       // gathers (docs/performance.md, "The clang-built pair block as fast as g++'s").
       double colFs[C], colFx[C], colFy[C], colMb[C], colBondFn[C], colBondFs[C], colBondM[C];
       double colFsOld[C];
-      uint64_t colIntact[C], colOpened[C], colRare[C];
+      uint64_t colIntact[C], colOpened[C], colRare[C], colBonded[C];
+      int32_t colTableBond[C];
 #if defined(__clang__)
 #pragma clang loop vectorize(enable) vectorize_width(8)
 #endif
@@ -359,9 +360,18 @@ __attribute__((always_inline)) inline void slicedRows(const KernelConfig *config
         bool bonded = false, keep = false, broke = false;
         double fn = L.fn, fs = L.fs, bondMoment = 0.0;
         if (kBonds) {
-          bonded = v->bondIntact[q] != 0;
+          // The bond's record: in slot order (bondFn .. bondIntact), or the table's, found
+          // through slotBond (kBondTable: gathered here, scattered back below).
+          const int32_t tableBond = kBondTable ? v->slotBond[q] : -1;
+          const vbox_bond *record = v->bonds + (tableBond >= 0 ? tableBond : 0);
+          colTableBond[l] = tableBond;
+          bonded = kBondTable ? (tableBond >= 0) & (record->broken == 0u)
+                              : v->bondIntact[q] != 0;
           vbox_bond_params params;
-          if (kSlotParams) { // the fields the step reads, from their slot arrays
+          if (kBondTable) {
+            params = v->bondParams[v->bondParamsByBond ? (uint32_t)(tableBond >= 0 ? tableBond : 0)
+                                                       : record->params];
+          } else if (kSlotParams) { // the fields the step reads, from their slot arrays
             const double *f = v->slotParams;
             const uint64_t n = v->slots;
             params.fnLimit = f[q];
@@ -377,7 +387,9 @@ __attribute__((always_inline)) inline void slicedRows(const KernelConfig *config
             params = v->bondParams[v->bondParamIndex[q]];
           }
           const vbox_bond_params *law = &params;
-          vbox_bond before = {0u, 0u, v->bondFn[q], v->bondFs[q], v->bondM[q]};
+          vbox_bond before = kBondTable
+                                 ? vbox_bond{0u, 0u, record->fn, record->fs, record->m}
+                                 : vbox_bond{0u, 0u, v->bondFn[q], v->bondFs[q], v->bondM[q]};
           vbox_bond after = before;
           after.fn += law->knA * L.dU;
           after.fs -= law->ksA * L.dUs;
@@ -386,6 +398,7 @@ __attribute__((always_inline)) inline void slicedRows(const KernelConfig *config
                            (fabs(after.fs) >= law->fsLimit);
           bool loaded = (after.fn != 0.0) | (after.fs != 0.0) | (after.m != 0.0);
           broke = bonded & overLimit & loaded;
+          colBonded[l] = bonded;
           keep = bonded & !broke;
           double strainAfter = elasticBondStrain(&after, law);
           double strainBefore = elasticBondStrain(&before, law);
@@ -426,7 +439,15 @@ __attribute__((always_inline)) inline void slicedRows(const KernelConfig *config
         v->slotBx[q] = colFx[l];
         v->slotBy[q] = colFy[l];
         v->slotBm[q] = colMb[l];
-        if (kBonds) {
+        if (kBonds && kBondTable) {
+          if (colBonded[l]) { // the slot's intact bond: its record in the table
+            vbox_bond *record = v->bonds + colTableBond[l];
+            record->fn = colBondFn[l];
+            record->fs = colBondFs[l];
+            record->m = colBondM[l];
+            record->broken = colIntact[l] ? 0u : 1u;
+          }
+        } else if (kBonds) {
           v->bondFn[q] = colBondFn[l];
           v->bondFs[q] = colBondFs[l];
           v->bondM[q] = colBondM[l];
@@ -480,19 +501,22 @@ void slicedMode(const KernelConfig *cfg, layout_sliced_view *v, uint32_t sBegin,
                 int mode, layout_sums *out) {
   switch (mode) {
   case LAYOUT_BONDED | LAYOUT_SLOT_PARAMS:
-    slicedRows<C, true, true, false>(cfg, v, sBegin, sEnd, out);
+    slicedRows<C, true, true, false, false>(cfg, v, sBegin, sEnd, out);
+    break;
+  case LAYOUT_BONDED | LAYOUT_BOND_TABLE:
+    slicedRows<C, true, false, false, true>(cfg, v, sBegin, sEnd, out);
     break;
   case LAYOUT_BONDED | LAYOUT_CONTIGUOUS_ROWS:
-    slicedRows<C, true, false, true>(cfg, v, sBegin, sEnd, out);
+    slicedRows<C, true, false, true, false>(cfg, v, sBegin, sEnd, out);
     break;
   case LAYOUT_BONDED:
-    slicedRows<C, true, false, false>(cfg, v, sBegin, sEnd, out);
+    slicedRows<C, true, false, false, false>(cfg, v, sBegin, sEnd, out);
     break;
   case LAYOUT_CONTIGUOUS_ROWS:
-    slicedRows<C, false, false, true>(cfg, v, sBegin, sEnd, out);
+    slicedRows<C, false, false, true, false>(cfg, v, sBegin, sEnd, out);
     break;
   default:
-    slicedRows<C, false, false, false>(cfg, v, sBegin, sEnd, out);
+    slicedRows<C, false, false, false, false>(cfg, v, sBegin, sEnd, out);
   }
 }
 

@@ -50,6 +50,10 @@ typedef struct layout_sliced_view {
    * cb; a vector load each instead of a gather from bondParams. */
   const double *slotParams;
   uint64_t slots;
+  /* For LAYOUT_BOND_TABLE: the slot's bond index or -1, and the table (vbox_kernel_view's). */
+  const int32_t *slotBond;
+  vbox_bond *bonds;
+  uint32_t bondParamsByBond;
 } layout_sliced_view;
 
 /* (a) Rows [begin, end) of the CSR view v, as vbox_kernel_contact_forces without walls
@@ -63,6 +67,9 @@ void layout_csr_forces_clang(const vbox_kernel_config *cfg, vbox_kernel_view *v,
  * are positions s C .. s C + C - 1 (one vector load per field; sliceRows keeps the rows'
  * original indices, which a runaway overlap reports). */
 enum { LAYOUT_BONDED = 1, LAYOUT_SLOT_PARAMS = 2, LAYOUT_CONTIGUOUS_ROWS = 4 };
+/* With LAYOUT_BONDED alone: the bonds stay in the table (bonds, in table order), found per slot
+ * through slotBond, gathered and scattered back (instead of bondFn .. bondIntact). */
+enum { LAYOUT_BOND_TABLE = 8 };
 
 /* (b) Slices [sBegin, sEnd) of the sliced view v in a mode of LAYOUT_* bits (without
  * LAYOUT_BONDED only LAYOUT_CONTIGUOUS_ROWS; not both of the others). */

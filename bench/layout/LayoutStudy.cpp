@@ -236,6 +236,7 @@ struct SlicedState {
   uint32_t sigma;
   bool slotParamsOn; // the bonds' parameters copied per slot (layout_sliced_view::slotParams)
   bool contiguous;   // the particle arrays copied in slice order (LAYOUT_CONTIGUOUS_ROWS)
+  bool bondTable;    // the bonds left in table order (LAYOUT_BOND_TABLE)
   vbox_kernel_config cfg;
   layout_sliced_view view{};
   std::vector<uint32_t> sliceStart, sliceRows, sliceRealRows, rowLen, slotJ, bondParamIndex;
@@ -250,10 +251,13 @@ struct SlicedState {
   std::vector<uint32_t> posOf; // particle -> its position in the arrays the pass reads
   std::vector<double> px, py, pvx, pvy, pspin, pradius; // the particles in slice order
 
+  std::vector<int32_t> slotBond;
+  std::vector<vbox_bond> bonds; // the table, for bondTable
+
   SlicedState(const Captured &c, uint32_t lanes, uint32_t sigmaRows, bool perSlotParams,
-              bool sliceOrder)
+              bool sliceOrder, bool inTable)
       : in(&c), C(lanes), sigma(sigmaRows), slotParamsOn(perSlotParams), contiguous(sliceOrder),
-        cfg(c.cfg) {
+        bondTable(inTable), cfg(c.cfg) {
     slotOf.assign(c.pairs, kNoSlot);
     sliceStart.push_back(0);
     for (auto [begin, end] : c.chunks) {
@@ -284,6 +288,7 @@ struct SlicedState {
             slotJ.push_back(valid ? c.pairJ[k] : row);
             slotFs0.push_back(valid ? c.pairFs[k] : 0.0);
             int32_t b = valid ? c.pairBond[k] : -1;
+            slotBond.push_back(b);
             bool intact = b >= 0 && !c.bonds[b].broken;
             if (intact && c.bondParams[c.view.bondParamsByBond ? b : c.bonds[b].params].kind !=
                               VBOX_BOND_ELASTIC) {
@@ -359,6 +364,8 @@ struct SlicedState {
     view.bondParamIndex = bondParamIndex.data();
     view.bondParams = c.bondParams.data();
     view.lanes = C;
+    view.slotBond = slotBond.data();
+    view.bondParamsByBond = c.view.bondParamsByBond;
     if (slotParamsOn) {
       slotParams.assign(9 * slots, 0.0);
       for (size_t q = 0; q < slots; ++q) {
@@ -375,11 +382,11 @@ struct SlicedState {
   }
   std::string name() const {
     return "C" + std::to_string(C) + "_sigma" + std::to_string(sigma) + (slotParamsOn ? "_slotparams" : "") +
-           (contiguous ? "_sliceorder" : "");
+           (contiguous ? "_sliceorder" : "") + (bondTable ? "_bondtable" : "");
   }
   int mode(int bonded) const {
     return (bonded ? LAYOUT_BONDED : 0) | (slotParamsOn ? LAYOUT_SLOT_PARAMS : 0) |
-           (contiguous ? LAYOUT_CONTIGUOUS_ROWS : 0);
+           (contiguous ? LAYOUT_CONTIGUOUS_ROWS : 0) | (bondTable ? LAYOUT_BOND_TABLE : 0);
   }
   size_t slots() const { return sliceStart.back(); }
   void restore() {
@@ -388,6 +395,10 @@ struct SlicedState {
     bondFs = bondFs0;
     bondM = bondM0;
     bondIntact = bondIntact0;
+    if (bondTable) {
+      bonds = in->bonds;
+      view.bonds = bonds.data();
+    }
     view.slotFs = slotFs.data();
     view.bondFn = bondFn.data();
     view.bondFs = bondFs.data();
@@ -429,8 +440,12 @@ uint64_t slicedMismatches(const SlicedState &s, const CsrState &ref) {
     int32_t b = c.pairBond[k];
     if (b >= 0 && !c.bonds[b].broken) {
       const vbox_bond &rb = r.bonds[b];
-      bad += !sameBits(s.bondFn[q], rb.fn) + !sameBits(s.bondFs[q], rb.fs) +
-             !sameBits(s.bondM[q], rb.m) + (s.bondIntact[q] != (rb.broken ? 0u : 1u));
+      if (s.bondTable)
+        bad += !sameBits(s.bonds[b].fn, rb.fn) + !sameBits(s.bonds[b].fs, rb.fs) +
+               !sameBits(s.bonds[b].m, rb.m) + (s.bonds[b].broken != rb.broken);
+      else
+        bad += !sameBits(s.bondFn[q], rb.fn) + !sameBits(s.bondFs[q], rb.fs) +
+               !sameBits(s.bondM[q], rb.m) + (s.bondIntact[q] != (rb.broken ? 0u : 1u));
     }
   }
   return bad;
@@ -510,14 +525,13 @@ uint64_t study(const char *phase, const Captured &c, const Options &o) {
   // One state per variant (each view points at its own arrays).
   std::vector<std::unique_ptr<SlicedState>> sliced, slicedClang;
   // Per C and sigma the rows where they are; for the last sigma also the particles in slice
-  // order and (bonded) the bonds' parameters per slot.
+  // order and (bonded) the bonds' parameters per slot and the bonds left in table order.
   for (uint32_t lanes : o.lanes)
     for (uint32_t sigma : o.sigmas)
-      for (int kind = 0; kind < (sigma == o.sigmas.back() ? (bonded ? 3 : 2) : 1); ++kind) {
-        sliced.push_back(std::make_unique<SlicedState>(c, lanes, sigma, kind == 2, kind == 1));
-        slicedClang.push_back(
-            std::make_unique<SlicedState>(c, lanes, sigma, kind == 2, kind == 1));
-      }
+      for (int kind = 0; kind < (sigma == o.sigmas.back() ? (bonded ? 4 : 2) : 1); ++kind)
+        for (auto *set : {&sliced, &slicedClang})
+          set->push_back(std::make_unique<SlicedState>(c, lanes, sigma, kind == 2, kind == 1,
+                                                       kind == 3));
 
   std::vector<Variant> variants;
   auto csrVariant = [&](const char *name, CsrState &st, auto kernel) {
@@ -552,7 +566,7 @@ uint64_t study(const char *phase, const Captured &c, const Options &o) {
   // an upper bound for a list build's counting sort by row length and slot fill).
   {
     auto t0 = std::chrono::steady_clock::now();
-    SlicedState timed(c, o.lanes.back(), o.sigmas.back(), false, false);
+    SlicedState timed(c, o.lanes.back(), o.sigmas.back(), false, false, false);
     auto t1 = std::chrono::steady_clock::now();
     std::printf("{\"phase\": \"%s\", \"slice_build_us\": %.1f, \"C\": %u, \"sigma\": %u}\n",
                 phase, 1e6 * std::chrono::duration<double>(t1 - t0).count(), timed.C,
@@ -627,7 +641,7 @@ uint64_t study(const char *phase, const Captured &c, const Options &o) {
         ++bad;
     }
   for (const auto &s : sliced)
-    if (!s->slotParamsOn && !s->contiguous)
+    if (!s->slotParamsOn && !s->contiguous && !s->bondTable)
       std::printf("{\"phase\": \"%s\", \"C\": %u, \"sigma\": %u, \"slots\": %zu, "
                 "\"padding\": %.4f, \"slices\": %zu}\n",
                 phase, s->C, s->sigma, s->slots(), 1.0 - static_cast<double>(c.pairs) / s->slots(),
