@@ -299,7 +299,8 @@ __attribute__((always_inline)) inline void csrRows(const KernelConfig *config,
 // bond step, the outputs and the lanes' row sums), without a branch; the rare events (an
 // opened unbonded contact that still had shear force, a runaway overlap) in a scalar pass of
 // the column where any lane has one. The ledger sums are per lane, added up at the end.
-template <uint32_t C, bool kBonds, bool kSlotParams, bool kContiguousRows, bool kBondTable>
+template <uint32_t C, bool kBonds, bool kSlotParams, bool kContiguousRows, bool kBondTable,
+          bool kRecords>
 __attribute__((always_inline)) inline void slicedRows(const KernelConfig *config,
                                                       layout_sliced_view *view,
                                                       uint32_t sBegin, uint32_t sEnd,
@@ -436,9 +437,15 @@ __attribute__((always_inline)) inline void slicedRows(const KernelConfig *config
       for (uint32_t l = 0; l < C; ++l) {
         const uint32_t q = qc + l;
         v->slotFs[q] = colFs[l];
-        v->slotBx[q] = colFx[l];
-        v->slotBy[q] = colFy[l];
-        v->slotBm[q] = colMb[l];
+        if (kRecords) {
+          v->slotRecords[q].fx = colFx[l];
+          v->slotRecords[q].fy = colFy[l];
+          v->slotRecords[q].mb = colMb[l];
+        } else {
+          v->slotBx[q] = colFx[l];
+          v->slotBy[q] = colFy[l];
+          v->slotBm[q] = colMb[l];
+        }
         if (kBonds && kBondTable) {
           if (colBonded[l]) { // the slot's intact bond: its record in the table
             vbox_bond *record = v->bonds + colTableBond[l];
@@ -501,22 +508,28 @@ void slicedMode(const KernelConfig *cfg, layout_sliced_view *v, uint32_t sBegin,
                 int mode, layout_sums *out) {
   switch (mode) {
   case LAYOUT_BONDED | LAYOUT_SLOT_PARAMS:
-    slicedRows<C, true, true, false, false>(cfg, v, sBegin, sEnd, out);
+    slicedRows<C, true, true, false, false, false>(cfg, v, sBegin, sEnd, out);
     break;
   case LAYOUT_BONDED | LAYOUT_BOND_TABLE:
-    slicedRows<C, true, false, false, true>(cfg, v, sBegin, sEnd, out);
+    slicedRows<C, true, false, false, true, false>(cfg, v, sBegin, sEnd, out);
+    break;
+  case LAYOUT_BONDED | LAYOUT_RECORDS:
+    slicedRows<C, true, false, false, false, true>(cfg, v, sBegin, sEnd, out);
+    break;
+  case LAYOUT_RECORDS:
+    slicedRows<C, false, false, false, false, true>(cfg, v, sBegin, sEnd, out);
     break;
   case LAYOUT_BONDED | LAYOUT_CONTIGUOUS_ROWS:
-    slicedRows<C, true, false, true, false>(cfg, v, sBegin, sEnd, out);
+    slicedRows<C, true, false, true, false, false>(cfg, v, sBegin, sEnd, out);
     break;
   case LAYOUT_BONDED:
-    slicedRows<C, true, false, false, false>(cfg, v, sBegin, sEnd, out);
+    slicedRows<C, true, false, false, false, false>(cfg, v, sBegin, sEnd, out);
     break;
   case LAYOUT_CONTIGUOUS_ROWS:
-    slicedRows<C, false, false, true, false>(cfg, v, sBegin, sEnd, out);
+    slicedRows<C, false, false, true, false, false>(cfg, v, sBegin, sEnd, out);
     break;
   default:
-    slicedRows<C, false, false, false, false>(cfg, v, sBegin, sEnd, out);
+    slicedRows<C, false, false, false, false, false>(cfg, v, sBegin, sEnd, out);
   }
 }
 

@@ -54,6 +54,7 @@ typedef struct layout_sliced_view {
   const int32_t *slotBond;
   vbox_bond *bonds;
   uint32_t bondParamsByBond;
+  vbox_pair_force *slotRecords; /* for LAYOUT_RECORDS */
 } layout_sliced_view;
 
 /* (a) Rows [begin, end) of the CSR view v, as vbox_kernel_contact_forces without walls
@@ -70,6 +71,9 @@ enum { LAYOUT_BONDED = 1, LAYOUT_SLOT_PARAMS = 2, LAYOUT_CONTIGUOUS_ROWS = 4 };
 /* With LAYOUT_BONDED alone: the bonds stay in the table (bonds, in table order), found per slot
  * through slotBond, gathered and scattered back (instead of bondFn .. bondIntact). */
 enum { LAYOUT_BOND_TABLE = 8 };
+/* With or without LAYOUT_BONDED (nothing else): body B's side as 24-byte records per slot
+ * (slotRecords, as the engine's pairB) instead of the three arrays slotBx, slotBy, slotBm. */
+enum { LAYOUT_RECORDS = 16 };
 
 /* (b) Slices [sBegin, sEnd) of the sliced view v in a mode of LAYOUT_* bits (without
  * LAYOUT_BONDED only LAYOUT_CONTIGUOUS_ROWS; not both of the others). */

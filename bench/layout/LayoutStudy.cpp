@@ -237,6 +237,7 @@ struct SlicedState {
   bool slotParamsOn; // the bonds' parameters copied per slot (layout_sliced_view::slotParams)
   bool contiguous;   // the particle arrays copied in slice order (LAYOUT_CONTIGUOUS_ROWS)
   bool bondTable;    // the bonds left in table order (LAYOUT_BOND_TABLE)
+  bool records;      // body B's side as records per slot (LAYOUT_RECORDS)
   vbox_kernel_config cfg;
   layout_sliced_view view{};
   std::vector<uint32_t> sliceStart, sliceRows, sliceRealRows, rowLen, slotJ, bondParamIndex;
@@ -254,10 +255,12 @@ struct SlicedState {
   std::vector<int32_t> slotBond;
   std::vector<vbox_bond> bonds; // the table, for bondTable
 
+  std::vector<vbox_pair_force> slotRecords;
+
   SlicedState(const Captured &c, uint32_t lanes, uint32_t sigmaRows, bool perSlotParams,
-              bool sliceOrder, bool inTable)
+              bool sliceOrder, bool inTable, bool asRecords)
       : in(&c), C(lanes), sigma(sigmaRows), slotParamsOn(perSlotParams), contiguous(sliceOrder),
-        bondTable(inTable), cfg(c.cfg) {
+        bondTable(inTable), records(asRecords), cfg(c.cfg) {
     slotOf.assign(c.pairs, kNoSlot);
     sliceStart.push_back(0);
     for (auto [begin, end] : c.chunks) {
@@ -364,6 +367,10 @@ struct SlicedState {
     view.bondParamIndex = bondParamIndex.data();
     view.bondParams = c.bondParams.data();
     view.lanes = C;
+    if (records) {
+      slotRecords.assign(slots, vbox_pair_force{0.0, 0.0, 0.0});
+      view.slotRecords = slotRecords.data();
+    }
     view.slotBond = slotBond.data();
     view.bondParamsByBond = c.view.bondParamsByBond;
     if (slotParamsOn) {
@@ -382,11 +389,18 @@ struct SlicedState {
   }
   std::string name() const {
     return "C" + std::to_string(C) + "_sigma" + std::to_string(sigma) + (slotParamsOn ? "_slotparams" : "") +
-           (contiguous ? "_sliceorder" : "") + (bondTable ? "_bondtable" : "");
+           (contiguous ? "_sliceorder" : "") + (bondTable ? "_bondtable" : "") +
+           (records ? "_records" : "");
   }
   int mode(int bonded) const {
     return (bonded ? LAYOUT_BONDED : 0) | (slotParamsOn ? LAYOUT_SLOT_PARAMS : 0) |
-           (contiguous ? LAYOUT_CONTIGUOUS_ROWS : 0) | (bondTable ? LAYOUT_BOND_TABLE : 0);
+           (contiguous ? LAYOUT_CONTIGUOUS_ROWS : 0) | (bondTable ? LAYOUT_BOND_TABLE : 0) |
+           (records ? LAYOUT_RECORDS : 0);
+  }
+  // Body B's side of slot q.
+  double bx(uint32_t q) const { return records ? slotRecords[q].fx : slotBx[q]; }
+  double by(uint32_t q) const { return records ? slotRecords[q].fy : slotBy[q]; }
+  double bm(uint32_t q) const { return records ? slotRecords[q].mb : slotBm[q];
   }
   size_t slots() const { return sliceStart.back(); }
   void restore() {
@@ -427,16 +441,16 @@ uint64_t slicedMismatches(const SlicedState &s, const CsrState &ref) {
       tx += r.pairB[k].fx;
       ty += r.pairB[k].fy;
       tm += r.pairB[k].mb;
-      ux += s.slotBx[q];
-      uy += s.slotBy[q];
-      um += s.slotBm[q];
+      ux += s.bx(q);
+      uy += s.by(q);
+      um += s.bm(q);
     }
     bad += !sameBits(tx, ux) + !sameBits(ty, uy) + !sameBits(tm, um);
   }
   for (uint64_t k = 0; k < c.pairs; ++k) {
     uint32_t q = s.slotOf[k];
-    bad += !sameBits(s.slotFs[q], r.pairFs[k]) + !sameBits(s.slotBx[q], r.pairB[k].fx) +
-           !sameBits(s.slotBy[q], r.pairB[k].fy) + !sameBits(s.slotBm[q], r.pairB[k].mb);
+    bad += !sameBits(s.slotFs[q], r.pairFs[k]) + !sameBits(s.bx(q), r.pairB[k].fx) +
+           !sameBits(s.by(q), r.pairB[k].fy) + !sameBits(s.bm(q), r.pairB[k].mb);
     int32_t b = c.pairBond[k];
     if (b >= 0 && !c.bonds[b].broken) {
       const vbox_bond &rb = r.bonds[b];
@@ -528,10 +542,13 @@ uint64_t study(const char *phase, const Captured &c, const Options &o) {
   // order and (bonded) the bonds' parameters per slot and the bonds left in table order.
   for (uint32_t lanes : o.lanes)
     for (uint32_t sigma : o.sigmas)
-      for (int kind = 0; kind < (sigma == o.sigmas.back() ? (bonded ? 4 : 2) : 1); ++kind)
+      for (int kind = 0; kind < (sigma == o.sigmas.back() ? 5 : 1); ++kind) {
+        if (!bonded && (kind == 2 || kind == 3))
+          continue;
         for (auto *set : {&sliced, &slicedClang})
           set->push_back(std::make_unique<SlicedState>(c, lanes, sigma, kind == 2, kind == 1,
-                                                       kind == 3));
+                                                       kind == 3, kind == 4));
+      }
 
   std::vector<Variant> variants;
   auto csrVariant = [&](const char *name, CsrState &st, auto kernel) {
@@ -566,39 +583,49 @@ uint64_t study(const char *phase, const Captured &c, const Options &o) {
   // an upper bound for a list build's counting sort by row length and slot fill).
   {
     auto t0 = std::chrono::steady_clock::now();
-    SlicedState timed(c, o.lanes.back(), o.sigmas.back(), false, false, false);
+    SlicedState timed(c, o.lanes.back(), o.sigmas.back(), false, false, false, false);
     auto t1 = std::chrono::steady_clock::now();
     std::printf("{\"phase\": \"%s\", \"slice_build_us\": %.1f, \"C\": %u, \"sigma\": %u}\n",
                 phase, 1e6 * std::chrono::duration<double>(t1 - t0).count(), timed.C,
                 timed.sigma);
   }
 
-  // Integrate's gather of the incoming records, from the CSR records and from the slots of
-  // the first sliced state (the same sums in the same order).
-  std::vector<double> own(3 * c.n), totalRecords(3 * c.n), totalSlots(3 * c.n);
+  // Integrate's gather of the incoming records: from the CSR records, and from the slots of
+  // the sliced states with the last C and sigma, as three arrays and as records (the same sums
+  // in the same order).
+  std::vector<double> own(3 * c.n), totalRecords(3 * c.n), totalSlots(3 * c.n),
+      totalSlotRecords(3 * c.n);
+  const SlicedState *plain = nullptr, *withRecords = nullptr;
+  for (const auto &st : sliced)
+    if (st->C == o.lanes.back() && st->sigma == o.sigmas.back() && !st->slotParamsOn &&
+        !st->contiguous && !st->bondTable)
+      (st->records ? withRecords : plain) = st.get();
   std::vector<uint32_t> inSlot(c.pairs);
-  const SlicedState &firstSliced = *sliced.front();
   for (uint64_t e = 0; e < c.pairs; ++e)
-    inSlot[e] = firstSliced.slotOf[c.inPair[e]];
-  auto recordsVariant = [&](const char *name, auto gather) {
-    variants.push_back({name, [] {}, [&, gather] {
-                          gather(c.n, c.inOffset.data(), c.inPair.data(),
-                                 csrGcc.out.pairB.data(), own.data(), totalRecords.data());
+    inSlot[e] = plain->slotOf[c.inPair[e]];
+  auto recordsVariant = [&](const char *name, auto gather, const uint32_t *in,
+                            const vbox_pair_force *records, std::vector<double> &total) {
+    variants.push_back({name, [] {}, [&, gather, in, records] {
+                          gather(c.n, c.inOffset.data(), in, records, own.data(), total.data());
                         }, {}});
   };
   auto slotsVariant = [&](const char *name, auto gather) {
     variants.push_back({name, [] {}, [&, gather] {
-                          gather(c.n, c.inOffset.data(), inSlot.data(),
-                                 firstSliced.slotBx.data(), firstSliced.slotBy.data(),
-                                 firstSliced.slotBm.data(), own.data(), totalSlots.data());
+                          gather(c.n, c.inOffset.data(), inSlot.data(), plain->slotBx.data(),
+                                 plain->slotBy.data(), plain->slotBm.data(), own.data(),
+                                 totalSlots.data());
                         }, {}});
   };
-  if (!firstSliced.contiguous) {
-    recordsVariant("gather_records_gcc", layout_gather_records_gcc);
-    recordsVariant("gather_records_clang", layout_gather_records_clang);
-    slotsVariant("gather_slots_gcc", layout_gather_slots_gcc);
-    slotsVariant("gather_slots_clang", layout_gather_slots_clang);
-  }
+  recordsVariant("gather_records_gcc", layout_gather_records_gcc, c.inPair.data(),
+                 csrGcc.out.pairB.data(), totalRecords);
+  recordsVariant("gather_records_clang", layout_gather_records_clang, c.inPair.data(),
+                 csrGcc.out.pairB.data(), totalRecords);
+  slotsVariant("gather_slots_gcc", layout_gather_slots_gcc);
+  slotsVariant("gather_slots_clang", layout_gather_slots_clang);
+  recordsVariant("gather_slot_records_gcc", layout_gather_records_gcc, inSlot.data(),
+                 withRecords->slotRecords.data(), totalSlotRecords);
+  recordsVariant("gather_slot_records_clang", layout_gather_records_clang, inSlot.data(),
+                 withRecords->slotRecords.data(), totalSlotRecords);
 
   // The checks, on one run of each from the captured inputs.
   for (Variant &v : variants) {
@@ -624,8 +651,9 @@ uint64_t study(const char *phase, const Captured &c, const Options &o) {
   report("csr_clang == engine_gcc", csrMismatches(csrClang, engine));
   uint64_t gatherBad = 0;
   for (size_t e = 0; e < totalRecords.size(); ++e)
-    gatherBad += !sameBits(totalRecords[e], totalSlots[e]);
-  report("gather_slots == gather_records", gatherBad);
+    gatherBad += !sameBits(totalRecords[e], totalSlots[e]) +
+                 !sameBits(totalRecords[e], totalSlotRecords[e]);
+  report("gather_slots == gather_slot_records == gather_records", gatherBad);
   for (auto *set : {&sliced, &slicedClang})
     for (const auto &owned : *set) {
       const SlicedState &s = *owned;
@@ -641,7 +669,7 @@ uint64_t study(const char *phase, const Captured &c, const Options &o) {
         ++bad;
     }
   for (const auto &s : sliced)
-    if (!s->slotParamsOn && !s->contiguous && !s->bondTable)
+    if (!s->slotParamsOn && !s->contiguous && !s->bondTable && !s->records)
       std::printf("{\"phase\": \"%s\", \"C\": %u, \"sigma\": %u, \"slots\": %zu, "
                 "\"padding\": %.4f, \"slices\": %zu}\n",
                 phase, s->C, s->sigma, s->slots(), 1.0 - static_cast<double>(c.pairs) / s->slots(),
