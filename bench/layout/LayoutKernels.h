@@ -63,17 +63,24 @@ void layout_csr_forces_gcc(const vbox_kernel_config *cfg, vbox_kernel_view *v, u
                            uint64_t end, int bonded, layout_sums *out);
 void layout_csr_forces_clang(const vbox_kernel_config *cfg, vbox_kernel_view *v,
                              uint64_t begin, uint64_t end, int bonded, layout_sums *out);
-/* The sliced pass's modes (bits): elastic bonds; their parameters from slotParams instead of
- * bondParams (bonded only); the particle arrays stored in slice order, so that slice s's rows
- * are positions s C .. s C + C - 1 (one vector load per field; sliceRows keeps the rows'
- * original indices, which a runaway overlap reports). */
-enum { LAYOUT_BONDED = 1, LAYOUT_SLOT_PARAMS = 2, LAYOUT_CONTIGUOUS_ROWS = 4 };
-/* With LAYOUT_BONDED alone: the bonds stay in the table (bonds, in table order), found per slot
- * through slotBond, gathered and scattered back (instead of bondFn .. bondIntact). */
-enum { LAYOUT_BOND_TABLE = 8 };
-/* With or without LAYOUT_BONDED (nothing else): body B's side as 24-byte records per slot
- * (slotRecords, as the engine's pairB) instead of the three arrays slotBx, slotBy, slotBm. */
-enum { LAYOUT_RECORDS = 16 };
+/* The sliced pass's modes (bits):
+ * - LAYOUT_BONDED: elastic bonds;
+ * - LAYOUT_SLOT_PARAMS (bonded only): their parameters from slotParams instead of bondParams;
+ * - LAYOUT_CONTIGUOUS_ROWS: the particle arrays stored in slice order, so that slice s's rows
+ *   are positions s C .. s C + C - 1 (one vector load per field; sliceRows keeps the rows'
+ *   original indices, which a runaway overlap reports);
+ * - LAYOUT_BOND_TABLE (with LAYOUT_BONDED alone): the bonds stay in the table (bonds, in table
+ *   order), found per slot through slotBond, gathered and scattered back (instead of
+ *   bondFn .. bondIntact);
+ * - LAYOUT_RECORDS (with or without LAYOUT_BONDED, nothing else): body B's side as 24-byte
+ *   records per slot (slotRecords, as the engine's pairB) instead of the three arrays. */
+enum {
+  LAYOUT_BONDED = 1,
+  LAYOUT_SLOT_PARAMS = 2,
+  LAYOUT_CONTIGUOUS_ROWS = 4,
+  LAYOUT_BOND_TABLE = 8,
+  LAYOUT_RECORDS = 16
+};
 
 /* (b) Slices [sBegin, sEnd) of the sliced view v in a mode of LAYOUT_* bits (without
  * LAYOUT_BONDED only LAYOUT_CONTIGUOUS_ROWS; not both of the others). */
