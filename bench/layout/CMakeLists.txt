@@ -22,7 +22,7 @@ add_executable(layout_study LayoutStudy.cpp LayoutKernels.cpp "${layout_clang_ob
 set_source_files_properties(LayoutKernels.cpp PROPERTIES
   COMPILE_OPTIONS "${layout_flags};-fno-exceptions;-fno-rtti"
   COMPILE_DEFINITIONS LAYOUT_COMPILER=gcc)
-target_link_libraries(layout_study PRIVATE vboxrt)
+target_link_libraries(layout_study PRIVATE vbox_push_like_scene)
 target_include_directories(layout_study PRIVATE "${PROJECT_SOURCE_DIR}/runtime")
 set_target_properties(layout_study PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
 # Every output of the sliced and CSR passes bit for bit the engine kernel's, on 300 particles.

@@ -9,6 +9,7 @@
 // several sigma, each compiled by g++ and clang-19, checks that every output is bit for bit
 // the engine's, and times them interleaved.
 #include "LayoutKernels.h"
+#include "PushLikeScene.h"
 #include "vboxrt.h"
 
 #include <algorithm>
@@ -724,38 +725,13 @@ int main(int argc, char **argv) {
   if (!w)
     return 4;
   // tools/vboxsim's scene (docs/performance.md "The scene"), on one thread.
-  const double spacing = 165.0, rowHeight = 150.0;
-  const double width = spacing * (o.columns + 1), height = rowHeight * (o.rows + 2);
   check(w, vbox_set_param(w, VBOX_PARAM_THREADS, 1));
-  check(w, vbox_set_param(w, VBOX_PARAM_DISK, 0.0));
-  check(w, vbox_set_param(w, VBOX_PARAM_DT, 0.05));
-  check(w, vbox_set_param(w, VBOX_PARAM_GRAVITY_Y, -9.8));
-  check(w, vbox_set_box(w, -1000.0, -1000.0, width + 1000.0, height + 1000.0));
-  check(w, vbox_wall_create(w, 0, 0.0, 0.0, width, 0.0, 0.0, 0.0, 0.0));
-  check(w, vbox_wall_create(w, 1, 0.0, height, 0.0, 0.0, 0.0, 0.0, 0.0));
-  check(w, vbox_wall_create(w, 2, width, 0.0, width, height, 0.0, 0.0, 0.0));
-  vbox_material m{};
-  m.density = 2500.0;
-  m.shear = 2.9e9;
-  m.poiss = 0.2;
-  m.damp = 0.4;
-  m.model = VBOX_MODEL_HERTZ;
-  check(w, vbox_set_default_material(w, &m));
-  int32_t sand = vbox_group_index(w, "sand");
-  for (int j = 0; j < o.rows; ++j)
-    for (int i = 0; i < o.columns; ++i) {
-      double r = ((i * 7919 + j * 104729) % 3 == 0) ? 80.0 : 60.0;
-      double x = spacing * (i + 1) - (j % 2 ? 0.0 : spacing * 0.25);
-      check(w, vbox_add_particle(w, x, 85.0 + rowHeight * j, r, sand, nullptr));
-    }
+  vbox::PushLikeBox box;
+  check(w, vbox::buildPushLikeScene(w, o.columns, o.rows, &box));
   check(w, vbox_cycle(w, o.settleSteps - 1));
   const Captured settling = captureStep(w);
 
-  vbox_material fric{};
-  fric.fric = 0.3;
-  check(w, vbox_set_material(w, nullptr, VBOX_MAT_FRIC, &fric));
-  check(w, vbox_bond_elastic(w, nullptr, 2e8, 2e8, 2e7, 4e7, 10.0, 1.0, 1, 0.3));
-  check(w, vbox_wall_set_velocity(w, 1, 2.0, 0.0));
+  check(w, vbox::startPushLikePush(w));
   check(w, vbox_cycle(w, o.pushSteps - 1));
   const Captured push = captureStep(w);
 

@@ -6,6 +6,7 @@
 // rho = 2500 kg/m^3, SET DISK off, DT = 0.05 s. Settling: gravity, DAMP 0.4, FRIC 0. Then
 // elastic bonds (EBMOD = GBMOD = 2e8 Pa, TSTRENGTH 2e7, SSTRENGTH 4e7, FRIC 0.3) and the
 // left wall pushes at 2 m/s.
+#include "PushLikeScene.h"
 #include "vboxrt.h"
 
 #include <algorithm>
@@ -129,35 +130,14 @@ int main(int argc, char **argv) {
   vbox_world *w = vbox_create();
   if (!w)
     return 4;
-  const double spacing = 165.0, rowHeight = 150.0;
-  const double width = spacing * (o.columns + 1), height = rowHeight * (o.rows + 2);
   check(w, vbox_set_param(w, VBOX_PARAM_THREADS, o.threads));
   if (o.skin > 0.0)
     check(w, vbox_set_param(w, VBOX_PARAM_SKIN, o.skin));
-  check(w, vbox_set_param(w, VBOX_PARAM_DISK, 0.0));
-  check(w, vbox_set_param(w, VBOX_PARAM_DT, 0.05));
-  check(w, vbox_set_param(w, VBOX_PARAM_GRAVITY_Y, -9.8));
-  check(w, vbox_set_box(w, -1000.0, -1000.0, width + 1000.0, height + 1000.0));
-  check(w, vbox_wall_create(w, 0, 0.0, 0.0, width, 0.0, 0.0, 0.0, 0.0));
-  check(w, vbox_wall_create(w, 1, 0.0, height, 0.0, 0.0, 0.0, 0.0, 0.0));
-  check(w, vbox_wall_create(w, 2, width, 0.0, width, height, 0.0, 0.0, 0.0));
-  vbox_material m{};
-  m.density = 2500.0;
-  m.shear = 2.9e9;
-  m.poiss = 0.2;
-  m.damp = 0.4;
-  m.model = VBOX_MODEL_HERTZ;
-  check(w, vbox_set_default_material(w, &m));
-  int32_t sand = vbox_group_index(w, "sand");
-  for (int j = 0; j < o.rows; ++j)
-    for (int i = 0; i < o.columns; ++i) {
-      double r = ((i * 7919 + j * 104729) % 3 == 0) ? 80.0 : 60.0;
-      double x = spacing * (i + 1) - (j % 2 ? 0.0 : spacing * 0.25);
-      check(w, vbox_add_particle(w, x, 85.0 + rowHeight * j, r, sand, nullptr));
-    }
+  vbox::PushLikeBox box;
+  check(w, vbox::buildPushLikeScene(w, o.columns, o.rows, &box));
   const double n = static_cast<double>(vbox_particle_count(w));
   if (!o.lammpsData.empty())
-    return writeLammpsData(w, o.lammpsData, width, height);
+    return writeLammpsData(w, o.lammpsData, box.width, box.height);
 
   auto t0 = std::chrono::steady_clock::now();
   double c0 = cpuSeconds();
@@ -166,12 +146,8 @@ int main(int argc, char **argv) {
   double c1 = cpuSeconds();
   uint64_t settleBuilds = vbox_list_builds(w);
 
-  vbox_material fric{};
-  fric.fric = 0.3;
-  check(w, vbox_set_material(w, nullptr, VBOX_MAT_FRIC, &fric));
-  check(w, vbox_bond_elastic(w, nullptr, 2e8, 2e8, 2e7, 4e7, 10.0, 1.0, 1, 0.3));
+  check(w, vbox::startPushLikePush(w));
   uint64_t bonds = vbox_bond_count_intact(w);
-  check(w, vbox_wall_set_velocity(w, 1, 2.0, 0.0));
   // With --blocks B the push runs as B engine calls (the same steps: results do not depend on
   // how a run is cut into calls) and the fastest block is reported too: on a shared machine
   // the others' load only ever adds time, so the minimum over short blocks is the steadiest
