@@ -256,6 +256,12 @@ struct Team {
       finished.wake();
   }
 
+  // The lowest chunk whose first then(c) needs (read only while holding a task of the loop).
+  uint64_t lowestNeeded(uint64_t c) const {
+    assert((!needed || needed[c] <= c) && "then(c) needs first(c)");
+    return needed ? needed[c] : 0;
+  }
+
   static bool claimThen(ChunkState &chunk, uint32_t loop) {
     uint64_t unclaimed = uint64_t{loop} << 1;
     return chunk.then.compare_exchange_strong(unclaimed, unclaimed | 1);
@@ -279,7 +285,7 @@ struct Team {
       cs[c].firstDoneIn.store(loop);
       firstDone.notify();
       ++ran;
-      uint64_t from = needed ? needed[c] : 0;
+      uint64_t from = lowestNeeded(c);
       if (firstsDone(cs, loop, &from, c) && claimThen(cs[c], loop)) {
         failure.run(then, closure, c);
         ++ran;
@@ -293,7 +299,7 @@ struct Team {
   // firsts stay on its owner's core when the owner is there.
   void awaitFirsts(uint32_t loop, uint64_t n, uint64_t c, ChunkState *cs, PollWindow &window,
                    uint32_t &ran) {
-    const uint64_t lowest = needed ? needed[c] : 0;
+    const uint64_t lowest = lowestNeeded(c);
     for (int s = 0; s < size && shareBegin(n, s) <= c; ++s)
       if (shareBegin(n, s + 1) > lowest &&
           shares[s].next.load() == (uint64_t{loop} << 32 | shareBegin(n, s)))
