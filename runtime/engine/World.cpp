@@ -769,10 +769,15 @@ void World::placeChunks() {
   }
   chunkBegin_.push_back(n);
   // The lowest chunk with a row that reaches into chunk c: the incoming entries of a particle
-  // are in pair order, so its first one has its lowest row. A fused step integrates chunk c
-  // once the forces of chunks chunkNeeds_[c] .. c are done (stepOnce).
+  // are in pair order, so its first one has its lowest row. A fused step on a thread team
+  // integrates chunk c once the forces of chunks chunkNeeds_[c] .. c are done (stepOnce); on
+  // one thread a chunk's integration follows its forces anyway (and without the needs a team
+  // waits for chunks 0 .. c), so they are found only for several threads.
   const uint64_t nChunks = chunkBegin_.size() - 1;
-  chunkNeeds_.assign(nChunks, 0);
+  chunkNeeds_.clear();
+  if (plan_.threads == 1 || nChunks < 2)
+    return;
+  chunkNeeds_.resize(nChunks);
   for (uint64_t c = 0; c < nChunks; ++c) {
     uint64_t lowest = chunkBegin_[c];
     for (uint64_t j = chunkBegin_[c]; j < chunkBegin_[c + 1]; ++j)
@@ -1074,7 +1079,8 @@ Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
   // particles of c a lower chunk's forces read, and their rows the only body-B entries of c),
   // so chunk c waits for those.
   if (fusedStepSafe(cfg.dt)) {
-    parallelForChained(nChunks, plan_.threads, forcesOf, integrateOf, chunkNeeds_.data());
+    parallelForChained(nChunks, plan_.threads, forcesOf, integrateOf,
+                       chunkNeeds_.empty() ? nullptr : chunkNeeds_.data());
     ++fusedSteps_;
 #ifndef NDEBUG
     for (uint64_t c = 0; c < nSlots; ++c)

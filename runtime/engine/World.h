@@ -194,7 +194,8 @@ public:
   /// (placeChunks).
   const std::vector<uint64_t> &kernelChunks() const { return chunkBegin_; }
   /// Per kernel chunk c: the lowest chunk with a row that has a partner in c (c if none), so
-  /// a fused step integrates c once the forces of those chunks up to c are done.
+  /// a fused step on a thread team integrates c once the forces of those chunks up to c are
+  /// done. Found only where the plan runs several threads (empty otherwise).
   const std::vector<uint64_t> &kernelChunkNeeds() const { return chunkNeeds_; }
   /// Steps run by parallelForChained (fusedStepSafe held) since the world was made; the
   /// others ran the two loops with the deep-contact check between them.
