@@ -30,6 +30,7 @@ add_library(vboxrt_engine OBJECT
   particles/Walls.cpp
   neighbour/CellGrid.cpp
   neighbour/VerletList.cpp
+  neighbour/PairSlices.cpp
   integrate/EnergyLedger.cpp
   integrate/InstabilityGuard.cpp
   engine/World.cpp

@@ -62,26 +62,41 @@ inline double elasticBondStrain(const vbox_bond *b, const vbox_bond_params *p) {
   return 0.5 * (b->fn * b->fn * p->cn + b->fs * b->fs * p->cs + b->m * b->m * p->cb);
 }
 
-/// One step of bond b with parameters p (§8.3-§8.4): Fn += kn A dU, Fs -= ks A dUs,
-/// M -= kn I dTheta; then break if sigma_max = -Fn/A + |M| Rb / I >= sigma_c or
-/// tau_max = |Fs|/A >= tau_c (>= so zero strengths break at the first load), both multiplied
-/// by A (elasticBondStrengths).
-/// Returns true when the bond broke this step; its forces are then zero. The test that the
-/// bond carries load comes second: it decides only for a zero strength (an unloaded bond never
-/// reaches a positive limit), so an intact bond's step skips it.
+/// Bond b's forces after one step of its springs p (§8.3): Fn += kn A dU, Fs -= ks A dUs,
+/// M -= kn I dTheta, not yet tested for breakage.
+inline vbox_bond elasticBondAdvanced(const vbox_bond *b, const vbox_bond_params *p, double dU,
+                                     double dUs, double dTheta) {
+  vbox_bond a = *b;
+  a.fn += p->knA * dU;
+  a.fs -= p->ksA * dUs;
+  a.m -= p->knI * dTheta;
+  return a;
+}
+
+/// Whether advanced forces a break their bond (§8.4): sigma_max = -Fn/A + |M| Rb / I >=
+/// sigma_c or tau_max = |Fs|/A >= tau_c (>= so zero strengths break at the first load), both
+/// multiplied by A (elasticBondStrengths). The test that the bond carries load decides only
+/// for a zero strength (an unloaded bond never reaches a positive limit). Every compare is
+/// made (&, |), so a loop over bonds needs no branch.
+inline bool elasticBondBreaks(const vbox_bond *a, const vbox_bond_params *p) {
+  bool overLimit = (-a->fn + fabs(a->m) * p->bendArm >= p->fnLimit) | (fabs(a->fs) >= p->fsLimit);
+  bool loaded = (a->fn != 0.0) | (a->fs != 0.0) | (a->m != 0.0);
+  return overLimit & loaded;
+}
+
+/// One step of bond b with parameters p (§8.3-§8.4): elasticBondAdvanced, then break where
+/// elasticBondBreaks. Returns true when the bond broke this step; its forces are then zero.
 inline bool elasticBondStep(vbox_bond *b, const vbox_bond_params *p, double dU, double dUs,
                             double dTheta) {
-  b->fn += p->knA * dU;
-  b->fs -= p->ksA * dUs;
-  b->m -= p->knI * dTheta;
-  if ((-b->fn + fabs(b->m) * p->bendArm >= p->fnLimit || fabs(b->fs) >= p->fsLimit) &&
-      (b->fn != 0.0 || b->fs != 0.0 || b->m != 0.0)) {
+  vbox_bond a = elasticBondAdvanced(b, p, dU, dUs, dTheta);
+  if (elasticBondBreaks(&a, p)) {
     b->fn = 0.0;
     b->fs = 0.0;
     b->m = 0.0;
     b->broken = 1u;
     return true;
   }
+  *b = a;
   return false;
 }
 

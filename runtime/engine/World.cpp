@@ -282,6 +282,7 @@ double World::wallOverlap(std::size_t i, const WallSegment &w, double *nx, doubl
 // The springs of each contact come from stability::ballBallSprings / ballWallSprings, the
 // functions the checker's pack estimate (estimatePack) sums too.
 std::vector<stability::StiffnessSum> World::stiffnessSums() const {
+  syncPairState();
   const std::size_t n = p_.size();
   auto particle = [&](std::size_t i) {
     stability::PackParticle q;
@@ -434,6 +435,7 @@ template <typename MakeBond>
 Status World::createBonds(const Selection &sel, double tolerate, double rext, MakeBond &&make) {
   if (!finite(tolerate) || tolerate < 0.0 || !finite(rext) || rext <= 0.0)
     return fail(Status::InvalidInput, "TOLERATE must be >= 0 and REXT > 0");
+  syncPairState(); // the bond table's order changes; the lists are rebuilt
   std::vector<uint8_t> in(p_.size(), 0);
   double rMax = 0.0;
   for (uint32_t i : sel) {
@@ -514,6 +516,7 @@ Status World::createElasticBonds(const Selection &sel, double eb, double gb, dou
 }
 
 Status World::breakBonds(const Selection &sel) {
+  syncPairState();
   std::vector<uint8_t> in(p_.size(), 0);
   for (uint32_t i : sel)
     in[i] = 1;
@@ -524,11 +527,12 @@ Status World::breakBonds(const Selection &sel) {
       b.fn = b.fs = b.m = 0.0;
     }
   }
+  slotsStale_ = true;
   markEdited();
   return Status::Ok;
 }
 
-uint64_t World::intactBondCount() const { return bonds_.intactCount(); }
+uint64_t World::intactBondCount() const { return bonds().intactCount(); }
 
 double World::top(const Selection *sel) const {
   double best = 0.0;
@@ -552,6 +556,7 @@ uint64_t World::brokenBondCount() const { return bonds_.size() - intactBondCount
 // --- configuration -----------------------------------------------------------------------
 
 uint32_t World::features() const {
+  syncPairState();
   uint32_t f = VBOX_FEAT_LEDGER;
   if (params_.gx != 0.0 || params_.gy != 0.0)
     f |= VBOX_FEAT_GRAVITY;
@@ -642,6 +647,7 @@ Status World::validateForCycle() {
 // --- ordering, lists, box ----------------------------------------------------------------
 
 void World::applyOrder(const std::vector<uint32_t> &order) {
+  dropSlices(); // the history is re-keyed from the list's pair order
   std::vector<int64_t> oldToNew(p_.size(), -1);
   for (std::size_t k = 0; k < order.size(); ++k)
     oldToNew[order[k]] = static_cast<int64_t>(k);
@@ -706,6 +712,7 @@ void World::removeOutsideBox() {
 }
 
 void World::rebuildLists() {
+  dropSlices(); // the build carries the history over from the list's pair order
   removeOutsideBox();
   if (plan_.resortEvery > 0 && list_.builds() % plan_.resortEvery == 0)
     resortMorton();
@@ -735,7 +742,28 @@ uint64_t World::chunkGranule() const {
 // chunks are smaller). The layout depends on the lists and the plan only, never on the thread
 // count, so every thread count sums the ledger slots of the same chunks in the same order; a
 // restored checkpoint's lists give the layout the uninterrupted run had.
+bool World::slicedPassCovers(const KernelConfig &cfg) {
+  const uint32_t f = cfg.features;
+  return (f & VBOX_FEAT_UNIFORM_MATERIAL) && (f & VBOX_FEAT_HERTZ) &&
+         cfg.model == VBOX_MODEL_HERTZ && (f & VBOX_FEAT_ELASTIC_BONDS) &&
+         !(f & VBOX_FEAT_CONTACT_BONDS);
+}
+
+void World::syncPairState() const {
+  if (!slotsAhead_)
+    return;
+  World &self = const_cast<World &>(*this); // the values readers see do not change
+  self.slices_.store(self.list_, self.bonds_);
+  slotsAhead_ = false;
+}
+
+void World::dropSlices() {
+  syncPairState();
+  slicesBuilt_ = false;
+}
+
 void World::placeChunks() {
+  dropSlices();
   const uint64_t n = p_.size(), g = chunkGranule();
   chunkBegin_.assign(1, 0);
   if (n == 0)
@@ -815,6 +843,8 @@ Status World::restore(WorldState s) {
   walls_ = std::move(s.walls);
   bonds_ = std::move(s.bonds);
   list_ = std::move(s.lists);
+  slotsAhead_ = false; // the restored state replaces the working copy
+  slicesBuilt_ = false;
   params_ = s.params;
   hasBox_ = s.hasBox;
   std::copy(s.box, s.box + 4, box_);
@@ -840,6 +870,7 @@ Status World::restore(WorldState s) {
 // --- the step loop -----------------------------------------------------------------------
 
 void World::saveGood() {
+  syncPairState();
   if (!good_)
     good_ = std::make_shared<GoodState>();
   good_->p = p_;
@@ -859,6 +890,8 @@ void World::restoreGood() {
   walls_ = good_->walls;
   bonds_ = good_->bonds;
   list_ = good_->list;
+  slotsAhead_ = false; // the good state replaces the working copy
+  slicesBuilt_ = false;
   ledger_ = good_->ledger;
   step_ = good_->step;
   removed_ = good_->removed;
@@ -1065,6 +1098,38 @@ Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
   v.inPairByCount = list_.inPairByCount.data();
   v.wallI = list_.wallI.data();
   v.worldFeatures = cfg.features;
+  if (plan_.slicePairs && slicedPassCovers(cfg)) {
+    if (!slicesBuilt_) {
+      slices_.build(list_, chunkBegin_, granule);
+      slicesBuilt_ = true;
+      slotsStale_ = true;
+    }
+    if (slotsStale_) {
+      slices_.load(list_, bonds_);
+      slotsStale_ = false;
+    }
+    // The pair state by slot (vbox_kernel.h): the force kernel's working copy, and the
+    // incoming gather's entries as slots.
+    v.pairFs = slices_.slotFs.data();
+    v.pairB = slices_.slotB.data();
+    v.inPair = slices_.inSlot.data();
+    v.inPairByCount = slices_.inSlotByCount.data();
+    v.granuleSlice = slices_.granuleSlice.data();
+    v.sliceStart = slices_.sliceStart.data();
+    v.sliceRows = slices_.sliceRows.data();
+    v.sliceRowLen = slices_.sliceRowLen.data();
+    v.sliceRealRows = slices_.sliceRealRows.data();
+    v.slotJ = slices_.slotJ.data();
+    v.slotBondIntact = slices_.slotBondIntact.data();
+    v.slotBondFn = slices_.slotBondFn.data();
+    v.slotBondFs = slices_.slotBondFs.data();
+    v.slotBondM = slices_.slotBondM.data();
+    v.slotBondParams = slices_.slotBondParams.data();
+    slotsAhead_ = true;
+  } else {
+    syncPairState(); // the CSR pass works on the list's own arrays
+    slotsStale_ = true;
+  }
 
   auto forcesOf = [&](uint64_t c) { forces(&cfg, &v, chunkBegin_[c], chunkBegin_[c + 1]); };
   chunkSpeed2_.assign(nChunks, 0.0);

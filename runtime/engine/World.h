@@ -6,6 +6,7 @@
 #include "engine/BondTable.h"
 #include "integrate/EnergyLedger.h"
 #include "integrate/InstabilityGuard.h"
+#include "neighbour/PairSlices.h"
 #include "neighbour/VerletList.h"
 #include "particles/ParticleStore.h"
 #include "particles/Walls.h"
@@ -38,6 +39,10 @@ struct ExecutionPlan {
   /// then their integrations) where the guard allows it (World::fusedStepSafe;
   /// docs/performance.md "One loop per step"); the same results either way.
   bool fuseSteps = true;
+  /// The force kernel's sliced pass where it covers the scene (World::slicedPassCovers,
+  /// docs/performance.md "The sliced pair list in the engine"); off: the CSR pass for every
+  /// scene. The same motion either way (the ledger's sums may differ in their last bits).
+  bool slicePairs = true;
 };
 
 /// Physical parameters set by SET (PHYSICS.md §1.3, §2, §5.3, §8.1).
@@ -167,8 +172,19 @@ public:
   const ParticleStore &particles() const { return p_; }
   Walls &walls() { return walls_; }
   const Walls &walls() const { return walls_; }
-  const BondTable &bonds() const { return bonds_; }
-  const VerletList &neighbours() const { return list_; }
+  /// The bonds and the lists with the kernels' latest pair state (syncPairState).
+  const BondTable &bonds() const {
+    syncPairState();
+    return bonds_;
+  }
+  const VerletList &neighbours() const {
+    syncPairState();
+    return list_;
+  }
+  /// The slices of the lists as of the last step (empty where it ran the CSR pass).
+  const PairSlices &pairSlices() const { return slices_; }
+  /// Whether the last step ran the sliced pass.
+  bool ranSlicedPass() const { return slicesBuilt_ && !slotsStale_; }
   const WorldParams &params() const { return params_; }
   const ExecutionPlan &plan() const { return plan_; }
   bool hasBox() const { return hasBox_; }
@@ -244,6 +260,18 @@ private:
   /// kGuaranteedFactor x the PFC step of particle i x its DAMP factor.
   double guaranteedStep(std::size_t i, const stability::StiffnessSum &sum) const;
   void markEdited() { edited_ = true; }
+  /// Whether the force kernels take the sliced pass for a step with the world's config `cfg`
+  /// (ContactForceKernel.cpp slicedRows): a uniform Hertz material with intact elastic bonds
+  /// and no intact contact bond. Every other scene keeps the CSR pass.
+  static bool slicedPassCovers(const KernelConfig &cfg);
+  /// The pair state's one source of truth for its readers: while the sliced pass runs, the
+  /// kernels' working copy (slices_) is ahead of the list's pair arrays and the bond table;
+  /// this stores it back. Every reader of pairFs, pairB or the bonds' state calls it (the
+  /// accessors bonds() and neighbours() do), and every editor of them before its edit, then
+  /// sets slotsStale_. Logically const: a reader sees the kernels' values either way.
+  void syncPairState() const;
+  /// Stores the working copy and forgets the slices: the list or its chunks change.
+  void dropSlices();
   void saveGood();
   void restoreGood();
   template <typename MakeBond>
@@ -253,6 +281,10 @@ private:
   Walls walls_;
   BondTable bonds_;
   VerletList list_;
+  PairSlices slices_;
+  bool slicesBuilt_ = false;        ///< slices_ are those of the current list and chunks
+  bool slotsStale_ = true;          ///< slices_' working copy is to be loaded before a step
+  mutable bool slotsAhead_ = false; ///< the kernels wrote the working copy since its store
   WorldParams params_;
   ExecutionPlan plan_;
   Material defaultMaterial_;

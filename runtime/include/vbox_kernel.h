@@ -147,6 +147,11 @@ typedef struct vbox_pair_force {
  * particles with c entries, the last one those with more. */
 enum { VBOX_GATHER_BLOCK = 256, VBOX_GATHER_BUCKETS = 8 };
 
+/* The rows per slice of the sliced pair list (vbox_kernel_view.sliceStart): two vectors of
+ * 8 doubles per column, whose latency chains overlap (docs/performance.md, "The pair list
+ * sliced by rows: a measured study"). */
+enum { VBOX_SLICE_LANES = 16 };
+
 /* Raw views of the engine state for one cycle. Arrays indexed by particle have n entries,
  * pair arrays have pairOffset[n] entries, wall-contact arrays wallOffset[n] entries. */
 typedef struct vbox_kernel_view {
@@ -202,6 +207,23 @@ typedef struct vbox_kernel_view {
   /* Owner of every ball-wall entry, so the force kernel's wall loop visits only a chunk's
    * entries, not its particles: */
   const uint32_t *wallI;                   /* the particle of wall entry e */
+
+  /* The pair list sliced by rows (runtime/neighbour/PairSlices.h), non-null when the world
+   * runs the sliced pass (a uniform Hertz material with intact elastic bonds and no contact
+   * bond): then pairFs and pairB are indexed by slot, not by pair entry, and inPair and
+   * inPairByCount hold slots. The chunk starting at granule g (begin / cfg->chunkSize) has
+   * slices granuleSlice[g] up to granuleSlice[(end + chunkSize - 1) / chunkSize]; slice s holds
+   * rows sliceRows[s C .. s C + C) (C = VBOX_SLICE_LANES; lanes past sliceRealRows[s] repeat
+   * the first row with length 0) and slots sliceStart[s] .. sliceStart[s + 1]: slot
+   * sliceStart[s] + c C + l is lane l's pair c (its row's c-th entry) for c < sliceRowLen[s C
+   * + l], padding otherwise (slotJ = the lane's row). */
+  const uint32_t *granuleSlice, *sliceStart, *sliceRows, *sliceRowLen, *sliceRealRows;
+  const uint32_t *slotJ;
+  /* The intact elastic bond of each slot, in slot order: 1 and its forces, the index of its
+   * parameters in bondParams; 0, zeros and 0 where the slot has none. */
+  uint64_t *slotBondIntact;
+  double *slotBondFn, *slotBondFs, *slotBondM;
+  const uint32_t *slotBondParams;
 } vbox_kernel_view;
 
 typedef void (*vbox_chunk_kernel)(const vbox_kernel_config *cfg, vbox_kernel_view *view,

@@ -67,12 +67,37 @@ inline bool useHertz(const KernelConfig *cfg, unsigned modelA, unsigned modelB) 
   return modelA == VBOX_MODEL_HERTZ && modelB == VBOX_MODEL_HERTZ;
 }
 
+// What a pair's law reads of one of its particles: read from the view where the law uses it
+// (ViewBody: the loads stay where they were written, which the block's schedule follows), or
+// loaded before (LoadedBody: a slice's rows, loaded once for all of its columns).
+struct ViewBody {
+  const KernelView *v;
+  uint64_t i;
+  double x() const { return v->x[i]; }
+  double y() const { return v->y[i]; }
+  double vx() const { return v->vx[i]; }
+  double vy() const { return v->vy[i]; }
+  double spin() const { return v->spin[i]; }
+  double r() const { return v->radius[i]; }
+};
+
+struct LoadedBody {
+  double px, py, pvx, pvy, pspin, pr;
+  double x() const { return px; }
+  double y() const { return py; }
+  double vx() const { return pvx; }
+  double vy() const { return pvy; }
+  double spin() const { return pspin; }
+  double r() const { return pr; }
+};
+
 // Shear displacement of a contact over the last step (§3.3-§3.4): the relative velocity
 // along s minus the spins at their lever arms, times dt.
-inline double pairShearStep(const KernelView *v, uint64_t i, uint32_t j, double sx, double sy,
-                            double leverA, double leverB, double dt) {
-  double dvx = v->vx[j] - v->vx[i], dvy = v->vy[j] - v->vy[i];
-  return (dvx * sx + dvy * sy - (v->spin[i] * leverA + v->spin[j] * leverB)) * dt;
+template <class BodyA, class BodyB>
+inline double pairShearStep(const BodyA &a, const BodyB &b, double sx, double sy, double leverA,
+                            double leverB, double dt) {
+  double dvx = b.vx() - a.vx(), dvy = b.vy() - a.vy();
+  return (dvx * sx + dvy * sy - (a.spin() * leverA + b.spin() * leverB)) * dt;
 }
 
 inline double wallShearStep(const KernelView *v, uint64_t p, const WallSegment *w, double sx,
@@ -201,17 +226,102 @@ inline BlockPairs blockPairs(const KernelView *v, uint32_t k0, uint32_t kEnd,
   return {tail.i, tail.j, tail.fs};
 }
 
-// Pairs k0 .. k0 + kPairBlock - 1, read through pr (blockPairs). kUniformHertz: one Hertz
-// material for all (the config's), so the material is constant and the linear law absent.
-// kOutputs: the block also fills an unbonded pair's outputs, for the scalar pass to store as
-// they are; without it the scalar pass builds every pair's outputs from the law
-// (pairForceWithBonds). pairRows chooses.
+// The geometry, kinematics and contact law of pair A = i, B = j (read through a, b) with
+// shear history fsOld,
+// without branches (every case computed and selected), in the operations of a pair-by-pair
+// loop: what pairBlock and the sliced pass compute for each of their lanes. kUniformHertz:
+// one Hertz material for all (the config's), so the material is constant and the linear law
+// absent; otherwise hertzPair says which law the pair takes.
+struct PairLaw {
+  double nx, ny, U, dU, dUs, dTheta, leverA, leverB, mu;
+  double lawFn, lawKs, fsTrial;          // the law at U whatever the bond (a contact bond's input)
+  double fn, fs, strain, slip;           // without a contact bond: 0 where U <= 0, ledger terms
+  bool apart, runaway, opened;
+};
+
+template <bool kUniformHertz, class BodyA, class BodyB>
+__attribute__((always_inline)) inline PairLaw pairLaw(const KernelConfig *cfg,
+                                                      const KernelView *v,
+                                                      const UniformHertz &uh, uint32_t i,
+                                                      uint32_t j, const BodyA &a,
+                                                      const BodyB &b, const double &fsOld,
+                                                      bool hertzPair) {
+  const bool ledgerOn = (cfg->features & VBOX_FEAT_LEDGER) != 0;
+  PairLaw L;
+  double rA = a.r(), rB = b.r();
+  double dx = b.x() - a.x(), dy = b.y() - a.y();
+  double d2 = dx * dx + dy * dy;
+  double d = sqrt(d2), rSum = rA + rB;
+  // One division gives both 1/d and 1/(RA + RB) (for the Hertz radius R~).
+  double inv = 1.0 / (d * rSum);
+  double invD = rSum * inv;
+  double nx = dx * invD, ny = dy * invD;
+  double U = rSum - d;
+  double leverA = rA - 0.5 * U, leverB = rB - 0.5 * U;
+  double vn = (b.vx() - a.vx()) * nx + (b.vy() - a.vy()) * ny;
+  double dU = -vn * cfg->dt;
+  double dUs = pairShearStep(a, b, -ny, nx, leverA, leverB, cfg->dt);
+
+  Material mA = kUniformHertz ? uniformMaterial(cfg) : materialOf(cfg, v, i);
+  Material mB = kUniformHertz ? uniformMaterial(cfg) : materialOf(cfg, v, j);
+  bool hertz = kUniformHertz || hertzPair;
+  double mu = smaller(mA.fric, mB.fric);
+  double kn = seriesStiffness(mA.kn, mB.kn), ksLinear = seriesStiffness(mA.ks, mB.ks);
+  // Both laws are computed and one selected (no branch; absent features fold away).
+  HertzCoefficients h = uh.ballBall;
+  if (!kUniformHertz && !(cfg->features & VBOX_FEAT_UNIFORM_MATERIAL))
+    h = hertzCoefficients(0.5 * (mA.shear + mB.shear), 0.5 * (mA.poiss + mB.poiss));
+  ContactStiffness cHertz = {0.0, 0.0};
+  if (kUniformHertz || (cfg->features & VBOX_FEAT_HERTZ))
+    cHertz = hertzMindlin(h, hertzRadiusBallBall(rA, rB, d * inv), U);
+  ContactStiffness cLinear = linearSpring(kn, ksLinear, U);
+  ContactStiffness c = {hertz ? cHertz.fn : cLinear.fn, hertz ? cHertz.ks : cLinear.ks};
+  double fsTrial = shearIncrement(fsOld, c.ks, dUs);
+  double limit = mu * c.fn;
+  double fsSlid = coulombLimit(fsTrial, limit);
+  // Every term is computed and then selected: a computed arm of a select would be a branch
+  // to the compilers (they do not speculate floating-point operations).
+  double slipLinear = coulombSlipWork(fsOld, fsSlid, c.ks, dUs);
+  slipLinear = fabs(fsTrial) <= limit ? 0.0 : slipLinear;
+  double strainTouching = contactStrain(hertz, c.fn, fsSlid, U, kn, c.ks);
+  double workTouching = shearWork(fsOld, fsSlid, dUs);
+  double slipOpened = releasedShearEnergy(hertz, fsOld, ksLinear, dUs);
+  strainTouching = ledgerOn ? strainTouching : 0.0;
+  workTouching = ledgerOn ? workTouching : 0.0;
+  slipOpened = ledgerOn && fsOld != 0.0 ? slipOpened : 0.0;
+  bool contact = U > 0.0;
+  L.fn = contact ? c.fn : 0.0;
+  L.fs = contact ? fsSlid : 0.0;
+  L.strain = contact ? strainTouching : 0.0;
+  L.slip = contact ? (hertz ? workTouching : slipLinear) : slipOpened;
+
+  L.apart = d2 >= rSum * rSum;
+  L.nx = nx;
+  L.ny = ny;
+  L.U = U;
+  L.dU = dU;
+  L.dUs = dUs;
+  L.dTheta = (b.spin() - a.spin()) * cfg->dt;
+  L.leverA = leverA;
+  L.leverB = leverB;
+  L.mu = mu;
+  L.lawFn = c.fn;
+  L.lawKs = c.ks;
+  L.fsTrial = fsTrial;
+  L.runaway = runawayOverlap(U, dU, smaller(rA, rB));
+  L.opened = L.apart && ledgerOn && fsOld != 0.0;
+  return L;
+}
+
+// Pairs k0 .. k0 + kPairBlock - 1, read through pr (blockPairs), by pairLaw. kOutputs: the
+// block also fills an unbonded pair's outputs, for the scalar pass to store as they are;
+// without it the scalar pass builds every pair's outputs from the law (pairForceWithBonds).
+// pairRows chooses.
 template <bool kUniformHertz, bool kOutputs>
 __attribute__((always_inline)) inline void pairBlock(const KernelConfig *cfg,
                                                      const KernelView *v,
                                                      const UniformHertz &uh, BlockPairs pr,
                                                      PairBlock &p, UnbondedOutputs &out) {
-  const bool ledgerOn = (cfg->features & VBOX_FEAT_LEDGER) != 0;
   // Only what the scalar pass reads is stored: without bonds the flags (the outputs are in
   // out), with bonds also the frame, the increments and the law, and a contact bond's inputs
   // only in a scene with contact bonds. The compilers keep a store nobody reads: they cannot
@@ -232,90 +342,44 @@ __attribute__((always_inline)) inline void pairBlock(const KernelConfig *cfg,
 #pragma clang loop interleave_count(2)
 #endif
   for (uint32_t t = 0; t < kPairBlock; ++t) {
-    uint32_t i = pr.i[t], j = pr.j[t];
-    double rA = v->radius[i], rB = v->radius[j];
-    double dx = v->x[j] - v->x[i], dy = v->y[j] - v->y[i];
-    double d2 = dx * dx + dy * dy;
-    double d = sqrt(d2), rSum = rA + rB;
-    // One division gives both 1/d and 1/(RA + RB) (for the Hertz radius R~).
-    double inv = 1.0 / (d * rSum);
-    double invD = rSum * inv;
-    double nx = dx * invD, ny = dy * invD;
-    double U = rSum - d;
-    double leverA = rA - 0.5 * U, leverB = rB - 0.5 * U;
-    double vn = (v->vx[j] - v->vx[i]) * nx + (v->vy[j] - v->vy[i]) * ny;
-    double dU = -vn * cfg->dt;
-    double dUs = pairShearStep(v, i, j, -ny, nx, leverA, leverB, cfg->dt);
-
-    Material mA = kUniformHertz ? uniformMaterial(cfg) : materialOf(cfg, v, i);
-    Material mB = kUniformHertz ? uniformMaterial(cfg) : materialOf(cfg, v, j);
-    bool hertz = kUniformHertz || hertzPair[t] != 0;
-    double mu = smaller(mA.fric, mB.fric);
-    double kn = seriesStiffness(mA.kn, mB.kn), ksLinear = seriesStiffness(mA.ks, mB.ks);
-    // Both laws are computed and one selected (no branch; absent features fold away).
-    HertzCoefficients h = uh.ballBall;
-    if (!kUniformHertz && !(cfg->features & VBOX_FEAT_UNIFORM_MATERIAL))
-      h = hertzCoefficients(0.5 * (mA.shear + mB.shear), 0.5 * (mA.poiss + mB.poiss));
-    ContactStiffness cHertz = {0.0, 0.0};
-    if (kUniformHertz || (cfg->features & VBOX_FEAT_HERTZ))
-      cHertz = hertzMindlin(h, hertzRadiusBallBall(rA, rB, d * inv), U);
-    ContactStiffness cLinear = linearSpring(kn, ksLinear, U);
-    ContactStiffness c = {hertz ? cHertz.fn : cLinear.fn, hertz ? cHertz.ks : cLinear.ks};
-    double fsOld = pr.fs[t];
-    double fsTrial = shearIncrement(fsOld, c.ks, dUs);
-    double limit = mu * c.fn;
-    double fsSlid = coulombLimit(fsTrial, limit);
-    // Every term is computed and then selected: a computed arm of a select would be a branch
-    // to the compilers (they do not speculate floating-point operations).
-    double slipLinear = coulombSlipWork(fsOld, fsSlid, c.ks, dUs);
-    slipLinear = fabs(fsTrial) <= limit ? 0.0 : slipLinear;
-    double strainTouching = contactStrain(hertz, c.fn, fsSlid, U, kn, c.ks);
-    double workTouching = shearWork(fsOld, fsSlid, dUs);
-    double slipOpened = releasedShearEnergy(hertz, fsOld, ksLinear, dUs);
-    strainTouching = ledgerOn ? strainTouching : 0.0;
-    workTouching = ledgerOn ? workTouching : 0.0;
-    slipOpened = ledgerOn && fsOld != 0.0 ? slipOpened : 0.0;
-    bool contact = U > 0.0;
-    double fn = contact ? c.fn : 0.0, fs = contact ? fsSlid : 0.0;
-    double strain = contact ? strainTouching : 0.0;
-    double slip = contact ? (hertz ? workTouching : slipLinear) : slipOpened;
-
-    bool apart = d2 >= rSum * rSum;
+    const uint32_t i = pr.i[t], j = pr.j[t];
+    const PairLaw L = pairLaw<kUniformHertz>(cfg, v, uh, i, j, ViewBody{v, i}, ViewBody{v, j},
+                                             pr.fs[t], kUniformHertz || hertzPair[t] != 0);
     double bondMoment = 0.0;
-    double fx = fn * nx + fs * -ny, fy = fn * ny + fs * nx;
-    double mb = -leverB * fs + bondMoment, ma = -leverA * fs - bondMoment;
+    double fx = L.fn * L.nx + L.fs * -L.ny, fy = L.fn * L.ny + L.fs * L.nx;
+    double mb = -L.leverB * L.fs + bondMoment, ma = -L.leverA * L.fs - bondMoment;
     if (!kOutputs) {
-      p.nx[t] = nx;
-      p.ny[t] = ny;
-      p.dU[t] = dU;
-      p.dUs[t] = dUs;
-      p.dTheta[t] = (v->spin[j] - v->spin[i]) * cfg->dt;
-      p.leverA[t] = leverA;
-      p.leverB[t] = leverB;
-      p.fn[t] = fn;
-      p.fs[t] = fs;
-      p.strain[t] = strain;
-      p.slip[t] = slip;
+      p.nx[t] = L.nx;
+      p.ny[t] = L.ny;
+      p.dU[t] = L.dU;
+      p.dUs[t] = L.dUs;
+      p.dTheta[t] = L.dTheta;
+      p.leverA[t] = L.leverA;
+      p.leverB[t] = L.leverB;
+      p.fn[t] = L.fn;
+      p.fs[t] = L.fs;
+      p.strain[t] = L.strain;
+      p.slip[t] = L.slip;
     }
     if (contactBondInputs) {
-      p.U[t] = U;
-      p.mu[t] = mu;
-      p.lawFn[t] = c.fn;
-      p.lawKs[t] = c.ks;
-      p.fsTrial[t] = fsTrial;
+      p.U[t] = L.U;
+      p.mu[t] = L.mu;
+      p.lawFn[t] = L.lawFn;
+      p.lawKs[t] = L.lawKs;
+      p.fsTrial[t] = L.fsTrial;
     }
     if (kOutputs) {
-      out.fs[t] = apart ? 0.0 : fs;
-      out.fx[t] = apart ? 0.0 : fx;
-      out.fy[t] = apart ? 0.0 : fy;
-      out.mb[t] = apart ? 0.0 : mb;
-      out.ma[t] = apart ? 0.0 : ma;
-      out.addStrain[t] = apart ? -0.0 : strain;
-      out.addSlip[t] = apart ? -0.0 : slip;
+      out.fs[t] = L.apart ? 0.0 : L.fs;
+      out.fx[t] = L.apart ? 0.0 : fx;
+      out.fy[t] = L.apart ? 0.0 : fy;
+      out.mb[t] = L.apart ? 0.0 : mb;
+      out.ma[t] = L.apart ? 0.0 : ma;
+      out.addStrain[t] = L.apart ? -0.0 : L.strain;
+      out.addSlip[t] = L.apart ? -0.0 : L.slip;
     }
-    p.apart[t] = apart;
-    p.runaway[t] = runawayOverlap(U, dU, smaller(rA, rB));
-    p.opened[t] = apart && ledgerOn && fsOld != 0.0;
+    p.apart[t] = L.apart;
+    p.runaway[t] = L.runaway;
+    p.opened[t] = L.opened;
   }
 }
 
@@ -323,14 +387,13 @@ __attribute__((always_inline)) inline void pairBlock(const KernelConfig *cfg,
 // exceeds R_A + R_B by at most the step's separation, so the contact frame at d = R_A + R_B
 // (levers R_A, R_B) serves without a square root.
 inline double openedPairRelease(const KernelConfig *cfg, const KernelView *v, uint64_t i,
-                                uint32_t k) {
-  uint32_t j = v->pairJ[k];
+                                uint32_t j, double fsOld) {
   double rA = v->radius[i], rB = v->radius[j];
   double dx = v->x[j] - v->x[i], dy = v->y[j] - v->y[i];
   double inv = 1.0 / (rA + rB);
-  double dUs = pairShearStep(v, i, j, -dy * inv, dx * inv, rA, rB, cfg->dt);
+  double dUs = pairShearStep(ViewBody{v, i}, ViewBody{v, j}, -dy * inv, dx * inv, rA, rB, cfg->dt);
   Material mA = materialOf(cfg, v, i), mB = materialOf(cfg, v, j);
-  return releasedShearEnergy(useHertz(cfg, mA.model, mB.model), v->pairFs[k],
+  return releasedShearEnergy(useHertz(cfg, mA.model, mB.model), fsOld,
                              seriesStiffness(mA.ks, mB.ks), dUs);
 }
 
@@ -348,7 +411,7 @@ inline OwnSide unbondedPairForce(const KernelConfig *cfg, KernelView *v, uint64_
                                  const UnbondedOutputs &out, uint32_t t, Sums &sums) {
   if (p.runaway[t] | p.opened[t]) {
     if (p.opened[t])
-      sums.slip += openedPairRelease(cfg, v, i, k);
+      sums.slip += openedPairRelease(cfg, v, i, v->pairJ[k], v->pairFs[k]);
     else if (!p.apart[t])
       flagStatus(v, chunk, VBOX_GUARD_OVERLAP, i);
   }
@@ -399,7 +462,7 @@ __attribute__((always_inline)) inline OwnSide pairForceWithBonds(const KernelCon
     prefetchBondsAhead(v, bond, law);
   if (!bond && p.apart[t]) {
     if (p.opened[t])
-      sums.slip += openedPairRelease(cfg, v, i, k);
+      sums.slip += openedPairRelease(cfg, v, i, v->pairJ[k], v->pairFs[k]);
     v->pairFs[k] = 0.0;
     storePairForce(v, k, 0.0, 0.0, 0.0);
     return {0.0, 0.0, 0.0};
@@ -518,6 +581,182 @@ VBOX_PAIR_ROWS_LINKAGE void pairRows(const KernelConfig *config, KernelView *vie
       fy = selectBits(rowGoesOn, fy, 0.0);
       m = selectBits(rowGoesOn, m, 0.0);
     }
+  }
+  out = sums;
+}
+
+// The sliced pass (vbox_kernel_view.sliceStart; docs/performance.md "The sliced pair list in
+// the engine"): a uniform Hertz material whose intact bonds are all elastic. A column of a
+// slice is one pair of each of its VBOX_SLICE_LANES rows, so the whole pair, bond step,
+// outputs and row sums included, is a loop over lanes without a carried sum, which the
+// compilers vectorise: the lane's law (pairLaw: its row is body A, the column's partner
+// body B), the bond step and the outputs
+// by selects and adds each lane's pair to its row's sum, all in one loop (pairLaw's results
+// stay in registers). The rare events (an opened
+// unbonded contact that still had shear force, a runaway overlap) go to a scalar pass of the
+// columns that have one. Each pair gets the operations of pairForceWithBonds in their order,
+// so the same bits; only the ledger's sums run per lane, added in lane order at the end.
+
+// One column's results, in arrays of their own (UnbondedOutputs says why), which a loop of
+// their own stores: stores through the view's pointers in the loop with the gathers would
+// make the vectorisers prove that they never alias the particle arrays (they cannot).
+constexpr uint32_t kSliceLanes = VBOX_SLICE_LANES;
+
+struct SliceColumn {
+  double fs[kSliceLanes], fx[kSliceLanes], fy[kSliceLanes], mb[kSliceLanes];
+  double bondFn[kSliceLanes], bondFs[kSliceLanes], bondM[kSliceLanes];
+};
+
+struct SliceColumnFlags {
+  uint64_t intact[kSliceLanes], opened[kSliceLanes], rare[kSliceLanes];
+};
+
+VBOX_PAIR_ROWS_LINKAGE void slicedRows(const KernelConfig *config, KernelView *view,
+                                       const UniformHertz &uh, uint64_t chunk, uint64_t begin,
+                                       uint64_t end, Sums &out) {
+  const KernelConfig local = *config;
+  KernelView localView = *view;
+  const KernelConfig *cfg = &local;
+  KernelView *v = &localView;
+  constexpr uint32_t C = kSliceLanes;
+  const bool ledgerOn = (cfg->features & VBOX_FEAT_LEDGER) != 0;
+  double laneStrain[C], laneSlip[C], laneBondStrain[C], laneBreak[C], laneBroken[C];
+  for (uint32_t l = 0; l < C; ++l) {
+    laneStrain[l] = 0.0;
+    laneSlip[l] = 0.0;
+    laneBondStrain[l] = 0.0;
+    laneBreak[l] = 0.0;
+    laneBroken[l] = 0.0;
+  }
+  SliceColumn col;
+  SliceColumnFlags flags;
+  double colFsOld[C];
+  const uint64_t g = cfg->chunkSize;
+  const uint32_t sBegin = v->granuleSlice[begin / g], sEnd = v->granuleSlice[(end + g - 1) / g];
+  for (uint32_t sl = sBegin; sl < sEnd; ++sl) {
+    const uint32_t *rows = v->sliceRows + (uint64_t)sl * C;
+    const uint32_t *len = v->sliceRowLen + (uint64_t)sl * C;
+    double ax[C], ay[C], avx[C], avy[C], aspin[C], ar[C];
+    double sumFx[C], sumFy[C], sumM[C];
+    for (uint32_t l = 0; l < C; ++l) {
+      const uint32_t i = rows[l];
+      ax[l] = v->x[i];
+      ay[l] = v->y[i];
+      avx[l] = v->vx[i];
+      avy[l] = v->vy[i];
+      aspin[l] = v->spin[i];
+      ar[l] = v->radius[i];
+      sumFx[l] = 0.0;
+      sumFy[l] = 0.0;
+      sumM[l] = 0.0;
+    }
+    const uint32_t q0 = v->sliceStart[sl], width = (v->sliceStart[sl + 1] - q0) / C;
+    for (uint32_t c = 0; c < width; ++c) {
+      // The column's slots through pointers at its first: with an index qc + l (32 bits,
+      // which may wrap) the vectorisers could not tell that the lanes' slots are consecutive.
+      const uint64_t qc = q0 + (uint64_t)c * C;
+      const uint32_t *colJ = v->slotJ + qc;
+      double *colFs = v->pairFs + qc;
+      vbox_pair_force *colB = v->pairB + qc;
+      uint64_t *colIntact = v->slotBondIntact + qc;
+      double *colBondFn = v->slotBondFn + qc, *colBondFs = v->slotBondFs + qc;
+      double *colBondM = v->slotBondM + qc;
+      const uint32_t *colParams = v->slotBondParams + qc;
+#if defined(__clang__)
+#pragma clang loop vectorize(enable) vectorize_width(8) interleave_count(2)
+#endif
+      for (uint32_t l = 0; l < C; ++l) {
+        const bool valid = c < len[l];
+        const double fsOld = colFs[l];
+        const uint32_t j = colJ[l];
+        const LoadedBody a = {ax[l], ay[l], avx[l], avy[l], aspin[l], ar[l]};
+        const PairLaw p = pairLaw<true>(cfg, v, uh, rows[l], j, a, ViewBody{v, j}, fsOld, true);
+        const bool bonded = colIntact[l] != 0;
+        // Through a pointer, not a copy: a copied record is a stack object per lane, which
+        // the vectoriser assembles lane by lane instead of gathering its fields.
+        const vbox_bond_params *law = v->bondParams + colParams[l];
+        const vbox_bond before = {0u, 0u, colBondFn[l], colBondFs[l], colBondM[l]};
+        const vbox_bond after = elasticBondAdvanced(&before, law, p.dU, p.dUs, p.dTheta);
+        const bool breaks = elasticBondBreaks(&after, law);
+        const bool broke = bonded & breaks, keep = bonded & !breaks;
+        // A slot without an intact bond holds zeros (PairSlices::load), as a broken bond
+        // does; selectBits for the reason given at the sums below.
+        col.bondFn[l] = selectBits(keep, after.fn, 0.0);
+        col.bondFs[l] = selectBits(keep, after.fs, 0.0);
+        col.bondM[l] = selectBits(keep, after.m, 0.0);
+        flags.intact[l] = keep;
+        const double strainAfter = elasticBondStrain(&after, law);
+        const double strainBefore = elasticBondStrain(&before, law);
+        // Each term is added, -0.0 where there is none (which leaves any sum as it is), and
+        // chosen by selectBits: a select the compilers see would become a select of the old
+        // sum, a conditional store to the vectorisers (scalarised lane by lane).
+        laneBondStrain[l] += selectBits(keep && ledgerOn, strainAfter, -0.0);
+        laneBreak[l] += selectBits(broke && ledgerOn, strainBefore, -0.0);
+        laneBroken[l] += selectBits(broke, 1.0, -0.0);
+        const double fn = keep ? p.fn + after.fn : p.fn;
+        const double fs = keep ? p.fs + after.fs : p.fs;
+        const double bondMoment = keep ? after.m : 0.0;
+        const bool unbondedApart = !bonded & p.apart;
+        double fx = fn * p.nx + fs * -p.ny, fy = fn * p.ny + fs * p.nx;
+        double mb = -p.leverB * fs + bondMoment, ma = -p.leverA * fs - bondMoment;
+        fx = unbondedApart ? 0.0 : fx;
+        fy = unbondedApart ? 0.0 : fy;
+        mb = unbondedApart ? 0.0 : mb;
+        ma = unbondedApart ? 0.0 : ma;
+        col.fs[l] = unbondedApart ? 0.0 : p.fs;
+        col.fx[l] = fx;
+        col.fy[l] = fy;
+        col.mb[l] = mb;
+        const bool adds = valid & !unbondedApart;
+        laneStrain[l] += selectBits(adds, p.strain, -0.0);
+        laneSlip[l] += selectBits(adds, p.slip, -0.0);
+        // A padded lane subtracts +0.0 (adds -0.0), as above.
+        sumFx[l] -= selectBits(valid, fx, 0.0);
+        sumFy[l] -= selectBits(valid, fy, 0.0);
+        sumM[l] += selectBits(valid, ma, -0.0);
+        flags.opened[l] = valid & unbondedApart & p.opened;
+        flags.rare[l] = flags.opened[l] | (valid & !unbondedApart & p.runaway);
+        colFsOld[l] = fsOld;
+      }
+      uint64_t any = 0;
+      for (uint32_t l = 0; l < C; ++l)
+        any |= flags.rare[l];
+      if (any)
+        for (uint32_t l = 0; l < C; ++l) {
+          if (!flags.rare[l])
+            continue;
+          if (flags.opened[l])
+            laneSlip[l] += openedPairRelease(cfg, v, rows[l], colJ[l], colFsOld[l]);
+          else
+            flagStatus(v, chunk, VBOX_GUARD_OVERLAP, rows[l]);
+        }
+#if defined(__clang__)
+#pragma clang loop vectorize(enable)
+#endif
+      for (uint32_t l = 0; l < C; ++l) {
+        colFs[l] = col.fs[l];
+        colB[l].fx = col.fx[l];
+        colB[l].fy = col.fy[l];
+        colB[l].mb = col.mb[l];
+        colBondFn[l] = col.bondFn[l];
+        colBondFs[l] = col.bondFs[l];
+        colBondM[l] = col.bondM[l];
+        colIntact[l] = flags.intact[l];
+      }
+    }
+    for (uint32_t l = 0, real = v->sliceRealRows[sl]; l < real; ++l) {
+      v->fx[rows[l]] = sumFx[l];
+      v->fy[rows[l]] = sumFy[l];
+      v->moment[rows[l]] = sumM[l];
+    }
+  }
+  Sums sums;
+  for (uint32_t l = 0; l < C; ++l) {
+    sums.contactStrain += laneStrain[l];
+    sums.slip += laneSlip[l];
+    sums.bondStrain += laneBondStrain[l];
+    sums.bondBreak += laneBreak[l];
+    sums.bondsBroken += laneBroken[l];
   }
   out = sums;
 }
@@ -648,7 +887,11 @@ extern "C" void vbox_kernel_contact_forces(const vbox_kernel_config *config,
       (cfg->features & VBOX_FEAT_UNIFORM_MATERIAL) && useHertz(cfg, cfg->model, cfg->model);
   bool bonds = (cfg->features & (VBOX_FEAT_CONTACT_BONDS | VBOX_FEAT_ELASTIC_BONDS)) != 0;
   Sums sums;
-  if (allHertz && bonds)
+  // The world slices its list only for what the sliced pass covers (World::slicedPassCovers);
+  // a kernel without elastic bonds has no sliced pass.
+  if ((cfg->features & VBOX_FEAT_ELASTIC_BONDS) && v->granuleSlice)
+    slicedRows(cfg, v, uh, chunk, begin, end, sums);
+  else if (allHertz && bonds)
     pairRows<true, true>(cfg, v, uh, chunk, begin, end, sums);
   else if (allHertz)
     pairRows<true, false>(cfg, v, uh, chunk, begin, end, sums);

@@ -23,6 +23,7 @@ add_executable(vboxrt_engine_tests
   ParallelForTest.cpp
   ParticleStoreTest.cpp
   RestoreTest.cpp
+  PairSlicesTest.cpp
   VerletListTest.cpp
   WallTest.cpp)
 target_link_libraries(vboxrt_engine_tests PRIVATE vboxrt GTest::gtest_main)
