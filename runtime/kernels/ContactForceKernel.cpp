@@ -590,12 +590,12 @@ VBOX_PAIR_ROWS_LINKAGE void pairRows(const KernelConfig *config, KernelView *vie
 // slice is one pair of each of its VBOX_SLICE_LANES rows, so the whole pair, bond step,
 // outputs and row sums included, is a loop over lanes without a carried sum, which the
 // compilers vectorise: the lane's law (pairLaw: its row is body A, the column's partner
-// body B), the bond step and the outputs
-// by selects and adds each lane's pair to its row's sum, all in one loop (pairLaw's results
-// stay in registers). The rare events (an opened
-// unbonded contact that still had shear force, a runaway overlap) go to a scalar pass of the
-// columns that have one. Each pair gets the operations of pairForceWithBonds in their order,
-// so the same bits; only the ledger's sums run per lane, added in lane order at the end.
+// body B), the bond step and the outputs by selects, and each lane's pair added to its row's
+// sum, all in one loop (pairLaw's results stay in registers). The rare events (an opened
+// unbonded contact that still had shear force, a runaway overlap, a bond that broke and the
+// strain it released) go to a scalar pass of the columns that have one. Each pair gets the
+// operations of pairForceWithBonds in their order, so the same bits; only the ledger's sums
+// run per lane, added in lane order at the end.
 
 // One column's results, in arrays of their own (UnbondedOutputs says why), which a loop of
 // their own stores: stores through the view's pointers in the loop with the gathers would
@@ -608,7 +608,8 @@ struct SliceColumn {
 };
 
 struct SliceColumnFlags {
-  uint64_t intact[kSliceLanes], opened[kSliceLanes], rare[kSliceLanes];
+  uint64_t intact[kSliceLanes], opened[kSliceLanes], runaway[kSliceLanes], broke[kSliceLanes];
+  uint64_t rare[kSliceLanes];
 };
 
 VBOX_PAIR_ROWS_LINKAGE void slicedRows(const KernelConfig *config, KernelView *view,
@@ -686,12 +687,10 @@ VBOX_PAIR_ROWS_LINKAGE void slicedRows(const KernelConfig *config, KernelView *v
         col.bondM[l] = selectBits(keep, after.m, 0.0);
         flags.intact[l] = keep;
         const double strainAfter = elasticBondStrain(&after, law);
-        const double strainBefore = elasticBondStrain(&before, law);
         // Each term is added, -0.0 where there is none (which leaves any sum as it is), and
         // chosen by selectBits: a select the compilers see would become a select of the old
         // sum, a conditional store to the vectorisers (scalarised lane by lane).
         laneBondStrain[l] += selectBits(keep && ledgerOn, strainAfter, -0.0);
-        laneBreak[l] += selectBits(broke && ledgerOn, strainBefore, -0.0);
         laneBroken[l] += selectBits(broke, 1.0, -0.0);
         const double fn = keep ? p.fn + after.fn : p.fn;
         const double fs = keep ? p.fs + after.fs : p.fs;
@@ -715,7 +714,9 @@ VBOX_PAIR_ROWS_LINKAGE void slicedRows(const KernelConfig *config, KernelView *v
         sumFy[l] -= selectBits(valid, fy, 0.0);
         sumM[l] += selectBits(valid, ma, -0.0);
         flags.opened[l] = valid & unbondedApart & p.opened;
-        flags.rare[l] = flags.opened[l] | (valid & !unbondedApart & p.runaway);
+        flags.runaway[l] = valid & !unbondedApart & p.runaway;
+        flags.broke[l] = broke;
+        flags.rare[l] = flags.opened[l] | flags.runaway[l] | flags.broke[l];
         colFsOld[l] = fsOld;
       }
       uint64_t any = 0;
@@ -727,8 +728,12 @@ VBOX_PAIR_ROWS_LINKAGE void slicedRows(const KernelConfig *config, KernelView *v
             continue;
           if (flags.opened[l])
             laneSlip[l] += openedPairRelease(cfg, v, rows[l], colJ[l], colFsOld[l]);
-          else
+          if (flags.runaway[l])
             flagStatus(v, chunk, VBOX_GUARD_OVERLAP, rows[l]);
+          if (flags.broke[l] && ledgerOn) { // the strain the break released (the slot's old forces)
+            const vbox_bond before = {0u, 0u, colBondFn[l], colBondFs[l], colBondM[l]};
+            laneBreak[l] += elasticBondStrain(&before, v->bondParams + colParams[l]);
+          }
         }
 #if defined(__clang__)
 #pragma clang loop vectorize(enable)
