@@ -7,14 +7,16 @@
 namespace vbox::test {
 namespace {
 
-// A bonded, walled pile of 400 linear disks, pushed by a moving wall.
-void pushedPile(World &w) {
+// A bonded, walled pile of 400 disks (linear unless given, bonded after settleSteps), pushed
+// by a moving wall.
+void pushedPile(World &w, const Material &m = linear(2500.0, 1e9, 1e9, 0.3, 0.4),
+                uint64_t settleSteps = 0) {
   openBox(w, 30.0, 40.0, 1e9, 0.3);
-  Material m = linear(2500.0, 1e9, 1e9, 0.3, 0.4);
   addStaggeredRows(w, 25, 16, 0.5, 1.02, m,
                    [](int i, int j) { return 0.45 + 0.05 * ((i + j) % 2); });
   ASSERT_EQ(w.setGravity(0.0, -9.8), Status::Ok);
   ASSERT_EQ(w.setTimeStep(2e-4), Status::Ok);
+  ASSERT_EQ(w.cycle(settleSteps), Status::Ok) << w.lastError();
   ASSERT_EQ(w.createElasticBonds(all(w), 1e8, 1e8, 1e6, 1e6, 0.05, 1.0, false, 0.0), Status::Ok);
   ASSERT_EQ(w.setWallVelocity(1, 2.0, 0.0), Status::Ok);
 }
@@ -93,6 +95,34 @@ TEST(Restore, RestoredListsGiveTheSameKernelChunksAndLedgerBits) {
   EXPECT_EQ(a.ledger().kinetic, b.ledger().kinetic);
   EXPECT_EQ(a.ledger().bondStrain, b.ledger().bondStrain);
   EXPECT_EQ(a.ledger().damping, b.ledger().damping);
+  EXPECT_EQ(a.ledger().residual(), b.ledger().residual());
+}
+
+// A uniform Hertz pile runs the sliced pass (World::slicedPassCovers), whose working copy
+// the state is read through (World::syncPairState) and rebuilt from after the restore: the
+// resumed run is bit-identical, ledger included (both sides sum per lane).
+TEST(Restore, SlicedPassResumesBitIdentical) {
+  World a;
+  pushedPile(a, hertz(2500.0, 1e8, 0.2, 0.3, 0.4), 6000);
+  ASSERT_EQ(a.cycle(700), Status::Ok) << a.lastError();
+  ASSERT_TRUE(a.ranSlicedPass());
+  World b;
+  ASSERT_EQ(b.restore(stateOf(a)), Status::Ok) << b.lastError();
+  ASSERT_EQ(a.cycle(900), Status::Ok) << a.lastError();
+  ASSERT_EQ(b.cycle(900), Status::Ok) << b.lastError();
+  EXPECT_TRUE(b.ranSlicedPass());
+  EXPECT_GT(a.intactBondCount(), 0u);
+  EXPECT_EQ(a.intactBondCount(), b.intactBondCount());
+  const ParticleStore &pa = a.particles(), &pb = b.particles();
+  ASSERT_EQ(pa.size(), pb.size());
+  EXPECT_EQ(std::memcmp(pa.x.data(), pb.x.data(), pa.size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(pa.vy.data(), pb.vy.data(), pa.size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(pa.spin.data(), pb.spin.data(), pa.size() * sizeof(double)), 0);
+  const BondTable &ba = a.bonds(), &bb = b.bonds();
+  ASSERT_EQ(ba.size(), bb.size());
+  EXPECT_EQ(std::memcmp(ba.hot.data(), bb.hot.data(), ba.size() * sizeof(BondState)), 0);
+  EXPECT_EQ(a.neighbours().pairFs, b.neighbours().pairFs);
+  EXPECT_EQ(a.ledger().bondStrain, b.ledger().bondStrain);
   EXPECT_EQ(a.ledger().residual(), b.ledger().residual());
 }
 
