@@ -47,6 +47,16 @@ WorldState stateOf(const World &w) {
   return s;
 }
 
+// The same bonds intact and the same x, vy and spin, bit for bit.
+void expectSameMotion(World &a, World &b) {
+  EXPECT_EQ(a.intactBondCount(), b.intactBondCount());
+  const ParticleStore &pa = a.particles(), &pb = b.particles();
+  ASSERT_EQ(pa.size(), pb.size());
+  EXPECT_EQ(std::memcmp(pa.x.data(), pb.x.data(), pa.size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(pa.vy.data(), pb.vy.data(), pa.size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(pa.spin.data(), pb.spin.data(), pa.size() * sizeof(double)), 0);
+}
+
 TEST(Restore, ResumedRunIsBitIdentical) {
   World a;
   pushedPile(a);
@@ -57,13 +67,8 @@ TEST(Restore, ResumedRunIsBitIdentical) {
   ASSERT_EQ(b.cycle(1500), Status::Ok) << b.lastError();
   EXPECT_GT(a.neighbours().builds(), 20u); // re-sorts happened on both sides
   EXPECT_EQ(a.step(), b.step());
-  EXPECT_EQ(a.intactBondCount(), b.intactBondCount());
-  const ParticleStore &pa = a.particles(), &pb = b.particles();
-  ASSERT_EQ(pa.size(), pb.size());
-  EXPECT_EQ(std::memcmp(pa.x.data(), pb.x.data(), pa.size() * sizeof(double)), 0);
-  EXPECT_EQ(std::memcmp(pa.vy.data(), pb.vy.data(), pa.size() * sizeof(double)), 0);
-  EXPECT_EQ(std::memcmp(pa.spin.data(), pb.spin.data(), pa.size() * sizeof(double)), 0);
-  EXPECT_EQ(pa.id, pb.id);
+  expectSameMotion(a, b);
+  EXPECT_EQ(a.particles().id, b.particles().id);
   EXPECT_EQ(a.ledger().residual(), b.ledger().residual());
 }
 
@@ -112,12 +117,7 @@ TEST(Restore, SlicedPassResumesBitIdentical) {
   ASSERT_EQ(b.cycle(900), Status::Ok) << b.lastError();
   EXPECT_TRUE(b.ranSlicedPass());
   EXPECT_GT(a.intactBondCount(), 0u);
-  EXPECT_EQ(a.intactBondCount(), b.intactBondCount());
-  const ParticleStore &pa = a.particles(), &pb = b.particles();
-  ASSERT_EQ(pa.size(), pb.size());
-  EXPECT_EQ(std::memcmp(pa.x.data(), pb.x.data(), pa.size() * sizeof(double)), 0);
-  EXPECT_EQ(std::memcmp(pa.vy.data(), pb.vy.data(), pa.size() * sizeof(double)), 0);
-  EXPECT_EQ(std::memcmp(pa.spin.data(), pb.spin.data(), pa.size() * sizeof(double)), 0);
+  expectSameMotion(a, b);
   const BondTable &ba = a.bonds(), &bb = b.bonds();
   ASSERT_EQ(ba.size(), bb.size());
   EXPECT_EQ(std::memcmp(ba.hot.data(), bb.hot.data(), ba.size() * sizeof(BondState)), 0);
