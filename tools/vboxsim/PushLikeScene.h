@@ -1,5 +1,5 @@
-// The push-like benchmark scene (docs/performance.md, "The scene"), built through the C ABI by
-// vboxsim and by the pair-layout study (bench/layout), so both measure the same packing.
+// The push-like benchmark scene (docs/performance.md, "The scene"), built through the C ABI:
+// the lattice and its walls, then the push that follows settling.
 #ifndef VBOX_TOOLS_PUSH_LIKE_SCENE_H
 #define VBOX_TOOLS_PUSH_LIKE_SCENE_H
 
