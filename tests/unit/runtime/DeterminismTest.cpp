@@ -4,7 +4,6 @@
 #include "contact/ElasticBond.h"
 
 #include <cmath>
-#include <cstring>
 
 namespace vbox::test {
 namespace {
@@ -17,10 +16,6 @@ void settlingScene(World &w, const ExecutionPlan &plan) {
   addStaggeredRows(w, 100, 50, 1.0, 1.15, m, jitteredRadius);
   ASSERT_EQ(w.setGravity(0.0, -9.8), Status::Ok);
   ASSERT_EQ(w.setTimeStep(1e-3), Status::Ok);
-}
-
-template <typename T> bool sameBits(const std::vector<T> &a, const std::vector<T> &b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
 }
 
 TEST(Determinism, OneVersusTwoThreadsBitForBit) {

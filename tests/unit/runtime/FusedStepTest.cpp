@@ -5,14 +5,8 @@
 // integrations).
 #include "TestScenes.h"
 
-#include <cstring>
-
 namespace vbox::test {
 namespace {
-
-template <typename T> bool sameBits(const std::vector<T> &a, const std::vector<T> &b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
 
 ExecutionPlan planOf(bool fuse, int threads, uint64_t chunkSize) {
   ExecutionPlan plan;

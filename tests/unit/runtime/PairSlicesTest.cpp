@@ -12,14 +12,6 @@
 namespace vbox::test {
 namespace {
 
-template <typename T> bool sameBits(const std::vector<T> &a, const std::vector<T> &b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
-
-bool sameBits(const std::vector<PairForce> &a, const std::vector<PairForce> &b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(PairForce)) == 0;
-}
-
 // A box of 160 Hertz balls (chunks of 64: three) settled under gravity, bonded by elastic
 // bonds weak enough that the push of a wall breaks some of them, with friction and damping.
 void bondedBox(World &w, bool slicePairs, int threads) {

@@ -6,7 +6,15 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <vector>
+
 namespace vbox::test {
+
+/// Whether two arrays hold the same values bit for bit (NaNs and signed zeros included).
+template <typename T> bool sameBits(const std::vector<T> &a, const std::vector<T> &b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
 
 inline Material linear(double density, double kn, double ks, double fric = 0.0,
                        double damp = 0.0) {
