@@ -101,8 +101,7 @@ void PairSlices::load(const VerletList &list, const BondTable &bonds) {
     slotBondFn[q] = intact ? bonds.hot[b].fn : 0.0;
     slotBondFs[q] = intact ? bonds.hot[b].fs : 0.0;
     slotBondM[q] = intact ? bonds.hot[b].m : 0.0;
-    slotBondParams[q] =
-        intact ? (bonds.paramsByBond ? static_cast<uint32_t>(b) : bonds.hot[b].params) : 0u;
+    slotBondParams[q] = intact ? bonds.hot[b].params : 0u; // b itself with paramsByBond
   }
 }
 
