@@ -731,17 +731,6 @@ uint64_t World::chunkGranule() const {
   return std::gcd(plan_.chunkSize, static_cast<uint64_t>(VBOX_GATHER_BLOCK));
 }
 
-// Chunks of a fixed particle count left a loop's two static shares unequal (push_10k's 9,891
-// particles: 5,120 and 4,771, and 4.6 % more work in the heavier half, measured), and the
-// lighter share's thread waited. The chunks now split the work: a step costs about 10 ns per
-// particle (integration) and 17 ns per pair or wall entry of its rows (the force kernel;
-// thread CPU time per 256 particles of the specialised push_10k), so the work before particle
-// i is counted as kParticleWork i + kEntryWork (pairOffset[i] + wallOffset[i]), and chunk c
-// starts at the multiple of the granule whose work before is nearest c / count of the whole.
-// The granule keeps the gather's blocks whole (VBOX_GATHER_BLOCK divides it, unless the plan's
-// chunks are smaller). The layout depends on the lists and the plan only, never on the thread
-// count, so every thread count sums the ledger slots of the same chunks in the same order; a
-// restored checkpoint's lists give the layout the uninterrupted run had.
 bool World::slicedPassCovers(const KernelConfig &cfg) {
   const uint32_t f = cfg.features;
   return (f & VBOX_FEAT_UNIFORM_MATERIAL) && (f & VBOX_FEAT_HERTZ) &&
@@ -762,6 +751,22 @@ void World::dropSlices() {
   slicesBuilt_ = false;
 }
 
+void World::discardSlices() {
+  slotsAhead_ = false;
+  slicesBuilt_ = false;
+}
+
+// Chunks of a fixed particle count left a loop's two static shares unequal (push_10k's 9,891
+// particles: 5,120 and 4,771, and 4.6 % more work in the heavier half, measured), and the
+// lighter share's thread waited. The chunks now split the work: a step costs about 10 ns per
+// particle (integration) and 17 ns per pair or wall entry of its rows (the force kernel;
+// thread CPU time per 256 particles of the specialised push_10k), so the work before particle
+// i is counted as kParticleWork i + kEntryWork (pairOffset[i] + wallOffset[i]), and chunk c
+// starts at the multiple of the granule whose work before is nearest c / count of the whole.
+// The granule keeps the gather's blocks whole (VBOX_GATHER_BLOCK divides it, unless the plan's
+// chunks are smaller). The layout depends on the lists and the plan only, never on the thread
+// count, so every thread count sums the ledger slots of the same chunks in the same order; a
+// restored checkpoint's lists give the layout the uninterrupted run had.
 void World::placeChunks() {
   dropSlices();
   const uint64_t n = p_.size(), g = chunkGranule();
@@ -843,8 +848,7 @@ Status World::restore(WorldState s) {
   walls_ = std::move(s.walls);
   bonds_ = std::move(s.bonds);
   list_ = std::move(s.lists);
-  slotsAhead_ = false; // the restored state replaces the working copy
-  slicesBuilt_ = false;
+  discardSlices(); // the restored state replaces the working copy
   params_ = s.params;
   hasBox_ = s.hasBox;
   std::copy(s.box, s.box + 4, box_);
@@ -890,8 +894,7 @@ void World::restoreGood() {
   walls_ = good_->walls;
   bonds_ = good_->bonds;
   list_ = good_->list;
-  slotsAhead_ = false; // the good state replaces the working copy
-  slicesBuilt_ = false;
+  discardSlices(); // the good state replaces the working copy
   ledger_ = good_->ledger;
   step_ = good_->step;
   removed_ = good_->removed;

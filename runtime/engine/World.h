@@ -272,6 +272,8 @@ private:
   void syncPairState() const;
   /// Stores the working copy and forgets the slices: the list or its chunks change.
   void dropSlices();
+  /// Forgets the slices and their working copy unstored: a restore replaced the state.
+  void discardSlices();
   void saveGood();
   void restoreGood();
   template <typename MakeBond>
