@@ -227,11 +227,10 @@ inline BlockPairs blockPairs(const KernelView *v, uint32_t k0, uint32_t kEnd,
 }
 
 // The geometry, kinematics and contact law of pair A = i, B = j (read through a, b) with
-// shear history fsOld,
-// without branches (every case computed and selected), in the operations of a pair-by-pair
-// loop: what pairBlock and the sliced pass compute for each of their lanes. kUniformHertz:
-// one Hertz material for all (the config's), so the material is constant and the linear law
-// absent; otherwise hertzPair says which law the pair takes.
+// shear history fsOld, without branches (every case computed and selected), in the
+// operations of a pair-by-pair loop: what pairBlock and the sliced pass compute for each of
+// their lanes. kUniformHertz: one Hertz material for all (the config's), so the material is
+// constant and the linear law absent; otherwise hertzPair says which law the pair takes.
 struct PairLaw {
   double nx, ny, U, dU, dUs, dTheta, leverA, leverB, mu;
   double lawFn, lawKs, fsTrial;          // the law at U whatever the bond (a contact bond's input)
