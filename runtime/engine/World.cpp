@@ -985,15 +985,17 @@ Status World::trackDeepContacts(bool triggered) {
 // drives a particle's centre past its line in one step loses it silently. After the step, a
 // wall candidate whose centre is behind the line within the segment (rare: no sqrt, no cost
 // otherwise) is a crossing if at the step's start (x - v DT, the wall's nodes - v_w DT) it
-// touched the wall from its active side (wallOverlap's test there).
-void World::countWallCrossings() {
-  const std::vector<WallSegment> &segs = walls_.segments();
+// touched the wall from its active side (wallOverlap's test there). Each integration task
+// tests its chunk's entries against the walls where the step leaves them (movedWalls_), while
+// the chunk is in its core's cache; the poster adds the chunks' counts in chunk order.
+World::ChunkCrossings World::wallCrossingsIn(uint64_t begin, uint64_t end) const {
   const double dt = params_.dt;
+  ChunkCrossings found;
   // The entries in list order (ascending particle, then wall), so the first crossing
   // reported is the same as in a walk over the particles' rows.
-  for (std::size_t e = 0; e < list_.wallIndex.size(); ++e) {
+  for (uint32_t e = list_.wallOffset[begin]; e < list_.wallOffset[end]; ++e) {
     const uint32_t i = list_.wallI[e];
-    const WallSegment &w = segs[list_.wallIndex[e]];
+    const WallSegment &w = movedWalls_[list_.wallIndex[e]];
     double rx = p_.x[i] - w.x1, ry = p_.y[i] - w.y1;
     if (!(-rx * w.ey + ry * w.ex < 0.0))
       continue;
@@ -1007,8 +1009,20 @@ void World::countWallCrossings() {
     if (!(segmentOverlap(p_.x[i] - p_.vx[i] * dt, p_.y[i] - p_.vy[i] * dt, p_.radius[i], before,
                          &nx, &ny) > 0.0))
       continue; // behind already, or not touching: not this step's crossing
-    if (wallCrossings_++ == 0 && warningHook_)
-      warningHook_(wallCrossingWarning(step_, p_.id[i], walls_.ids()[list_.wallIndex[e]], dt));
+    if (found.count++ == 0)
+      found.first = e;
+  }
+  return found;
+}
+
+void World::countWallCrossings() {
+  for (const ChunkCrossings &c : chunkCrossings_) {
+    if (c.count == 0)
+      continue;
+    if (wallCrossings_ == 0 && warningHook_)
+      warningHook_(wallCrossingWarning(step_, p_.id[list_.wallI[c.first]],
+                                       walls_.ids()[list_.wallIndex[c.first]], params_.dt));
+    wallCrossings_ += c.count;
   }
 }
 
@@ -1136,9 +1150,14 @@ Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
 
   auto forcesOf = [&](uint64_t c) { forces(&cfg, &v, chunkBegin_[c], chunkBegin_[c + 1]); };
   chunkSpeed2_.assign(nChunks, 0.0);
+  chunkCrossings_.assign(nChunks, ChunkCrossings{});
+  movedWalls_.clear();
+  for (const WallSegment &w : walls_.segments())
+    movedWalls_.push_back(Walls::advanced(w, params_.dt));
   auto integrateOf = [&](uint64_t c) {
     integrate(&cfg, &v, chunkBegin_[c], chunkBegin_[c + 1]);
     chunkSpeed2_[c] = largestSpeed2(v.vx, v.vy, chunkBegin_[c], chunkBegin_[c + 1]);
+    chunkCrossings_[c] = wallCrossingsIn(chunkBegin_[c], chunkBegin_[c + 1]);
   };
   // Body B's forces on chunk c's particles come from rows i < j, and a row reads only its
   // partners j > i: once chunks 0..c have their forces, chunk c may move, and no later

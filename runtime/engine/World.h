@@ -239,6 +239,13 @@ private:
   /// kernels saw it): judge every contact past R/2 (while `triggered` by the force kernel or
   /// within kDeepTrackingSteps of the last fast-closing one): stop or count it.
   Status trackDeepContacts(bool triggered);
+  /// A chunk's wall crossings in a step: how many, and the first one's wall entry.
+  struct ChunkCrossings {
+    uint32_t count = 0, first = 0;
+  };
+  /// The crossings of particles [begin, end) in the step just integrated (movedWalls_).
+  ChunkCrossings wallCrossingsIn(uint64_t begin, uint64_t end) const;
+  /// Adds the chunks' crossings (chunkCrossings_) in chunk order; warns at the first ever.
   void countWallCrossings();
   /// Whether this step may integrate a chunk before the forces of the later chunks are done:
   /// only where the force kernel cannot flag VBOX_GUARD_OVERLAP (no contact can close by
@@ -312,6 +319,8 @@ private:
   double speed2_ = INFINITY;  ///< largest |v|^2 of the particles (NaN if any is NaN), (m/s)^2
   double minRadius_ = 0.0;    ///< smallest radius at the last measureFuseBounds, m
   std::vector<double> chunkSpeed2_; ///< per kernel chunk: largest |v|^2 after its integration
+  std::vector<ChunkCrossings> chunkCrossings_; ///< per kernel chunk: its step's wall crossings
+  std::vector<WallSegment> movedWalls_;        ///< the walls where the current step moves them
   uint64_t fusedSteps_ = 0;
   std::function<void(const std::string &)> warningHook_;
 

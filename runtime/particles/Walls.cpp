@@ -43,15 +43,23 @@ int32_t Walls::find(int32_t id) const {
   return -1;
 }
 
+WallSegment Walls::advanced(const WallSegment &w, double dt) {
+  WallSegment moved = w;
+  if (w.vx == 0.0 && w.vy == 0.0)
+    return moved;
+  moved.x1 += w.vx * dt;
+  moved.y1 += w.vy * dt;
+  moved.x2 += w.vx * dt;
+  moved.y2 += w.vy * dt;
+  return moved;
+}
+
 void Walls::advance(double dt) {
   for (std::size_t i = 0; i < segs_.size(); ++i) {
     WallSegment &w = segs_[i];
     if (w.vx == 0.0 && w.vy == 0.0)
       continue;
-    w.x1 += w.vx * dt;
-    w.y1 += w.vy * dt;
-    w.x2 += w.vx * dt;
-    w.y2 += w.vy * dt;
+    w = advanced(w, dt);
     travelled_[i] += std::sqrt(w.vx * w.vx + w.vy * w.vy) * dt;
     movedX_[i] += w.vx * dt;
     movedY_[i] += w.vy * dt;

@@ -25,6 +25,8 @@ public:
 
   /// Move every wall by its velocity for one step (§2.4) and add to its travelled distance.
   void advance(double dt);
+  /// Segment `w` where advance(dt) moves it (the same operations; a wall at rest stays).
+  static WallSegment advanced(const WallSegment &w, double dt);
   /// Distance wall `index` has travelled since creation, m.
   double travelled(int32_t index) const { return travelled_[index]; }
   /// Displacement of wall `index` by its velocity since creation (sum of v dt), m; WALL NODES
