@@ -742,7 +742,7 @@ void World::syncPairState() const {
   if (!slotsAhead_)
     return;
   World &self = const_cast<World &>(*this); // the values readers see do not change
-  self.slices_.store(self.list_, self.bonds_);
+  self.slices_.store(self.list_, self.bonds_, plan_.threads);
   slotsAhead_ = false;
 }
 
@@ -1122,7 +1122,7 @@ Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
       slotsStale_ = true;
     }
     if (slotsStale_) {
-      slices_.load(list_, bonds_);
+      slices_.load(list_, bonds_, plan_.threads);
       slotsStale_ = false;
     }
     // The pair state by slot (vbox_kernel.h): the force kernel's working copy, and the

@@ -3,6 +3,7 @@
 #include "neighbour/PairSlices.h"
 
 #include "engine/BondTable.h"
+#include "engine/ParallelFor.h"
 #include "neighbour/VerletList.h"
 
 #include <algorithm>
@@ -22,8 +23,10 @@ void PairSlices::build(const VerletList &list, const std::vector<uint64_t> &chun
   slotJ.clear();
   slotK_.clear();
   pairSlot.resize(list.pairCount());
+  chunkSlot_.clear();
   for (std::size_t c = 0; c + 1 < chunkBegin.size(); ++c) {
     const uint64_t begin = chunkBegin[c], end = chunkBegin[c + 1];
+    chunkSlot_.push_back(sliceStart.back());
     assert(begin % granule == 0 && "kernel chunks start at multiples of the granule");
     granuleSlice[begin / granule] = static_cast<uint32_t>(sliceRealRows.size());
     // Counting sort of the rows with pairs by length, longest first; stable.
@@ -73,6 +76,7 @@ void PairSlices::build(const VerletList &list, const std::vector<uint64_t> &chun
     }
   }
   granuleSlice[granules] = static_cast<uint32_t>(sliceRealRows.size());
+  chunkSlot_.push_back(sliceStart.back());
   inSlot.resize(list.inPair.size());
   for (std::size_t e = 0; e < inSlot.size(); ++e)
     inSlot[e] = pairSlot[list.inPair[e]];
@@ -81,46 +85,52 @@ void PairSlices::build(const VerletList &list, const std::vector<uint64_t> &chun
     inSlotByCount[e] = pairSlot[list.inPairByCount[e]];
 }
 
-void PairSlices::load(const VerletList &list, const BondTable &bonds) {
+void PairSlices::load(const VerletList &list, const BondTable &bonds, int threads) {
   const std::size_t slots = slotCount();
   slotFs.resize(slots);
-  slotB.assign(slots + 1, PairForce{});
+  slotB.resize(slots + 1);
+  slotB[slots] = PairForce{};
   slotBondIntact.resize(slots);
   slotBondFn.resize(slots);
   slotBondFs.resize(slots);
   slotBondM.resize(slots);
   slotBondParams.resize(slots);
-  for (std::size_t q = 0; q < slots; ++q) {
-    const uint32_t k = slotK_[q];
-    const int32_t b = k == kPadding ? -1 : list.pairBond[k];
-    const bool intact = b >= 0 && !bonds.hot[b].broken;
-    slotFs[q] = k == kPadding ? 0.0 : list.pairFs[k];
-    if (k != kPadding)
-      slotB[q] = list.pairB[k];
-    slotBondIntact[q] = intact;
-    slotBondFn[q] = intact ? bonds.hot[b].fn : 0.0;
-    slotBondFs[q] = intact ? bonds.hot[b].fs : 0.0;
-    slotBondM[q] = intact ? bonds.hot[b].m : 0.0;
-    slotBondParams[q] = intact ? bonds.hot[b].params : 0u; // b itself with paramsByBond
-  }
+  parallelFor(chunkSlot_.size() - 1, threads, [&](uint64_t c) {
+    for (std::size_t q = chunkSlot_[c]; q < chunkSlot_[c + 1]; ++q) {
+      const uint32_t k = slotK_[q];
+      const int32_t b = k == kPadding ? -1 : list.pairBond[k];
+      const bool intact = b >= 0 && !bonds.hot[b].broken;
+      slotFs[q] = k == kPadding ? 0.0 : list.pairFs[k];
+      slotB[q] = k == kPadding ? PairForce{} : list.pairB[k];
+      slotBondIntact[q] = intact;
+      slotBondFn[q] = intact ? bonds.hot[b].fn : 0.0;
+      slotBondFs[q] = intact ? bonds.hot[b].fs : 0.0;
+      slotBondM[q] = intact ? bonds.hot[b].m : 0.0;
+      slotBondParams[q] = intact ? bonds.hot[b].params : 0u; // b itself with paramsByBond
+    }
+  });
 }
 
-void PairSlices::store(VerletList &list, BondTable &bonds) const {
-  for (std::size_t q = 0; q < slotCount(); ++q) {
-    const uint32_t k = slotK_[q];
-    if (k == kPadding)
-      continue;
-    list.pairFs[k] = slotFs[q];
-    list.pairB[k] = slotB[q];
-    const int32_t b = list.pairBond[k];
-    if (b < 0 || bonds.hot[b].broken)
-      continue;
-    BondState &bond = bonds.hot[b];
-    bond.fn = slotBondFn[q];
-    bond.fs = slotBondFs[q];
-    bond.m = slotBondM[q];
-    bond.broken = slotBondIntact[q] ? 0u : 1u;
-  }
+// A chunk's slots hold pairs of its own rows, each with its own bond: the chunks write
+// disjoint entries of the list and the bond table.
+void PairSlices::store(VerletList &list, BondTable &bonds, int threads) const {
+  parallelFor(chunkSlot_.size() - 1, threads, [&](uint64_t c) {
+    for (std::size_t q = chunkSlot_[c]; q < chunkSlot_[c + 1]; ++q) {
+      const uint32_t k = slotK_[q];
+      if (k == kPadding)
+        continue;
+      list.pairFs[k] = slotFs[q];
+      list.pairB[k] = slotB[q];
+      const int32_t b = list.pairBond[k];
+      if (b < 0 || bonds.hot[b].broken)
+        continue;
+      BondState &bond = bonds.hot[b];
+      bond.fn = slotBondFn[q];
+      bond.fs = slotBondFs[q];
+      bond.m = slotBondM[q];
+      bond.broken = slotBondIntact[q] ? 0u : 1u;
+    }
+  });
 }
 
 } // namespace vbox

@@ -40,15 +40,18 @@ public:
   /// chunks start at multiples of `granule`, the last one ends at the particle count).
   void build(const VerletList &list, const std::vector<uint64_t> &chunkBegin, uint64_t granule);
   /// Copy the pair state into slot order (after build, or after the state was edited).
-  void load(const VerletList &list, const BondTable &bonds);
+  /// Both copies run per kernel chunk on `threads` threads (the team's split of the chunks,
+  /// so a chunk's slots stay in the cache of the core that runs its forces).
+  void load(const VerletList &list, const BondTable &bonds, int threads = 1);
   /// Write the working copy back: shear history and body B's records in pair order, each
   /// bond intact at `load` with its new forces (and broken if the pass broke it).
-  void store(VerletList &list, BondTable &bonds) const;
+  void store(VerletList &list, BondTable &bonds, int threads = 1) const;
   std::size_t slotCount() const { return slotJ.size(); }
 
 private:
   static constexpr uint32_t kPadding = UINT32_MAX;
   std::vector<uint32_t> slotK_;          // the pair entry of each slot, or kPadding
+  std::vector<std::size_t> chunkSlot_;   // the first slot of each kernel chunk, then the count
   std::vector<uint32_t> byLength_, count_; // the counting sort's buffers
 };
 
