@@ -116,6 +116,26 @@ TEST(FusedStep, StopByTheDeepContactGuardIsTheTwoLoops) {
   expectSameRun(fused2, latticeImpacts(20.0, true, 3, 600), "fused, 3 threads against 2");
 }
 
+// A stop after more than 1,000 steps of one run hands over the state the run had after step
+// 1,000 (the last good state is copied every 1,000 steps while the run goes on): a fall of
+// 720 m reaches its impact after about 1,200 steps, at 1,200 m/s.
+TEST(FusedStep, StopPastAThousandStepsRestoresTheThousandthStep) {
+  StepRun stopped = latticeImpacts(720.0, true, 2, 2000);
+  ASSERT_EQ(stopped.status, Status::Instability);
+  EXPECT_NE(stopped.error.find("instability at step 12"), std::string::npos) << stopped.error;
+  EXPECT_EQ(stopped.step, 1000u);
+  StepRun thousand = latticeImpacts(720.0, true, 2, 1000);
+  ASSERT_EQ(thousand.status, Status::Ok) << thousand.error;
+  EXPECT_TRUE(sameBits(stopped.p.x, thousand.p.x));
+  EXPECT_TRUE(sameBits(stopped.p.y, thousand.p.y));
+  EXPECT_TRUE(sameBits(stopped.p.vx, thousand.p.vx));
+  EXPECT_TRUE(sameBits(stopped.p.vy, thousand.p.vy));
+  EXPECT_TRUE(sameBits(stopped.p.id, thousand.p.id));
+  EXPECT_EQ(stopped.kinetic, thousand.kinetic);
+  EXPECT_EQ(stopped.residual, thousand.residual);
+  expectSameRun(stopped, latticeImpacts(720.0, true, 1, 2000), "2 threads against 1");
+}
+
 // A settling pile of 480 free disks (chunks of 64, 8 of them): every pair across a chunk
 // boundary moves, so a chunk integrated before a later chunk's forces would show.
 StepRun settlingPile(bool fuse, int threads) {
