@@ -1125,7 +1125,7 @@ Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
   v.worldFeatures = cfg.features;
   if (plan_.slicePairs && slicedPassCovers(cfg)) {
     if (!slicesBuilt_) {
-      slices_.build(list_, chunkBegin_, granule);
+      slices_.build(list_, chunkBegin_, granule, plan_.threads);
       slicesBuilt_ = true;
       slotsStale_ = true;
     }

@@ -11,54 +11,75 @@
 
 namespace vbox {
 
+// Three passes, the first and the last per kernel chunk on `threads` threads: each chunk's
+// counting sort of its rows (into its own range of byLength_) and its slice and slot counts;
+// the chunks' first slice and slot by a scan; each chunk's slices and slots. The slots come
+// out as one pass over the chunks in order gives them, for any thread count.
 void PairSlices::build(const VerletList &list, const std::vector<uint64_t> &chunkBegin,
-                       uint64_t granule) {
+                       uint64_t granule, int threads) {
   const std::vector<uint32_t> &offset = list.pairOffset;
   const std::size_t n = offset.size() - 1, granules = (n + granule - 1) / granule;
-  granuleSlice.assign(granules + 1, 0);
-  sliceStart.assign(1, 0);
-  sliceRows.clear();
-  sliceRowLen.clear();
-  sliceRealRows.clear();
-  slotJ.clear();
-  slotK_.clear();
-  pairSlot.resize(list.pairCount());
-  chunkSlot_.clear();
-  for (std::size_t c = 0; c + 1 < chunkBegin.size(); ++c) {
+  const std::size_t chunks = chunkBegin.size() - 1;
+  auto length = [&](uint64_t i) { return offset[i + 1] - offset[i]; };
+  byLength_.resize(n);
+  chunkSlices_.assign(chunks + 1, 0);
+  chunkSlot_.assign(chunks + 1, 0);
+  withPairs_.resize(chunks);
+  parallelFor(chunks, threads, [&](uint64_t c) {
     const uint64_t begin = chunkBegin[c], end = chunkBegin[c + 1];
-    chunkSlot_.push_back(sliceStart.back());
     assert(begin % granule == 0 && "kernel chunks start at multiples of the granule");
-    granuleSlice[begin / granule] = static_cast<uint32_t>(sliceRealRows.size());
-    // Counting sort of the rows with pairs by length, longest first; stable.
+    // Counting sort of the rows by length, longest first (the rows of length 0 last); stable.
     uint32_t longest = 0;
     for (uint64_t i = begin; i < end; ++i)
-      longest = std::max(longest, offset[i + 1] - offset[i]);
-    count_.assign(longest + 2, 0);
+      longest = std::max(longest, length(i));
+    std::vector<uint32_t> count(longest + 2, 0);
     for (uint64_t i = begin; i < end; ++i)
-      ++count_[longest - (offset[i + 1] - offset[i])];
-    // count_[r]: rows of length longest - r; their first position once scanned.
-    uint32_t next = 0;
+      ++count[longest - length(i)];
+    // count[r]: rows of length longest - r; their first position once scanned.
+    uint32_t next = static_cast<uint32_t>(begin);
     for (uint32_t r = 0; r <= longest; ++r) {
-      const uint32_t rows = count_[r];
-      count_[r] = next;
+      const uint32_t rows = count[r];
+      count[r] = next;
       next += rows;
     }
-    const uint32_t withPairs = count_[longest]; // the rows of length 0 come last
-    byLength_.resize(next);
+    const uint32_t withPairs = count[longest] - static_cast<uint32_t>(begin);
     for (uint64_t i = begin; i < end; ++i)
-      byLength_[count_[longest - (offset[i + 1] - offset[i])]++] = static_cast<uint32_t>(i);
-    for (uint32_t first = 0; first < withPairs; first += kLanes) {
-      const uint32_t real = std::min(kLanes, withPairs - first);
-      const uint32_t lead = byLength_[first], width = offset[lead + 1] - offset[lead];
-      const uint32_t q0 = sliceStart.back();
-      sliceRealRows.push_back(real);
-      slotJ.resize(q0 + width * kLanes);
-      slotK_.resize(q0 + width * kLanes);
+      byLength_[count[longest - length(i)]++] = static_cast<uint32_t>(i);
+    withPairs_[c] = withPairs;
+    chunkSlices_[c + 1] = (withPairs + kLanes - 1) / kLanes;
+    for (uint32_t first = 0; first < withPairs; first += kLanes)
+      chunkSlot_[c + 1] += length(byLength_[begin + first]) * kLanes;
+  });
+  for (std::size_t c = 0; c < chunks; ++c) {
+    chunkSlices_[c + 1] += chunkSlices_[c];
+    chunkSlot_[c + 1] += chunkSlot_[c];
+  }
+  const std::size_t slices = chunkSlices_[chunks], slots = chunkSlot_[chunks];
+  granuleSlice.assign(granules + 1, 0);
+  for (std::size_t c = 0; c < chunks; ++c)
+    granuleSlice[chunkBegin[c] / granule] = static_cast<uint32_t>(chunkSlices_[c]);
+  granuleSlice[granules] = static_cast<uint32_t>(slices);
+  sliceStart.resize(slices + 1);
+  sliceStart[0] = 0;
+  sliceRows.resize(slices * kLanes);
+  sliceRowLen.resize(slices * kLanes);
+  sliceRealRows.resize(slices);
+  slotJ.resize(slots);
+  slotK_.resize(slots);
+  pairSlot.resize(list.pairCount());
+  parallelFor(chunks, threads, [&](uint64_t c) {
+    const uint64_t begin = chunkBegin[c];
+    std::size_t slice = chunkSlices_[c];
+    uint32_t q0 = static_cast<uint32_t>(chunkSlot_[c]);
+    for (uint32_t first = 0; first < withPairs_[c]; first += kLanes, ++slice) {
+      const uint32_t real = std::min(kLanes, withPairs_[c] - first);
+      const uint32_t lead = byLength_[begin + first], width = length(lead);
+      sliceRealRows[slice] = real;
       for (uint32_t l = 0; l < kLanes; ++l) {
-        const uint32_t row = l < real ? byLength_[first + l] : lead;
-        const uint32_t len = l < real ? offset[row + 1] - offset[row] : 0;
-        sliceRows.push_back(row);
-        sliceRowLen.push_back(len);
+        const uint32_t row = l < real ? byLength_[begin + first + l] : lead;
+        const uint32_t len = l < real ? length(row) : 0;
+        sliceRows[slice * kLanes + l] = row;
+        sliceRowLen[slice * kLanes + l] = len;
         for (uint32_t col = 0; col < width; ++col) {
           const uint32_t q = q0 + col * kLanes + l;
           if (col < len) {
@@ -72,17 +93,19 @@ void PairSlices::build(const VerletList &list, const std::vector<uint64_t> &chun
           }
         }
       }
-      sliceStart.push_back(q0 + width * kLanes);
+      q0 += width * kLanes;
+      sliceStart[slice + 1] = q0;
     }
-  }
-  granuleSlice[granules] = static_cast<uint32_t>(sliceRealRows.size());
-  chunkSlot_.push_back(sliceStart.back());
+  });
+  // The incoming entries through the slots, element by element (any split of them will do).
   inSlot.resize(list.inPair.size());
-  for (std::size_t e = 0; e < inSlot.size(); ++e)
-    inSlot[e] = pairSlot[list.inPair[e]];
   inSlotByCount.resize(list.inPairByCount.size());
-  for (std::size_t e = 0; e < inSlotByCount.size(); ++e)
-    inSlotByCount[e] = pairSlot[list.inPairByCount[e]];
+  parallelFor(chunks, threads, [&](uint64_t c) {
+    for (uint32_t e = list.inOffset[chunkBegin[c]]; e < list.inOffset[chunkBegin[c + 1]]; ++e) {
+      inSlot[e] = pairSlot[list.inPair[e]];
+      inSlotByCount[e] = pairSlot[list.inPairByCount[e]];
+    }
+  });
 }
 
 void PairSlices::load(const VerletList &list, const BondTable &bonds, int threads) {

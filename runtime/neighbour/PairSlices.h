@@ -38,7 +38,9 @@ public:
 
   /// Slice the list's rows within each chunk [chunkBegin[c], chunkBegin[c + 1]) (the
   /// chunks start at multiples of `granule`, the last one ends at the particle count).
-  void build(const VerletList &list, const std::vector<uint64_t> &chunkBegin, uint64_t granule);
+  /// The chunks are sliced on `threads` threads, each on one (the team's split of them).
+  void build(const VerletList &list, const std::vector<uint64_t> &chunkBegin, uint64_t granule,
+             int threads = 1);
   /// Copy the pair state into slot order (after build, or after the state was edited).
   /// Both copies run per kernel chunk on `threads` threads (the team's split of the chunks,
   /// so a chunk's slots stay in the cache of the core that runs its forces).
@@ -52,7 +54,9 @@ private:
   static constexpr uint32_t kPadding = UINT32_MAX;
   std::vector<uint32_t> slotK_;          // the pair entry of each slot, or kPadding
   std::vector<std::size_t> chunkSlot_;   // the first slot of each kernel chunk, then the count
-  std::vector<uint32_t> byLength_, count_; // the counting sort's buffers
+  std::vector<std::size_t> chunkSlices_; // the first slice of each kernel chunk, then the count
+  std::vector<uint32_t> withPairs_;      // per kernel chunk: its rows with pairs
+  std::vector<uint32_t> byLength_;       // each chunk's rows by length, in the chunk's range
 };
 
 } // namespace vbox
