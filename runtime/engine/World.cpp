@@ -873,26 +873,18 @@ Status World::restore(WorldState s) {
 
 // --- the step loop -----------------------------------------------------------------------
 
-// The copy is a few MB: the particles, the bonds and the lists are copied as three tasks of a
-// loop, so a thread team shares it instead of waiting for the poster.
 void World::saveGood() {
   syncPairState();
   if (!good_)
     good_ = std::make_shared<GoodState>();
-  GoodState &good = *good_;
-  parallelFor(3, plan_.threads, [&](uint64_t part) {
-    if (part == 0)
-      good.p = p_;
-    else if (part == 1)
-      good.bonds = bonds_;
-    else
-      good.list = list_;
-  });
-  good.walls = walls_;
-  good.ledger = ledger_;
-  good.step = step_;
-  good.removed = removed_;
-  good.time = time_;
+  good_->p = p_;
+  good_->walls = walls_;
+  good_->bonds = bonds_;
+  good_->list = list_;
+  good_->ledger = ledger_;
+  good_->step = step_;
+  good_->removed = removed_;
+  good_->time = time_;
 }
 
 void World::restoreGood() {
@@ -1237,6 +1229,8 @@ Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
   double disp = std::sqrt(maxDisp2);
   if (2.0 * disp > skin_ || disp + walls_.maxDisplacementSinceBuild() > skin_)
     listDirty_ = true;
+  if (step_ % kGoodStateEvery == 0)
+    saveGood();
   return Status::Ok;
 }
 
@@ -1256,10 +1250,6 @@ Status World::runUntil(uint64_t maxSteps, const std::function<bool()> &done) {
   Status status = Status::Ok;
   parallelSession(p_.size() > plan_.chunkSize ? plan_.threads : 1, [&] {
     for (uint64_t k = 0; k < maxSteps && !done(); ++k) {
-      // The state after every kGoodStateEvery-th step, copied when the run goes on from it (a
-      // copy at a run's last step would never be restored: the next run saves its start).
-      if (k > 0 && step_ % kGoodStateEvery == 0)
-        saveGood();
       if (params_.frac > 0.0 && (listDirty_ || k == 0)) {
         double crit = criticalTimeStep();
         if (!(crit < INFINITY)) {
