@@ -1085,6 +1085,7 @@ Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
   v.nBonds = bonds_.size();
   v.bondParams = bonds_.params.data();
   v.bondParamsByBond = bonds_.paramsByBond;
+  v.bondParamCount = static_cast<uint32_t>(bonds_.params.size());
   v.walls = walls_.segments().data();
   v.nWalls = static_cast<uint32_t>(walls_.size());
   v.wallOffset = list_.wallOffset.data();

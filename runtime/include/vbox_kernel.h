@@ -224,6 +224,9 @@ typedef struct vbox_kernel_view {
   uint64_t *slotBondIntact;
   double *slotBondFn, *slotBondFs, *slotBondM;
   const uint32_t *slotBondParams;
+
+  /* The number of records in bondParams. */
+  uint32_t bondParamCount;
 } vbox_kernel_view;
 
 typedef void (*vbox_chunk_kernel)(const vbox_kernel_config *cfg, vbox_kernel_view *view,

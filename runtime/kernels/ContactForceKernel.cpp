@@ -611,6 +611,74 @@ struct SliceColumnFlags {
   uint64_t rare[kSliceLanes];
 };
 
+// A world with at most kFewBondLaws parameter records (push_10k has three, for the radius pairs
+// 60-60, 60-80 and 80-80 m) gives each lane its bond's law by selects from the records'
+// fields, held for the whole chunk, instead of loads through its index: the vectorisers load
+// indexed fields lane by lane, 9 scalar loads and inserts a lane, where the selects take a
+// tree of three per field (docs/performance.md, "The bond laws picked by selects").
+constexpr uint32_t kFewBondLaws = 4;
+
+struct FewBondLaws {
+  double fnLimit[kFewBondLaws], fsLimit[kFewBondLaws], bendArm[kFewBondLaws];
+  double knA[kFewBondLaws], ksA[kFewBondLaws], knI[kFewBondLaws];
+  double cn[kFewBondLaws], cs[kFewBondLaws], cb[kFewBondLaws];
+};
+
+inline bool fewBondLaws(const KernelView *v) {
+  return v->bondParamCount - 1u < kFewBondLaws; // 1 to kFewBondLaws records
+}
+
+// Record r of the table, the last one where r is past its end; constant r only, so that the
+// fields stay values in registers (a loop here would keep them in memory).
+inline void holdBondLaw(FewBondLaws &t, uint32_t r, const KernelView *v) {
+  const vbox_bond_params &p = v->bondParams[r < v->bondParamCount ? r : v->bondParamCount - 1u];
+  t.fnLimit[r] = p.fnLimit;
+  t.fsLimit[r] = p.fsLimit;
+  t.bendArm[r] = p.bendArm;
+  t.knA[r] = p.knA;
+  t.ksA[r] = p.ksA;
+  t.knI[r] = p.knI;
+  t.cn[r] = p.cn;
+  t.cs[r] = p.cs;
+  t.cb[r] = p.cb;
+}
+
+inline FewBondLaws heldBondLaws(const KernelView *v) {
+  static_assert(kFewBondLaws == 4, "pickField's tree selects among four records");
+  FewBondLaws t;
+  holdBondLaw(t, 0, v);
+  holdBondLaw(t, 1, v);
+  holdBondLaw(t, 2, v);
+  holdBondLaw(t, 3, v);
+  return t;
+}
+
+// The selects are of values: a ?: of two array elements is an lvalue, whose one load from a
+// selected address would be a gather (from the held table) per field and lane.
+inline double pickField(uint32_t r, const double (&field)[kFewBondLaws]) {
+  const double f0 = field[0], f1 = field[1], f2 = field[2], f3 = field[3];
+  const bool odd = (r & 1u) != 0;
+  const double low = odd ? f1 : f0, high = odd ? f3 : f2;
+  return (r & 2u) ? high : low;
+}
+
+inline vbox_bond_params pickBondLaw(const FewBondLaws &t, uint32_t r) {
+  vbox_bond_params p;
+  p.kind = VBOX_BOND_ELASTIC;
+  p.reserved = 0u;
+  p.fnLimit = pickField(r, t.fnLimit);
+  p.fsLimit = pickField(r, t.fsLimit);
+  p.bendArm = pickField(r, t.bendArm);
+  p.knA = pickField(r, t.knA);
+  p.ksA = pickField(r, t.ksA);
+  p.knI = pickField(r, t.knI);
+  p.cn = pickField(r, t.cn);
+  p.cs = pickField(r, t.cs);
+  p.cb = pickField(r, t.cb);
+  return p;
+}
+
+template <bool kFewLaws>
 VBOX_PAIR_ROWS_LINKAGE void slicedRows(const KernelConfig *config, KernelView *view,
                                        const UniformHertz &uh, uint64_t chunk, uint64_t begin,
                                        uint64_t end, Sums &out) {
@@ -628,6 +696,9 @@ VBOX_PAIR_ROWS_LINKAGE void slicedRows(const KernelConfig *config, KernelView *v
     laneBreak[l] = 0.0;
     laneBroken[l] = 0.0;
   }
+  FewBondLaws laws;
+  if (kFewLaws)
+    laws = heldBondLaws(v);
   SliceColumn col;
   SliceColumnFlags flags;
   double colFsOld[C];
@@ -666,15 +737,18 @@ VBOX_PAIR_ROWS_LINKAGE void slicedRows(const KernelConfig *config, KernelView *v
 #pragma clang loop vectorize(enable) vectorize_width(8) interleave_count(2)
 #endif
       for (uint32_t l = 0; l < C; ++l) {
+        // Picked field by field (values), or through a pointer, not a copy: a copied record
+        // is a stack object per lane, which the vectoriser assembles lane by lane.
+        vbox_bond_params picked;
+        if (kFewLaws)
+          picked = pickBondLaw(laws, colParams[l]);
+        const vbox_bond_params *law = kFewLaws ? &picked : v->bondParams + colParams[l];
         const bool valid = c < len[l];
         const double fsOld = colFs[l];
         const uint32_t j = colJ[l];
         const LoadedBody a = {ax[l], ay[l], avx[l], avy[l], aspin[l], ar[l]};
         const PairLaw p = pairLaw<true>(cfg, v, uh, rows[l], j, a, ViewBody{v, j}, fsOld, true);
         const bool bonded = colIntact[l] != 0;
-        // Through a pointer, not a copy: a copied record is a stack object per lane, which
-        // the vectoriser assembles lane by lane instead of gathering its fields.
-        const vbox_bond_params *law = v->bondParams + colParams[l];
         const vbox_bond before = {0u, 0u, colBondFn[l], colBondFs[l], colBondM[l]};
         const vbox_bond after = elasticBondAdvanced(&before, law, p.dU, p.dUs, p.dTheta);
         const bool breaks = elasticBondBreaks(&after, law);
@@ -893,8 +967,10 @@ extern "C" void vbox_kernel_contact_forces(const vbox_kernel_config *config,
   Sums sums;
   // The world slices its list only for what the sliced pass covers (World::slicedPassCovers);
   // a kernel without elastic bonds has no sliced pass.
-  if ((cfg->features & VBOX_FEAT_ELASTIC_BONDS) && v->granuleSlice)
-    slicedRows(cfg, v, uh, chunk, begin, end, sums);
+  if ((cfg->features & VBOX_FEAT_ELASTIC_BONDS) && v->granuleSlice && fewBondLaws(v))
+    slicedRows<true>(cfg, v, uh, chunk, begin, end, sums);
+  else if ((cfg->features & VBOX_FEAT_ELASTIC_BONDS) && v->granuleSlice)
+    slicedRows<false>(cfg, v, uh, chunk, begin, end, sums);
   else if (allHertz && bonds)
     pairRows<true, true>(cfg, v, uh, chunk, begin, end, sums);
   else if (allHertz)

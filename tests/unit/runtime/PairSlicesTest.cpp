@@ -14,13 +14,15 @@ namespace {
 
 // A box of 160 Hertz balls (chunks of 64: three) settled under gravity, bonded by elastic
 // bonds weak enough that the push of a wall breaks some of them, with friction and damping.
-void bondedBox(World &w, bool slicePairs, int threads) {
+// Three radii give six bond parameter records, two radii three (then the sliced pass picks
+// each bond's law by selects among the records: ContactForceKernel.cpp, FewBondLaws).
+void bondedBox(World &w, bool slicePairs, int threads, int radii = 3) {
   ExecutionPlan plan;
   plan.threads = threads;
   plan.chunkSize = 64;
   plan.slicePairs = slicePairs;
   w.setPlan(plan);
-  boxOfBalls(w, hertz(2500.0, 1e8, 0.2, 0.3, 0.2), 16, 10);
+  boxOfBalls(w, hertz(2500.0, 1e8, 0.2, 0.3, 0.2), 16, 10, radii);
   ASSERT_EQ(w.setTimeStep(5e-4), Status::Ok);
   ASSERT_EQ(w.cycle(6000), Status::Ok) << w.lastError();
   ASSERT_EQ(w.createElasticBonds(all(w), 1e8, 1e8, 2e6, 2e6, 0.05, 1.0, false, 0.0), Status::Ok)
@@ -140,25 +142,31 @@ TEST(PairSlices, LoadThenStoreKeepsThePairState) {
 
 // The sliced pass against the CSR pass: the same bits after the settling (no bonds: the CSR
 // pass for both), after 150 push steps (a reader mid-run: bonds() and neighbours() store the
-// kernels' working copy) and after 1,500 more, with bonds breaking; on 1 and 2 threads.
+// kernels' working copy) and after 1,500 more, with bonds breaking; on 1 and 2 threads, with
+// six parameter records (the laws loaded by index) and with three (picked by selects).
 TEST(PairSlices, SlicedPassGivesTheCsrPassBits) {
-  for (int threads : {1, 2}) {
-    World sliced, csr;
-    bondedBox(sliced, true, threads);
-    bondedBox(csr, false, threads);
-    const uint64_t bonds = sliced.bonds().size();
-    ASSERT_GT(bonds, 200u);
-    ASSERT_EQ(sliced.cycle(150), Status::Ok) << sliced.lastError();
-    ASSERT_EQ(csr.cycle(150), Status::Ok) << csr.lastError();
-    EXPECT_TRUE(sliced.ranSlicedPass());
-    EXPECT_FALSE(csr.ranSlicedPass());
-    expectSameState(sliced, csr, threads == 1 ? "150 steps, 1 thread" : "150 steps, 2 threads");
-    ASSERT_EQ(sliced.cycle(1500), Status::Ok) << sliced.lastError();
-    ASSERT_EQ(csr.cycle(1500), Status::Ok) << csr.lastError();
-    expectSameState(sliced, csr, threads == 1 ? "1,650 steps, 1 thread" : "1,650 steps, 2 threads");
-    const uint64_t broken = sliced.brokenBondCount();
-    EXPECT_GT(broken, 0u) << "the push breaks bonds";
-    EXPECT_LT(broken, bonds) << "and keeps some";
+  for (int radii : {3, 2}) {
+    for (int threads : {1, 2}) {
+      World sliced, csr;
+      bondedBox(sliced, true, threads, radii);
+      bondedBox(csr, false, threads, radii);
+      EXPECT_EQ(sliced.bonds().params.size(), radii == 3 ? 6u : 3u);
+      const uint64_t bonds = sliced.bonds().size();
+      ASSERT_GT(bonds, 200u);
+      ASSERT_EQ(sliced.cycle(150), Status::Ok) << sliced.lastError();
+      ASSERT_EQ(csr.cycle(150), Status::Ok) << csr.lastError();
+      EXPECT_TRUE(sliced.ranSlicedPass());
+      EXPECT_FALSE(csr.ranSlicedPass());
+      expectSameState(sliced, csr,
+                      threads == 1 ? "150 steps, 1 thread" : "150 steps, 2 threads");
+      ASSERT_EQ(sliced.cycle(1500), Status::Ok) << sliced.lastError();
+      ASSERT_EQ(csr.cycle(1500), Status::Ok) << csr.lastError();
+      expectSameState(sliced, csr,
+                      threads == 1 ? "1,650 steps, 1 thread" : "1,650 steps, 2 threads");
+      const uint64_t broken = sliced.brokenBondCount();
+      EXPECT_GT(broken, 0u) << "the push breaks bonds";
+      EXPECT_LT(broken, bonds) << "and keeps some";
+    }
   }
 }
 

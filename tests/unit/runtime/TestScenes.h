@@ -95,12 +95,14 @@ inline double jitteredRadius(int i, int j) {
   return 0.4 + 0.1 * static_cast<double>((i * 7919 + j * 104729) % 13) / 12.0;
 }
 
-// Balls dropped into a walled box: floor, left and right walls.
-inline void boxOfBalls(World &w, const Material &m, int nx, int ny) {
+// Balls dropped into a walled box: floor, left and right walls; `radii` radii from 0.45 m in
+// steps of 0.05 m.
+inline void boxOfBalls(World &w, const Material &m, int nx, int ny, int radii = 3) {
   openBox(w, 20.0, 30.0, 1e7, m.fric);
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i)
-      addBall(w, 1.0 + 1.2 * i + 0.1 * (j % 2), 1.0 + 1.3 * j, 0.45 + 0.05 * ((i + j) % 3), m);
+      addBall(w, 1.0 + 1.2 * i + 0.1 * (j % 2), 1.0 + 1.3 * j, 0.45 + 0.05 * ((i + j) % radii),
+              m);
   ASSERT_EQ(w.setGravity(0.0, -9.8), Status::Ok);
 }
 
