@@ -606,9 +606,12 @@ struct SliceColumn {
   double bondFn[kSliceLanes], bondFs[kSliceLanes], bondM[kSliceLanes];
 };
 
+// Each lane's bond after the step (1 intact), and its rare events as bits of one word, so
+// that the test for any in the column is one OR over the lanes.
+enum : uint64_t { kSliceOpened = 1u, kSliceRunaway = 2u, kSliceBroke = 4u };
+
 struct SliceColumnFlags {
-  uint64_t intact[kSliceLanes], opened[kSliceLanes], runaway[kSliceLanes], broke[kSliceLanes];
-  uint64_t rare[kSliceLanes];
+  uint64_t intact[kSliceLanes], events[kSliceLanes];
 };
 
 // A world with at most kFewBondLaws parameter records (push_10k has three, for the radius pairs
@@ -786,24 +789,27 @@ VBOX_PAIR_ROWS_LINKAGE void slicedRows(const KernelConfig *config, KernelView *v
         sumFx[l] -= selectBits(valid, fx, 0.0);
         sumFy[l] -= selectBits(valid, fy, 0.0);
         sumM[l] += selectBits(valid, ma, -0.0);
-        flags.opened[l] = valid & unbondedApart & p.opened;
-        flags.runaway[l] = valid & !unbondedApart & p.runaway;
-        flags.broke[l] = broke;
-        flags.rare[l] = flags.opened[l] | flags.runaway[l] | flags.broke[l];
+        const bool opened = valid & unbondedApart & p.opened;
+        const bool runaway = valid & !unbondedApart & p.runaway;
+        flags.events[l] = (opened ? uint64_t{kSliceOpened} : uint64_t{0}) |
+                          (runaway ? uint64_t{kSliceRunaway} : uint64_t{0}) |
+                          (broke ? uint64_t{kSliceBroke} : uint64_t{0});
         colFsOld[l] = fsOld;
       }
       uint64_t any = 0;
       for (uint32_t l = 0; l < C; ++l)
-        any |= flags.rare[l];
+        any |= flags.events[l];
       if (any)
         for (uint32_t l = 0; l < C; ++l) {
-          if (!flags.rare[l])
+          const uint64_t events = flags.events[l];
+          if (!events)
             continue;
-          if (flags.opened[l])
+          if (events & kSliceOpened)
             laneSlip[l] += openedPairRelease(cfg, v, rows[l], colJ[l], colFsOld[l]);
-          if (flags.runaway[l])
+          if (events & kSliceRunaway)
             flagStatus(v, chunk, VBOX_GUARD_OVERLAP, rows[l]);
-          if (flags.broke[l] && ledgerOn) { // the strain the break released (the slot's old forces)
+          // The strain a break released (the slot's old forces).
+          if ((events & kSliceBroke) && ledgerOn) {
             const vbox_bond before = {0u, 0u, colBondFn[l], colBondFs[l], colBondM[l]};
             laneBreak[l] += elasticBondStrain(&before, v->bondParams + colParams[l]);
           }
