@@ -614,12 +614,12 @@ struct SliceColumnFlags {
   uint64_t intact[kSliceLanes], events[kSliceLanes];
 };
 
-// A world with at most kFewBondLaws parameter records (push_10k has three, for the radius pairs
-// 60-60, 60-80 and 80-80 m) gives each lane its bond's law by selects from the records'
-// fields, held for the whole chunk, instead of loads through its index: the vectorisers load
-// indexed fields lane by lane, 9 scalar loads and inserts a lane, where the selects take a
-// tree of three per field (docs/performance.md, "The bond laws picked by selects").
-constexpr uint32_t kFewBondLaws = 4;
+// A world with at most kFewBondLaws parameter records (one radius gives one, two radii three:
+// push_10k's radius pairs 60-60, 60-80 and 80-80 m) gives each lane its bond's law by selects
+// from the records' fields, held for the whole chunk, instead of loads through its index: the
+// vectorisers load indexed fields lane by lane, 9 scalar loads and inserts a lane, where the
+// selects take two per field (docs/performance.md, "The bond laws picked by selects").
+constexpr uint32_t kFewBondLaws = 3;
 
 struct FewBondLaws {
   double fnLimit[kFewBondLaws], fsLimit[kFewBondLaws], bendArm[kFewBondLaws];
@@ -647,22 +647,20 @@ inline void holdBondLaw(FewBondLaws &t, uint32_t r, const KernelView *v) {
 }
 
 inline FewBondLaws heldBondLaws(const KernelView *v) {
-  static_assert(kFewBondLaws == 4, "pickField's tree selects among four records");
+  static_assert(kFewBondLaws == 3, "pickField selects among three records");
   FewBondLaws t;
   holdBondLaw(t, 0, v);
   holdBondLaw(t, 1, v);
   holdBondLaw(t, 2, v);
-  holdBondLaw(t, 3, v);
   return t;
 }
 
 // The selects are of values: a ?: of two array elements is an lvalue, whose one load from a
 // selected address would be a gather (from the held table) per field and lane.
 inline double pickField(uint32_t r, const double (&field)[kFewBondLaws]) {
-  const double f0 = field[0], f1 = field[1], f2 = field[2], f3 = field[3];
-  const bool odd = (r & 1u) != 0;
-  const double low = odd ? f1 : f0, high = odd ? f3 : f2;
-  return (r & 2u) ? high : low;
+  const double f0 = field[0], f1 = field[1], f2 = field[2];
+  const double low = (r & 1u) ? f1 : f0;
+  return (r & 2u) ? f2 : low;
 }
 
 inline vbox_bond_params pickBondLaw(const FewBondLaws &t, uint32_t r) {
