@@ -85,21 +85,6 @@ void VerletList::build(const ParticleStore &p, const Walls &walls, const BondTab
     s.cellR[q] = p.radius[items[q]];
   }
 
-  // Intact bonds by first particle: partners ascending (bonds are sorted by (a, b)).
-  s.bondStart.assign(n + 1, 0);
-  for (std::size_t b = 0; b < bonds.size(); ++b)
-    if (!bonds.hot[b].broken)
-      ++s.bondStart[bonds.cold[b].a + 1];
-  for (std::size_t i = 1; i <= n; ++i)
-    s.bondStart[i] += s.bondStart[i - 1];
-  s.bondPartner.resize(s.bondStart[n]);
-  s.bondIndex.resize(s.bondStart[n]);
-  for (std::size_t b = 0, q = 0; b < bonds.size(); ++b)
-    if (!bonds.hot[b].broken) {
-      s.bondPartner[q] = bonds.cold[b].b;
-      s.bondIndex[q++] = static_cast<int32_t>(b);
-    }
-
   // The old lists, in the current indexing, supply the history; the new ones reuse the
   // buffers of the build before.
   pairOffset.swap(s.oldOffset);
@@ -114,6 +99,9 @@ void VerletList::build(const ParticleStore &p, const Walls &walls, const BondTab
   const double wallMargin = 2.0 * (rMax + skin);
   uint64_t nChunks = (n + chunkSize - 1) / chunkSize;
   s.rows.resize(nChunks);
+  const BondState *bondHot = bonds.hot.data();
+  const BondCold *bondCold = bonds.cold.data();
+  const std::size_t nBonds = bonds.size();
   parallelFor(nChunks, threads, [&](uint64_t c) {
     Scratch::ChunkRows &out = s.rows[c];
     std::size_t begin = c * chunkSize, end = std::min<std::size_t>(n, begin + chunkSize);
@@ -155,6 +143,11 @@ void VerletList::build(const ParticleStore &p, const Walls &walls, const BondTab
         double d2 = segmentDistance2(segs[w], px[i], py[i], &side);
         nearWall[i - begin] |= !(d2 > wallRejectDistance2(reach));
       }
+    // The bonds of the chunk's rows are one range of the table (sorted by (a, b)): the rows
+    // walk it, each taking its intact bonds, partners ascending.
+    std::size_t bq = std::partition_point(bondCold, bondCold + nBonds,
+                                          [begin](const BondCold &b) { return b.a < begin; }) -
+                     bondCold;
     for (std::size_t i = begin; i < end; ++i) {
       double xi = px[i], yi = py[i], ri = pr[i];
       int64_t cx = grid_.pointCellX(i), cy = grid_.pointCellY(i);
@@ -178,15 +171,24 @@ void VerletList::build(const ParticleStore &p, const Walls &walls, const BondTab
 
       // Merge the neighbours with the bonded partners (both ascending); a bonded neighbour
       // is one entry with its bond. The old row supplies each pair's history.
-      uint32_t q = 0, bq = s.bondStart[i], bEnd = s.bondStart[i + 1];
+      std::size_t bEnd = bq;
+      while (bEnd < nBonds && bondCold[bEnd].a == i)
+        ++bEnd;
+      auto skipBroken = [&] {
+        while (bq < bEnd && bondHot[bq].broken)
+          ++bq;
+      };
+      skipBroken();
+      uint32_t q = 0;
       uint32_t o = hasOld ? oldOffset[i] : 0, oEnd = hasOld ? oldOffset[i + 1] : 0;
       uint32_t count = 0;
       while (q < found || bq < bEnd) {
         uint32_t j;
         int32_t bond = -1;
-        if (bq < bEnd && (q == found || s.bondPartner[bq] <= near[q])) {
-          j = s.bondPartner[bq];
-          bond = s.bondIndex[bq++];
+        if (bq < bEnd && (q == found || bondCold[bq].b <= near[q])) {
+          j = bondCold[bq].b;
+          bond = static_cast<int32_t>(bq++);
+          skipBroken();
           q += q < found && near[q] == j;
         } else {
           j = near[q++];

@@ -76,8 +76,6 @@ private:
     };
     std::vector<ChunkRows> rows;
     std::vector<double> cellX, cellY, cellR; // particles' x, y, R in the grid's item order
-    std::vector<uint32_t> bondStart, bondPartner;
-    std::vector<int32_t> bondIndex;
     std::vector<uint32_t> oldOffset, oldJ, oldWallOffset, oldWall;
     std::vector<double> oldFs, oldWallFs;
     std::vector<std::vector<uint32_t>> slot;
