@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <tuple>
 
 namespace vbox {
 
@@ -407,39 +406,64 @@ bool VerletList::completeRestore(std::size_t n, std::size_t nBonds, std::size_t 
   return true;
 }
 
+namespace {
+
+// `entries` (no (row, partner) twice) as CSR rows of `rows` rows, partners ascending: a
+// counting sort by row, then each row sorted (rows are short: insertion sort).
+void entriesToRows(std::size_t rows, const std::vector<HistoryEntry> &entries,
+                   std::vector<uint32_t> &offset, std::vector<uint32_t> &partner,
+                   std::vector<double> &fs) {
+  offset.assign(rows + 1, 0);
+  for (const HistoryEntry &e : entries)
+    ++offset[e.row + 1];
+  for (std::size_t i = 1; i <= rows; ++i)
+    offset[i] += offset[i - 1];
+  partner.resize(entries.size());
+  fs.resize(entries.size());
+  // offset[row] serves as the row's fill position and ends at the next row's start.
+  for (const HistoryEntry &e : entries) {
+    partner[offset[e.row]] = e.partner;
+    fs[offset[e.row]++] = e.fs;
+  }
+  for (std::size_t i = rows; i > 0; --i)
+    offset[i] = offset[i - 1];
+  offset[0] = 0;
+  for (std::size_t i = 0; i < rows; ++i)
+    for (uint32_t q = offset[i] + 1; q < offset[i + 1]; ++q) {
+      const uint32_t j = partner[q];
+      const double f = fs[q];
+      uint32_t r = q;
+      for (; r > offset[i] && partner[r - 1] > j; --r) {
+        partner[r] = partner[r - 1];
+        fs[r] = fs[r - 1];
+      }
+      partner[r] = j;
+      fs[r] = f;
+    }
+}
+
+} // namespace
+
 void VerletList::remap(const std::vector<int64_t> &oldToNew, std::size_t newCount) {
-  std::vector<std::tuple<uint32_t, uint32_t, double>> pairs, wallEntries;
+  std::vector<HistoryEntry> &entries = scratch_.history;
+  entries.clear();
   if (!pairOffset.empty())
     for (std::size_t i = 0; i + 1 < pairOffset.size(); ++i)
       for (uint32_t k = pairOffset[i]; k < pairOffset[i + 1]; ++k) {
         int64_t a = oldToNew[i], b = oldToNew[pairJ[k]];
         if (a < 0 || b < 0 || pairFs[k] == 0.0)
           continue;
-        pairs.emplace_back(static_cast<uint32_t>(std::min(a, b)),
-                           static_cast<uint32_t>(std::max(a, b)), pairFs[k]);
+        entries.push_back({static_cast<uint32_t>(std::min(a, b)),
+                           static_cast<uint32_t>(std::max(a, b)), pairFs[k]});
       }
+  entriesToRows(newCount, entries, pairOffset, pairJ, pairFs);
+  entries.clear();
   if (!wallOffset.empty())
     for (std::size_t i = 0; i + 1 < wallOffset.size(); ++i)
       for (uint32_t e = wallOffset[i]; e < wallOffset[i + 1]; ++e)
         if (oldToNew[i] >= 0 && wallFs[e] != 0.0)
-          wallEntries.emplace_back(static_cast<uint32_t>(oldToNew[i]), wallIndex[e], wallFs[e]);
-  std::sort(pairs.begin(), pairs.end());
-  std::sort(wallEntries.begin(), wallEntries.end());
-  auto toCsr = [newCount](const auto &entries, std::vector<uint32_t> &offset,
-                          std::vector<uint32_t> &partner, std::vector<double> &fs) {
-    offset.assign(newCount + 1, 0);
-    partner.clear();
-    fs.clear();
-    for (const auto &[a, b, f] : entries) {
-      ++offset[a + 1];
-      partner.push_back(b);
-      fs.push_back(f);
-    }
-    for (std::size_t i = 1; i <= newCount; ++i)
-      offset[i] += offset[i - 1];
-  };
-  toCsr(pairs, pairOffset, pairJ, pairFs);
-  toCsr(wallEntries, wallOffset, wallIndex, wallFs);
+          entries.push_back({static_cast<uint32_t>(oldToNew[i]), wallIndex[e], wallFs[e]});
+  entriesToRows(newCount, entries, wallOffset, wallIndex, wallFs);
 }
 
 void VerletList::clear() {

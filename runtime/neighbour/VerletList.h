@@ -15,6 +15,12 @@ class ParticleStore;
 class Walls;
 struct BondTable;
 
+/// One pair's or ball-wall entry's history while `VerletList::remap` re-keys it.
+struct HistoryEntry {
+  uint32_t row, partner;
+  double fs;
+};
+
 /// Contact history invariant: the shear force of pair (i, j), i < j, and of ball-wall entry
 /// (i, wall) is keyed by the pair, not by its slot. A rebuild merges the old rows into the
 /// new ones (rows are sorted by partner, so a two-pointer walk suffices), and a particle
@@ -79,6 +85,7 @@ private:
     std::vector<uint32_t> oldOffset, oldJ, oldWallOffset, oldWall;
     std::vector<double> oldFs, oldWallFs;
     std::vector<std::vector<uint32_t>> slot;
+    std::vector<HistoryEntry> history; // remap's entries
     Scratch() = default;
     Scratch(const Scratch &) {}
     Scratch &operator=(const Scratch &) { return *this; }
