@@ -668,19 +668,32 @@ void World::resortMorton() {
     rMax = std::max(rMax, p_.radius[i]);
   }
   double cell = 2.0 * rMax;
-  std::vector<std::pair<uint64_t, uint32_t>> key(n);
+  std::vector<uint64_t> key(n);
+  uint64_t keyBits = 0;
   for (std::size_t i = 0; i < n; ++i) {
     auto cx = static_cast<uint32_t>(std::min((p_.x[i] - xmin) / cell, 4.0e9));
     auto cy = static_cast<uint32_t>(std::min((p_.y[i] - ymin) / cell, 4.0e9));
-    key[i] = {spreadBits(cx) | (spreadBits(cy) << 1), static_cast<uint32_t>(i)};
+    key[i] = spreadBits(cx) | (spreadBits(cy) << 1);
+    keyBits |= key[i];
   }
-  std::sort(key.begin(), key.end());
-  std::vector<uint32_t> order(n);
+  // The order by (key, index): a stable radix sort of the indices, one counting pass per
+  // byte up to the largest key's (three for push_10k's 260 x 40 cells), where a comparison
+  // sort of (key, index) pairs took most of the re-sort's own time.
+  std::vector<uint32_t> order(n), spare(n);
+  std::iota(order.begin(), order.end(), 0u);
+  for (unsigned shift = 0; shift < 64 && (keyBits >> shift) != 0; shift += 8) {
+    uint32_t start[257] = {};
+    for (uint32_t i : order)
+      ++start[((key[i] >> shift) & 255) + 1];
+    for (int d = 1; d <= 256; ++d)
+      start[d] += start[d - 1];
+    for (uint32_t i : order)
+      spare[start[(key[i] >> shift) & 255]++] = i;
+    order.swap(spare);
+  }
   bool changed = false;
-  for (std::size_t k = 0; k < n; ++k) {
-    order[k] = key[k].second;
+  for (std::size_t k = 0; k < n; ++k)
     changed |= order[k] != k;
-  }
   if (changed)
     applyOrder(order);
 }
