@@ -74,6 +74,86 @@ TEST(VerletList, HistorySurvivesRebuildAndReorder) {
   EXPECT_EQ(l.wallFs[l.wallOffset[1]], 42.0);
 }
 
+// A shuffle with deletions: every surviving pair and wall entry keeps its history, keyed by
+// the particles' stable ids, and the re-keyed rows are in CSR order (partners ascending).
+TEST(VerletList, RemapKeepsHistoryThroughShuffleAndDeletion) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> pos(0.0, 12.0), rad(0.3, 0.6);
+  ParticleStore p;
+  Material m;
+  m.density = 1.0;
+  for (int k = 0; k < 300; ++k)
+    p.add(pos(rng), pos(rng), rad(rng), m, -1, true);
+  Walls walls;
+  ASSERT_TRUE(walls.create(0, -1.0, 0.5, 13.0, 0.5, 1.0, 1.0, 0.0));
+  ASSERT_TRUE(walls.create(1, 0.5, 13.0, 0.5, -1.0, 1.0, 1.0, 0.0));
+  VerletList l;
+  l.build(p, walls, {}, 0.1, 16, 2);
+  ASSERT_GT(l.pairCount(), 300u);
+  ASSERT_GT(l.wallIndex.size(), 20u);
+  auto pairKey = [&](uint32_t i, uint32_t j) {
+    const uint64_t a = std::min(p.id[i], p.id[j]), b = std::max(p.id[i], p.id[j]);
+    return 1000.0 * static_cast<double>(a) + static_cast<double>(b) + 1.0;
+  };
+  auto wallKey = [&](uint32_t i, uint32_t w) { return 10.0 * static_cast<double>(p.id[i]) + w + 1.0; };
+  // History on every other entry; the others stay 0 and are dropped by the remap.
+  for (uint32_t i = 0; i < p.size(); ++i) {
+    for (uint32_t k = l.pairOffset[i]; k < l.pairOffset[i + 1]; ++k)
+      l.pairFs[k] = k % 2 ? pairKey(i, l.pairJ[k]) : 0.0;
+    for (uint32_t e = l.wallOffset[i]; e < l.wallOffset[i + 1]; ++e)
+      l.wallFs[e] = e % 2 ? wallKey(i, l.wallIndex[e]) : 0.0;
+  }
+  std::vector<uint32_t> order;
+  for (uint32_t i = 0; i < p.size(); ++i)
+    if (i % 5 != 3)
+      order.push_back(i);
+  std::shuffle(order.begin(), order.end(), rng);
+  std::vector<int64_t> oldToNew(p.size(), -1);
+  for (std::size_t k = 0; k < order.size(); ++k)
+    oldToNew[order[k]] = static_cast<int64_t>(k);
+  // The histories that survive: both ends kept.
+  std::vector<double> expectPairs, expectWalls;
+  for (uint32_t i = 0; i < p.size(); ++i) {
+    for (uint32_t k = l.pairOffset[i]; k < l.pairOffset[i + 1]; ++k)
+      if (l.pairFs[k] != 0.0 && oldToNew[i] >= 0 && oldToNew[l.pairJ[k]] >= 0)
+        expectPairs.push_back(l.pairFs[k]);
+    for (uint32_t e = l.wallOffset[i]; e < l.wallOffset[i + 1]; ++e)
+      if (l.wallFs[e] != 0.0 && oldToNew[i] >= 0)
+        expectWalls.push_back(l.wallFs[e]);
+  }
+  p.reorder(order);
+  l.remap(oldToNew, order.size());
+  ASSERT_EQ(l.pairOffset.size(), order.size() + 1);
+  ASSERT_EQ(l.wallOffset.size(), order.size() + 1);
+  std::vector<double> gotPairs, gotWalls;
+  for (uint32_t i = 0; i < order.size(); ++i) {
+    for (uint32_t k = l.pairOffset[i]; k < l.pairOffset[i + 1]; ++k) {
+      EXPECT_GT(l.pairJ[k], i);
+      if (k > l.pairOffset[i])
+        EXPECT_GT(l.pairJ[k], l.pairJ[k - 1]);
+      EXPECT_EQ(l.pairFs[k], pairKey(i, l.pairJ[k]));
+      gotPairs.push_back(l.pairFs[k]);
+    }
+    for (uint32_t e = l.wallOffset[i]; e < l.wallOffset[i + 1]; ++e) {
+      if (e > l.wallOffset[i])
+        EXPECT_GT(l.wallIndex[e], l.wallIndex[e - 1]);
+      EXPECT_EQ(l.wallFs[e], wallKey(i, l.wallIndex[e]));
+      gotWalls.push_back(l.wallFs[e]);
+    }
+  }
+  for (auto *v : {&expectPairs, &expectWalls, &gotPairs, &gotWalls})
+    std::sort(v->begin(), v->end());
+  EXPECT_EQ(gotPairs, expectPairs);
+  EXPECT_EQ(gotWalls, expectWalls);
+  ASSERT_GT(gotPairs.size(), 100u);
+  // The next build carries every surviving history over to its pair.
+  l.build(p, walls, {}, 0.1, 16, 2);
+  for (uint32_t i = 0; i < order.size(); ++i)
+    for (uint32_t k = l.pairOffset[i]; k < l.pairOffset[i + 1]; ++k)
+      if (l.pairFs[k] != 0.0)
+        EXPECT_EQ(l.pairFs[k], pairKey(i, l.pairJ[k]));
+}
+
 // The lists the build must give, from their definition by brute force: row i holds every
 // j > i with |x_j - x_i| < R_i + R_j + skin or an intact bond (i, j), ascending, with that
 // bond's index; its wall row every wall w with distance < R_i + skin and side > -skin.
