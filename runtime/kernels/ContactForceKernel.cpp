@@ -312,6 +312,19 @@ __attribute__((always_inline)) inline PairLaw pairLaw(const KernelConfig *cfg,
   return L;
 }
 
+// A pair's forces in the world frame from its normal force fn (along n, from A to B) and
+// shear force fs (along s = (-ny, nx)): the force on B (fx, fy; A takes minus it) and the
+// moments on B and A from the shear force at their levers and the bond's moment.
+struct PairWorldForce {
+  double fx, fy, mb, ma;
+};
+
+inline PairWorldForce pairWorldForce(double fn, double fs, double nx, double ny, double leverA,
+                                     double leverB, double bondMoment) {
+  return {fn * nx + fs * -ny, fn * ny + fs * nx, -leverB * fs + bondMoment,
+          -leverA * fs - bondMoment};
+}
+
 // Pairs k0 .. k0 + kPairBlock - 1, read through pr (blockPairs), by pairLaw. kOutputs: the
 // block also fills an unbonded pair's outputs, for the scalar pass to store as they are;
 // without it the scalar pass builds every pair's outputs from the law (pairForceWithBonds).
@@ -344,9 +357,7 @@ __attribute__((always_inline)) inline void pairBlock(const KernelConfig *cfg,
     const uint32_t i = pr.i[t], j = pr.j[t];
     const PairLaw L = pairLaw<kUniformHertz>(cfg, v, uh, i, j, ViewBody{v, i}, ViewBody{v, j},
                                              pr.fs[t], kUniformHertz || hertzPair[t] != 0);
-    double bondMoment = 0.0;
-    double fx = L.fn * L.nx + L.fs * -L.ny, fy = L.fn * L.ny + L.fs * L.nx;
-    double mb = -L.leverB * L.fs + bondMoment, ma = -L.leverA * L.fs - bondMoment;
+    const PairWorldForce f = pairWorldForce(L.fn, L.fs, L.nx, L.ny, L.leverA, L.leverB, 0.0);
     if (!kOutputs) {
       p.nx[t] = L.nx;
       p.ny[t] = L.ny;
@@ -369,10 +380,10 @@ __attribute__((always_inline)) inline void pairBlock(const KernelConfig *cfg,
     }
     if (kOutputs) {
       out.fs[t] = L.apart ? 0.0 : L.fs;
-      out.fx[t] = L.apart ? 0.0 : fx;
-      out.fy[t] = L.apart ? 0.0 : fy;
-      out.mb[t] = L.apart ? 0.0 : mb;
-      out.ma[t] = L.apart ? 0.0 : ma;
+      out.fx[t] = L.apart ? 0.0 : f.fx;
+      out.fy[t] = L.apart ? 0.0 : f.fy;
+      out.mb[t] = L.apart ? 0.0 : f.mb;
+      out.ma[t] = L.apart ? 0.0 : f.ma;
       out.addStrain[t] = L.apart ? -0.0 : L.strain;
       out.addSlip[t] = L.apart ? -0.0 : L.slip;
     }
@@ -466,8 +477,6 @@ __attribute__((always_inline)) inline OwnSide pairForceWithBonds(const KernelCon
     storePairForce(v, k, 0.0, 0.0, 0.0);
     return {0.0, 0.0, 0.0};
   }
-  double nx = p.nx[t], ny = p.ny[t];
-  double sx = -ny, sy = nx;
   if (p.runaway[t])
     flagStatus(v, chunk, VBOX_GUARD_OVERLAP, i);
   double fn = p.fn[t], fs = p.fs[t], strain = p.strain[t], slip = p.slip[t];
@@ -517,9 +526,10 @@ __attribute__((always_inline)) inline OwnSide pairForceWithBonds(const KernelCon
   sums.contactStrain += strain;
   sums.slip += slip;
 
-  double fx = fn * nx + fs * sx, fy = fn * ny + fs * sy;
-  storePairForce(v, k, fx, fy, -p.leverB[t] * fs + bondMoment);
-  return {fx, fy, -p.leverA[t] * fs - bondMoment};
+  const PairWorldForce f =
+      pairWorldForce(fn, fs, p.nx[t], p.ny[t], p.leverA[t], p.leverB[t], bondMoment);
+  storePairForce(v, k, f.fx, f.fy, f.mb);
+  return {f.fx, f.fy, f.ma};
 }
 
 // Every pair of the chunk in one flat loop (pair k belongs to row pairI[k]): a loop per row of
@@ -770,12 +780,11 @@ VBOX_PAIR_ROWS_LINKAGE void slicedRows(const KernelConfig *config, KernelView *v
         const double fs = keep ? p.fs + after.fs : p.fs;
         const double bondMoment = keep ? after.m : 0.0;
         const bool unbondedApart = !bonded & p.apart;
-        double fx = fn * p.nx + fs * -p.ny, fy = fn * p.ny + fs * p.nx;
-        double mb = -p.leverB * fs + bondMoment, ma = -p.leverA * fs - bondMoment;
-        fx = unbondedApart ? 0.0 : fx;
-        fy = unbondedApart ? 0.0 : fy;
-        mb = unbondedApart ? 0.0 : mb;
-        ma = unbondedApart ? 0.0 : ma;
+        const PairWorldForce f = pairWorldForce(fn, fs, p.nx, p.ny, p.leverA, p.leverB, bondMoment);
+        const double fx = unbondedApart ? 0.0 : f.fx;
+        const double fy = unbondedApart ? 0.0 : f.fy;
+        const double mb = unbondedApart ? 0.0 : f.mb;
+        const double ma = unbondedApart ? 0.0 : f.ma;
         col.fs[l] = unbondedApart ? 0.0 : p.fs;
         col.fx[l] = fx;
         col.fy[l] = fy;
