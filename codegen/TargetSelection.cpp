@@ -30,6 +30,15 @@ std::string hostFeatures() {
   return features.getString();
 }
 
+// Tuning LLVM's CPU models leave out. On AMD Zen the vectoriser's gathers of body B's fields
+// (vgatherqpd) are slower than the scalar loads and inserts it uses without them: on a Zen 5
+// host the push_10k push took 0.526 against 0.585 s on one thread, the same bits
+// (docs/performance.md, "Gathers on AMD Zen").
+void addTuning(TargetChoice &choice) {
+  if (llvm::StringRef(choice.cpu).starts_with("znver"))
+    choice.features += choice.features.empty() ? "+prefer-no-gather" : ",+prefer-no-gather";
+}
+
 } // namespace
 
 llvm::Expected<TargetChoice> chooseTarget(const std::string &cpuOverride) {
@@ -39,6 +48,7 @@ llvm::Expected<TargetChoice> chooseTarget(const std::string &cpuOverride) {
   if (cpuOverride.empty() || cpuOverride == "native") {
     choice.cpu = llvm::sys::getHostCPUName().str();
     choice.features = hostFeatures();
+    addTuning(choice);
     return choice;
   }
   std::string error;
@@ -53,6 +63,7 @@ llvm::Expected<TargetChoice> chooseTarget(const std::string &cpuOverride) {
                                    "skylake-avx512, znver4)",
                                    cpuOverride.c_str(), choice.triple.c_str());
   choice.cpu = cpuOverride;
+  addTuning(choice);
   return choice;
 }
 

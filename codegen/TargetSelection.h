@@ -15,10 +15,12 @@ namespace vbox::codegen {
 struct TargetChoice {
   std::string triple;   ///< e.g. x86_64-pc-linux-gnu (the host's)
   std::string cpu;      ///< e.g. skylake-avx512; the host CPU unless overridden
-  std::string features; ///< subtarget features, "+avx512f,..." (host features for the host CPU)
+  std::string features; ///< subtarget features, "+avx512f,..." (host features for the host
+                        ///< CPU), and tuning ones such as "+prefer-no-gather"
 };
 
-/// The host, or `cpuOverride` (the `--target-cpu` value) with that CPU's default features.
+/// The host, or `cpuOverride` (the `--target-cpu` value) with that CPU's default features;
+/// either with the tuning features measured for its family (no gathers on AMD Zen).
 /// Fails for a CPU name the target does not know, listing none (LLVM's list is long).
 llvm::Expected<TargetChoice> chooseTarget(const std::string &cpuOverride);
 
