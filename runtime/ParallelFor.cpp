@@ -162,34 +162,47 @@ struct FirstFailure {
 };
 
 // The team of one parallel session: thread 0 (the caller) posts loops, and every member,
-// thread 0 included, claims the loop's chunks one at a time: first from its own share (the
-// contiguous range schedule(static) gives it, so a balanced loop keeps a chunk on the same
-// thread from loop to loop), then from the others' shares. A member that comes late (asleep,
-// or its vCPU paused by the host) costs no wait: the others run its chunks, and the poster
-// waits only for chunks already claimed. Which thread runs a chunk never changes a result
-// (chunks write disjoint outputs).
+// thread 0 included, claims the loop's chunks one at a time: first from the front of its own
+// share (the contiguous range schedule(static) gives it, so a chunk stays on the same thread
+// from loop to loop), then from the backs of the others' shares. So a member that is slower
+// (its vCPU shares a core with other work, or is paused by the host) or comes late hands the
+// end of its share to the others, the chunk next to theirs, and the poster waits only for
+// chunks already claimed (docs/performance.md "Shares taken from the back"). Which thread
+// runs a chunk never changes a result (chunks write disjoint outputs).
 //
 // A chained loop (then(c) once first(needed(c)) .. first(c) are done) is one loop of 2 n tasks:
-// each member runs the firsts of its share in order, each followed by its then where that is
-// ready without waiting (the lower chunks it needs are the member's own: a chunk integrated
-// right after its forces, as on one thread), and then the share's thens left over, waiting
-// for the other members' firsts they need. So both phases of a chunk stay on the thread (and
-// core cache) that had them in the previous step, and a member waits only where its share
-// has lower neighbours (docs/performance.md "Each thread's share chained on the team"). Then
-// it takes the others' leftovers, share by share, as in a plain loop.
+// each member runs the firsts it claims, each followed by its then where that is ready
+// without waiting (the lower chunks it needs are the member's own: a chunk integrated right
+// after its forces, as on one thread). Once no share has a first left, it runs the thens of
+// its own firsts that were not ready, waiting for the other members' firsts they need. So
+// both phases of a chunk stay on the thread (and core cache) that had its forces, and a
+// member waits only where its chunks have lower neighbours that are not its own
+// (docs/performance.md "Each thread's share chained on the team").
 struct Team {
-  // A share's next chunk for the loop's (first) tasks, tagged with the loop it belongs to
+  // A share's ends for the loop's (first) tasks, each tagged with the loop it belongs to
   // (loop << 32 | chunk), so that a member still reading a finished loop's share cannot claim
-  // a chunk of the next one.
-  struct alignas(64) Share {
-    std::atomic<uint64_t> next{0};
+  // a chunk of the next one: `front` is the owner's next chunk, `back` one past the last
+  // chunk the others may take. Each on a line of its own: the owner and the others move them.
+  struct Share {
+    alignas(64) std::atomic<uint64_t> front{0};
+    alignas(64) std::atomic<uint64_t> back{0};
   };
-  // A chunk of a chained loop: its then's claim (loop << 1, set by the poster; | 1 once
-  // claimed: so a member still in a finished loop cannot claim the next loop's), and the
-  // number of the last chained loop whose first(c) has finished.
+  // A chunk: the claim of its first (loop << 1, set by the poster; | 1 once claimed: so a
+  // member still in a finished loop cannot claim the next loop's), and the number of the last
+  // chained loop whose first(c) has finished.
   struct ChunkState {
-    std::atomic<uint64_t> then{0};
+    std::atomic<uint64_t> first{0};
     std::atomic<uint32_t> firstDoneIn{0};
+  };
+  // The chunk states of a loop of up to `capacity` chunks, and each member's list of the
+  // thens it left for later (`capacity` entries from member * capacity).
+  struct ChunkArrays {
+    ChunkArrays(uint64_t chunks, int members)
+        : capacity((chunks + 7) / 8 * 8), state(new ChunkState[capacity]),
+          thensLeft(new uint64_t[capacity * static_cast<uint64_t>(members)]) {}
+    const uint64_t capacity; // a multiple of 8: the members' lists start on lines of their own
+    std::unique_ptr<ChunkState[]> state;
+    std::unique_ptr<uint64_t[]> thensLeft;
   };
   static constexpr uint64_t kChunkMask = 0xffffffffu;
   // shape: loop << 32 | kChained if the loop is chained | its number of chunks.
@@ -206,11 +219,10 @@ struct Team {
   alignas(64) WaitWord firstDone;
   std::atomic<uint64_t> shape{0};
   std::unique_ptr<Share[]> shares;
-  // The chained loops' chunk states; a larger array replaces the current one, and the old ones
-  // stay until the team ends, since a member still in a finished loop may read them.
-  std::atomic<ChunkState *> chunks{nullptr};
-  std::vector<std::unique_ptr<ChunkState[]>> chunkArrays;
-  uint64_t chunkCapacity = 0;
+  // The loops' chunk arrays; larger ones replace the current ones, and the old ones stay
+  // until the team ends, since a member still in a finished loop may read them.
+  std::atomic<ChunkArrays *> chunks{nullptr};
+  std::vector<std::unique_ptr<ChunkArrays>> chunkArrays;
   void (*task)(void *, uint64_t) = nullptr;
   void (*then)(void *, uint64_t) = nullptr; // a chained loop's second task
   const uint64_t *needed = nullptr;         // its then(c) needs first(needed[c]) .. first(c)
@@ -223,14 +235,47 @@ struct Team {
     return n * static_cast<uint64_t>(member) / static_cast<uint64_t>(size);
   }
 
-  // Claim the next chunk of `next` (loop `loop`, below `end`) into *chunk.
-  static bool claim(std::atomic<uint64_t> &next, uint32_t loop, uint64_t end, uint64_t *chunk) {
-    uint64_t w = next.load();
+  static bool claimFirst(ChunkState &chunk, uint32_t loop) {
+    uint64_t unclaimed = uint64_t{loop} << 1;
+    return chunk.first.compare_exchange_strong(unclaimed, unclaimed | 1);
+  }
+
+  // Claim the owner's next chunk of its share (loop `loop`, below `end`) into *chunk. The
+  // front and the back each hand out each chunk at most once, and the chunk's own claim
+  // decides between them: so once the owner meets a chunk taken from the back, the rest of
+  // the share was taken from the back too, and it stops.
+  bool claimFront(int owner, uint32_t loop, uint64_t end, ChunkState *cs, uint64_t *chunk) {
+    std::atomic<uint64_t> &front = shares[owner].front;
+    uint64_t w = front.load();
     while (static_cast<uint32_t>(w >> 32) == loop && (w & kChunkMask) < end)
-      if (next.compare_exchange_weak(w, w + 1)) {
+      if (front.compare_exchange_weak(w, w + 1)) {
         *chunk = w & kChunkMask;
-        return true;
+        return claimFirst(cs[*chunk], loop);
       }
+    return false;
+  }
+
+  // Claim the last chunk of `owner`'s share not handed out yet (loop `loop`, not below
+  // `begin`) into *chunk; stops where the owner's front has come.
+  bool claimBack(int owner, uint32_t loop, uint64_t begin, ChunkState *cs, uint64_t *chunk) {
+    std::atomic<uint64_t> &back = shares[owner].back;
+    uint64_t w = back.load();
+    while (static_cast<uint32_t>(w >> 32) == loop && (w & kChunkMask) > begin)
+      if (back.compare_exchange_weak(w, w - 1)) {
+        *chunk = (w & kChunkMask) - 1;
+        return claimFirst(cs[*chunk], loop);
+      }
+    return false;
+  }
+
+  // Claim a chunk of another member's share from its back, the share below the member's
+  // first (its chunks are the ones a chained loop's thens wait for).
+  bool claimOthers(uint32_t loop, uint64_t n, int member, ChunkState *cs, uint64_t *chunk) {
+    for (int k = 1; k < size; ++k) {
+      const int owner = (member + size - k) % size;
+      if (claimBack(owner, loop, shareBegin(n, owner), cs, chunk))
+        return true;
+    }
     return false;
   }
 
@@ -239,14 +284,16 @@ struct Team {
   // that chunk is done.
   // The member counts its chunks once, at the end: one write to the shared counter per loop.
   void work(uint32_t loop, uint64_t n, int member) {
+    ChunkState *cs = chunks.load()->state.get();
     uint32_t ran = 0;
-    for (int k = 0; k < size; ++k) {
-      const int owner = (member + k) % size;
-      uint64_t c;
-      while (claim(shares[owner].next, loop, shareBegin(n, owner + 1), &c)) {
-        failure.run(task, closure, c);
-        ++ran;
-      }
+    uint64_t c;
+    while (claimFront(member, loop, shareBegin(n, member + 1), cs, &c)) {
+      failure.run(task, closure, c);
+      ++ran;
+    }
+    while (claimOthers(loop, n, member, cs, &c)) {
+      failure.run(task, closure, c);
+      ++ran;
     }
     countDone(ran, n);
   }
@@ -262,11 +309,6 @@ struct Team {
     return needed ? needed[c] : 0;
   }
 
-  static bool claimThen(ChunkState &chunk, uint32_t loop) {
-    uint64_t unclaimed = uint64_t{loop} << 1;
-    return chunk.then.compare_exchange_strong(unclaimed, unclaimed | 1);
-  }
-
   // Whether first(d) of loop `loop` is done for every d from *from to c; *from moves past
   // those found done. Read only while holding an unfinished task of the loop.
   static bool firstsDone(ChunkState *cs, uint32_t loop, uint64_t *from, uint64_t c) {
@@ -275,53 +317,47 @@ struct Team {
     return *from > c;
   }
 
-  // The firsts of `owner`'s share that nobody has claimed yet, each followed by its then if
-  // the firsts that needs are done. Neither ever waits, so whoever claimed one of a share's
-  // firsts goes on to claim the rest of them.
-  void runFirsts(uint32_t loop, uint64_t n, int owner, ChunkState *cs, uint32_t &ran) {
-    uint64_t c;
-    while (claim(shares[owner].next, loop, shareBegin(n, owner + 1), &c)) {
-      failure.run(task, closure, c); // a first that threw counts as done: the loop rethrows
-      cs[c].firstDoneIn.store(loop);
-      firstDone.notify();
-      ++ran;
-      uint64_t from = lowestNeeded(c);
-      if (firstsDone(cs, loop, &from, c) && claimThen(cs[c], loop)) {
-        failure.run(then, closure, c);
-        ++ran;
-      }
-    }
+  // first(c), claimed by the caller, then then(c) if the firsts that needs are done. Neither
+  // ever waits. Returns whether then(c) is left for later.
+  bool runFirst(uint32_t loop, uint64_t c, ChunkState *cs, uint32_t &ran) {
+    failure.run(task, closure, c); // a first that threw counts as done: the loop rethrows
+    cs[c].firstDoneIn.store(loop);
+    firstDone.notify();
+    ++ran;
+    uint64_t from = lowestNeeded(c);
+    if (!firstsDone(cs, loop, &from, c))
+      return true;
+    failure.run(then, closure, c);
+    ++ran;
+    return false;
   }
 
-  // Wait until the firsts then(c) needs are done. Those of a share nobody has started are
-  // run here (its owner may be asleep or paused); those of a started share are left to
-  // whoever started it, which runs them without waiting: so the wait ends, and a share's
-  // firsts stay on its owner's core when the owner is there.
-  void awaitFirsts(uint32_t loop, uint64_t n, uint64_t c, ChunkState *cs, PollWindow &window,
-                   uint32_t &ran) {
-    const uint64_t lowest = lowestNeeded(c);
-    for (int s = 0; s < size && shareBegin(n, s) <= c; ++s)
-      if (shareBegin(n, s + 1) > lowest &&
-          shares[s].next.load() == (uint64_t{loop} << 32 | shareBegin(n, s)))
-        runFirsts(loop, n, s, cs, ran);
-    uint64_t from = lowest;
-    firstDone.waitUntil(window, [&] { return firstsDone(cs, loop, &from, c); });
-  }
-
-  // A chained loop: for each share from the member's own on, its remaining firsts (with the
-  // thens that are ready at once), then its remaining thens, each once its firsts are done.
+  // A chained loop: the firsts of the member's share from its front, then the others' from
+  // their backs (each with its then if that is ready at once), then the thens left of the
+  // firsts the member ran, each once the firsts it needs are done. Every first is run by one
+  // member, which also runs its then: so each then is run, and a member waits only for firsts
+  // already claimed, which never wait.
   void workChained(uint32_t loop, uint64_t n, int member, PollWindow &window) {
-    ChunkState *cs = chunks.load();
+    ChunkArrays *arrays = chunks.load();
+    ChunkState *cs = arrays->state.get();
+    uint64_t *left = arrays->thensLeft.get() + static_cast<uint64_t>(member) * arrays->capacity;
+    uint64_t nLeft = 0;
     uint32_t ran = 0;
-    for (int k = 0; k < size; ++k) {
-      const int owner = (member + k) % size;
-      runFirsts(loop, n, owner, cs, ran);
-      for (uint64_t c = shareBegin(n, owner); c < shareBegin(n, owner + 1); ++c)
-        if (claimThen(cs[c], loop)) {
-          awaitFirsts(loop, n, c, cs, window, ran);
-          failure.run(then, closure, c);
-          ++ran;
-        }
+    uint64_t c;
+    while (claimFront(member, loop, shareBegin(n, member + 1), cs, &c))
+      if (runFirst(loop, c, cs, ran))
+        left[nLeft++] = c;
+    while (claimOthers(loop, n, member, cs, &c))
+      if (runFirst(loop, c, cs, ran))
+        left[nLeft++] = c;
+    // In chunk order, as on one thread.
+    std::sort(left, left + nLeft);
+    for (uint64_t k = 0; k < nLeft; ++k) {
+      const uint64_t d = left[k];
+      uint64_t from = lowestNeeded(d);
+      firstDone.waitUntil(window, [&] { return firstsDone(cs, loop, &from, d); });
+      failure.run(then, closure, d);
+      ++ran;
     }
     countDone(ran, 2 * n);
   }
@@ -345,18 +381,18 @@ struct Team {
     closure = c;
     finished.value.store(0);
     const uint32_t loop = start.value.load() + 1;
-    if (g) {
-      if (n > chunkCapacity) {
-        chunkCapacity = std::max(n, 2 * chunkCapacity);
-        chunkArrays.emplace_back(new ChunkState[chunkCapacity]);
-        chunks.store(chunkArrays.back().get());
-      }
-      ChunkState *cs = chunks.load();
-      for (uint64_t k = 0; k < n; ++k)
-        cs[k].then.store(uint64_t{loop} << 1);
+    if (chunkArrays.empty() || n > chunkArrays.back()->capacity) {
+      const uint64_t capacity = chunkArrays.empty() ? 0 : chunkArrays.back()->capacity;
+      chunkArrays.emplace_back(new ChunkArrays(std::max(n, 2 * capacity), size));
+      chunks.store(chunkArrays.back().get());
     }
-    for (int m = 0; m < size; ++m)
-      shares[m].next.store(uint64_t{loop} << 32 | shareBegin(n, m));
+    ChunkState *cs = chunks.load()->state.get();
+    for (uint64_t k = 0; k < n; ++k)
+      cs[k].first.store(uint64_t{loop} << 1);
+    for (int m = 0; m < size; ++m) {
+      shares[m].front.store(uint64_t{loop} << 32 | shareBegin(n, m));
+      shares[m].back.store(uint64_t{loop} << 32 | shareBegin(n, m + 1));
+    }
     const uint64_t s = uint64_t{loop} << 32 | (g ? kChained : 0) | n;
     shape.store(s);
     start.value.store(loop);

@@ -1,5 +1,6 @@
 // The thread team of a parallel session (runtime/ParallelFor.cpp): every chunk of every loop
-// runs exactly once, a member that does not come leaves its chunks to the others, and a
+// runs exactly once, a member that does not come leaves its chunks to the others, a slow one
+// hands them the back of its share, and a
 // chained loop's then(c) starts only after first(0) .. first(c) and waits for nothing else.
 #include "engine/ParallelFor.h"
 
@@ -65,6 +66,54 @@ TEST(ParallelFor, LateMemberLeavesItsChunksToTheOthers) {
   }
   // The caller's static share is 4 chunks; it took over the stalled member's others.
   EXPECT_GE(byCaller, static_cast<int>(kChunks) - 1);
+}
+
+// A member that is slower than the others keeps the front of its share and hands its back to
+// them: here the worker is held in its first chunk (4) until the caller, done with its own
+// share, has taken two of the worker's chunks; the caller is held in the second until the
+// worker has gone on. Taken from the back, the caller's are 7 and 6 and the worker's next is 5
+// (from the front, the caller would have taken 5 and 6 and left 7). The caller waits in its
+// chunk 0 until the worker has come.
+TEST(ParallelFor, SlowMemberHandsTheBackOfItsShareToTheOthers) {
+  constexpr uint64_t kChunks = 8;
+  const std::thread::id caller = std::this_thread::get_id();
+  std::vector<std::thread::id> ranOn(kChunks);
+  std::mutex m;
+  std::atomic<int> taken{0};
+  std::atomic<bool> workerCame{false}, workerWentOn{false};
+  bool timedOut = false;
+  auto holdUntil = [&](auto &&done) {
+    auto until = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+    while (!done() && std::chrono::steady_clock::now() < until)
+      std::this_thread::yield();
+    return done();
+  };
+  parallelSession(2, [&] {
+    parallelFor(kChunks, 2, [&](uint64_t c) {
+      const bool onCaller = std::this_thread::get_id() == caller;
+      if (!onCaller && c == kChunks / 2) {
+        workerCame = true;
+        timedOut |= !holdUntil([&] { return taken.load() >= 2; });
+      } else if (!onCaller) {
+        workerWentOn = true;
+      } else if (c == 0) {
+        holdUntil([&] { return workerCame.load(); }); // so that the worker starts its share
+      } else if (c >= kChunks / 2 && ++taken == 2) {
+        timedOut |= !holdUntil([&] { return workerWentOn.load(); });
+      }
+      std::lock_guard<std::mutex> lock(m);
+      ranOn[c] = std::this_thread::get_id();
+    });
+  });
+  // A worker that never came, or came after the caller had taken its share, proves nothing.
+  if (ranOn[kChunks / 2] == caller)
+    GTEST_SKIP() << "the worker did not start its share";
+  EXPECT_FALSE(timedOut);
+  for (uint64_t c = 0; c < kChunks / 2; ++c)
+    EXPECT_EQ(ranOn[c], caller) << "chunk " << c;
+  EXPECT_NE(ranOn[kChunks / 2 + 1], caller);
+  EXPECT_EQ(ranOn[kChunks - 2], caller);
+  EXPECT_EQ(ranOn[kChunks - 1], caller);
 }
 
 // A task's exception (the list build's scratch buffers can throw bad_alloc) must not leave an
