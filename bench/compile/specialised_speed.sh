@@ -9,7 +9,10 @@
 # the others' load. Prints one line per phase (best and median
 # CPU time of each build over the repeats) and the total per scene. A quicker scene of the
 # same kind is bench/compile/push_like.py (1,603 particles): pass it as SCENE.
-# Usage: specialised_speed.sh [BUILD_DIR] [REPEATS] [CAP] [TRAVEL] [SCENE...]
+# Every run is pinned to one CPU (PIN_CPU, default 0; PIN_CPU= to not pin): the two vCPUs of
+# a VM can differ in speed by a quarter, and an unpinned best-of-N compares vCPUs, not builds
+# (docs/performance.md "The host changed").
+# Usage: [PIN_CPU=N] specialised_speed.sh [BUILD_DIR] [REPEATS] [CAP] [TRAVEL] [SCENE...]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 VBOXC="$(realpath "${1:-build}")/bin/vboxc"
@@ -17,6 +20,8 @@ REPEATS="${2:-2}"
 CAP="${3:-500}"
 TRAVEL="${4:-30.0}"
 shift $(( $# < 4 ? $# : 4 ))
+PIN=()
+if [ -n "${PIN_CPU-0}" ] && command -v taskset >/dev/null; then PIN=(taskset -c "${PIN_CPU-0}"); fi
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 cp examples/*.dat examples/*.sav "$work/" 2>/dev/null || true
@@ -57,7 +62,7 @@ shorten() {
 
 # "line cpu particle-steps" per phase of one run (a run the guard stops counts up to there).
 phases() {
-  { "$@" -j 1 --out "$work/out" 2>/dev/null || true; } | sed -nE 's/^.*:([0-9]+): ([0-9]+) steps of ([0-9]+) particles in [0-9.]+ s \(CPU ([0-9.]+) s\).*/\1 \4 \2 \3/p' |
+  { "${PIN[@]}" "$@" -j 1 --out "$work/out" 2>/dev/null || true; } | sed -nE 's/^.*:([0-9]+): ([0-9]+) steps of ([0-9]+) particles in [0-9.]+ s \(CPU ([0-9.]+) s\).*/\1 \4 \2 \3/p' |
     awk '{ printf "%s %s %.0f\n", $1, $2, $3 * $4 }'
 }
 
