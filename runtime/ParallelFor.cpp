@@ -200,7 +200,7 @@ struct Team {
     ChunkArrays(uint64_t chunks, int members)
         : capacity((chunks + 7) / 8 * 8), state(new ChunkState[capacity]),
           thensLeft(new uint64_t[capacity * static_cast<uint64_t>(members)]) {}
-    const uint64_t capacity; // a multiple of 8: the members' lists start on lines of their own
+    const uint64_t capacity; // a multiple of 8 (64 bytes): two lists share at most one line
     std::unique_ptr<ChunkState[]> state;
     std::unique_ptr<uint64_t[]> thensLeft;
   };
