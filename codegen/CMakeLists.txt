@@ -8,6 +8,7 @@ add_library(vboxc_codegen STATIC
   ConstantBinding.cpp
   ExecutableLinker.cpp
   JitSession.cpp
+  KernelPartition.cpp
   ObjectEmitter.cpp
   Optimizer.cpp
   TargetSelection.cpp)

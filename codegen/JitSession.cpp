@@ -44,6 +44,10 @@ llvm::Error JitSession::addModule(std::unique_ptr<llvm::LLVMContext> context,
       llvm::orc::ThreadSafeModule(std::move(module), std::move(context)));
 }
 
+llvm::Error JitSession::addObject(std::unique_ptr<llvm::MemoryBuffer> object) {
+  return jit_->addObjectFile(std::move(object));
+}
+
 llvm::Expected<void *> JitSession::lookup(const std::string &name) {
   auto address = jit_->lookup(name);
   if (!address)

@@ -34,6 +34,9 @@ public:
   llvm::Error addModule(std::unique_ptr<llvm::LLVMContext> context,
                         std::unique_ptr<llvm::Module> module);
 
+  /// Hands over a relocatable object (emitObject's); it is linked on first lookup.
+  llvm::Error addObject(std::unique_ptr<llvm::MemoryBuffer> object);
+
   /// The address of `name`, compiling what it needs; fails with the JIT's message.
   llvm::Expected<void *> lookup(const std::string &name);
 

@@ -1,6 +1,8 @@
 // ObjectEmitter: writes a module as a relocatable ELF object for the system linker.
 #pragma once
 
+#include <llvm/ADT/SmallVector.h>
+
 #include <llvm/IR/Module.h>
 #include <llvm/Support/Error.h>
 #include <llvm/Target/TargetMachine.h>
@@ -8,6 +10,10 @@
 #include <string>
 
 namespace vbox::codegen {
+
+/// `module` (already retargeted to `machine`) as a relocatable object, in memory.
+llvm::Expected<llvm::SmallVector<char, 0>> emitObject(llvm::Module &module,
+                                                       llvm::TargetMachine &machine);
 
 /// Emits `module` (already retargeted to `machine`) as an object file at `path`.
 llvm::Error emitObjectFile(llvm::Module &module, llvm::TargetMachine &machine,

@@ -6,6 +6,7 @@
 #include "codegen/ConstantBinding.h"
 #include "codegen/ExecutableLinker.h"
 #include "codegen/JitSession.h"
+#include "codegen/KernelPartition.h"
 #include "codegen/LowerScene.h"
 #include "codegen/ObjectEmitter.h"
 #include "generate/SceneCommands.h"
@@ -21,7 +22,13 @@
 
 #include <llvm/IR/Verifier.h>
 #include <llvm/Support/FileSystem.h>
+#include <llvm/Support/SmallVectorMemoryBuffer.h>
 #include <llvm/Support/raw_ostream.h>
+
+#include <algorithm>
+#include <atomic>
+#include <numeric>
+#include <thread>
 
 namespace vbox::codegen {
 namespace {
@@ -79,30 +86,99 @@ llvm::Expected<std::unique_ptr<CompiledScene>> compileScene(const ir::Scene &sce
     return llvm::createStringError(llvm::inconvertibleErrorCode(),
                                    "internal error: the lowered module is invalid:\n%s",
                                    problems.c_str());
-  optimiseModule(*compiled->module, *compiled->machine, options.level);
+  compiled->level = options.level;
   return compiled;
 }
 
-std::string moduleText(const CompiledScene &compiled) {
+std::string moduleText(CompiledScene &compiled) {
+  optimiseModule(*compiled.module, *compiled.machine, compiled.level);
   std::string text;
   llvm::raw_string_ostream out(text);
   compiled.module->print(out, nullptr);
   return text;
 }
 
+llvm::Expected<std::vector<llvm::SmallVector<char, 0>>> objectFiles(CompiledScene &compiled) {
+  auto parts = splitOffKernels(*compiled.module);
+  if (!parts)
+    return parts.takeError();
+  std::vector<llvm::Module *> modules{compiled.module.get()};
+  for (ModulePart &part : *parts)
+    modules.push_back(part.module.get());
+  // Largest first, so that the last one to start is a small one.
+  auto size = [](const llvm::Module *module) {
+    size_t instructions = 0;
+    for (const llvm::Function &function : *module)
+      instructions += function.getInstructionCount();
+    return instructions;
+  };
+  std::vector<size_t> order(modules.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return size(modules[a]) > size(modules[b]); });
+
+  std::vector<llvm::SmallVector<char, 0>> objects(modules.size());
+  std::vector<std::string> failures(modules.size());
+  std::atomic<size_t> next{0};
+  // Each part has a context and a TargetMachine of its own, so that the threads share no
+  // LLVM state.
+  auto compile = [&] {
+    for (size_t k; (k = next.fetch_add(1)) < order.size();) {
+      const size_t m = order[k];
+      auto machine = createTargetMachine(compiled.target);
+      if (!machine) {
+        failures[m] = llvm::toString(machine.takeError());
+        continue;
+      }
+      optimiseModule(*modules[m], **machine, compiled.level);
+      auto object = emitObject(*modules[m], **machine);
+      if (object)
+        objects[m] = std::move(*object);
+      else
+        failures[m] = llvm::toString(object.takeError());
+    }
+  };
+  const size_t threads =
+      std::min<size_t>(modules.size(), std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> helpers;
+  for (size_t t = 1; t < threads; ++t)
+    helpers.emplace_back(compile);
+  compile();
+  for (std::thread &helper : helpers)
+    helper.join();
+  for (const std::string &failure : failures)
+    if (!failure.empty())
+      return llvm::createStringError(llvm::inconvertibleErrorCode(), "%s", failure.c_str());
+  return objects;
+}
+
 llvm::Error writeExecutable(CompiledScene &compiled, const std::string &output) {
-  llvm::SmallString<128> object;
-  if (std::error_code error = llvm::sys::fs::createTemporaryFile("vboxc", "o", object))
-    return llvm::createStringError(error, "cannot create a temporary object file");
+  auto objects = objectFiles(compiled);
+  if (!objects)
+    return objects.takeError();
   struct Remove {
-    llvm::SmallString<128> &path;
-    ~Remove() { llvm::sys::fs::remove(path); }
-  } remove{object};
-  if (llvm::Error error = emitObjectFile(*compiled.module, *compiled.machine, std::string(object)))
-    return error;
+    std::vector<std::string> paths;
+    ~Remove() {
+      for (const std::string &path : paths)
+        llvm::sys::fs::remove(path);
+    }
+  } remove;
   LinkRequest link;
   link.output = output;
-  link.inputs = {std::string(object), VBOXC_RUNTIME_LIBRARY};
+  for (const llvm::SmallVector<char, 0> &object : *objects) {
+    llvm::SmallString<128> path;
+    int fd;
+    if (std::error_code error = llvm::sys::fs::createTemporaryFile("vboxc", "o", fd, path))
+      return llvm::createStringError(error, "cannot create a temporary object file");
+    remove.paths.emplace_back(path.str());
+    llvm::raw_fd_ostream out(fd, /*shouldClose=*/true);
+    out.write(object.data(), object.size());
+    out.close();
+    if (out.has_error())
+      return llvm::createStringError(out.error(), "cannot write object file '%s'", path.c_str());
+    link.inputs.push_back(std::string(path));
+  }
+  link.inputs.push_back(VBOXC_RUNTIME_LIBRARY);
   // --as-needed: a program whose scene draws nothing does not depend on cairo at all.
   link.extraFlags = {"-Wl,--as-needed", "-lcairo", "-ljpeg", "-lz", "-lxxhash", "-lm"};
   return linkExecutable(link);
@@ -114,9 +190,13 @@ llvm::Expected<int> runInProcess(std::unique_ptr<CompiledScene> compiled,
   auto jit = JitSession::create(compiled->target);
   if (!jit)
     return jit.takeError();
-  if (llvm::Error error =
-          (*jit)->addModule(std::move(compiled->context), std::move(compiled->module)))
-    return std::move(error);
+  auto objects = objectFiles(*compiled);
+  if (!objects)
+    return objects.takeError();
+  for (llvm::SmallVector<char, 0> &object : *objects)
+    if (llvm::Error error = (*jit)->addObject(std::make_unique<llvm::SmallVectorMemoryBuffer>(
+            std::move(object), "vboxc-scene", /*RequiresNullTerminator=*/false)))
+      return std::move(error);
   auto address = (*jit)->lookup("main");
   if (!address)
     return address.takeError();

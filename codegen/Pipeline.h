@@ -8,6 +8,7 @@
 #include "ir/Issue.h"
 #include "ir/Scene.h"
 
+#include <llvm/ADT/SmallVector.h>
 #include <llvm/IR/LLVMContext.h>
 #include <llvm/IR/Module.h>
 #include <llvm/Support/Error.h>
@@ -27,23 +28,30 @@ struct CompileOptions {
   std::string targetCpu;       ///< --target-cpu; empty: the host
 };
 
+/// A lowered scene, verified and retargeted; each end optimises it at `level`.
 struct CompiledScene {
   std::unique_ptr<llvm::LLVMContext> context;
   std::unique_ptr<llvm::Module> module;
   TargetChoice target;
   std::unique_ptr<llvm::TargetMachine> machine;
+  OptLevel level = OptLevel::O3;
 };
 
-/// Lowers an analysed scene and optimises it. Script problems go to `issues` (null result);
-/// LLVM-level failures come back as the error.
+/// Lowers an analysed scene. Script problems go to `issues` (null result); LLVM-level
+/// failures come back as the error.
 llvm::Expected<std::unique_ptr<CompiledScene>> compileScene(const ir::Scene &scene,
                                                             const CompileOptions &options,
                                                             std::vector<ir::Issue> &issues);
 
-/// The module as LLVM assembly text (`--emit-ir`).
-std::string moduleText(const CompiledScene &compiled);
+/// The module optimised as one, as LLVM assembly text (`--emit-ir`). The programs' kernels
+/// are optimised in parts of their own (objectFiles), to the same code.
+std::string moduleText(CompiledScene &compiled);
 
-/// Object file plus the runtime, linked into `output` (`-o`).
+/// The module optimised and compiled on the machine's cores: the rest of the scene and each
+/// step kernel as an object of its own (KernelPartition.h), largest first.
+llvm::Expected<std::vector<llvm::SmallVector<char, 0>>> objectFiles(CompiledScene &compiled);
+
+/// The objects plus the runtime, linked into `output` (`-o`).
 llvm::Error writeExecutable(CompiledScene &compiled, const std::string &output);
 
 /// Runs the scene's main in-process (`--run`) with `args` as its options; its exit code.

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # compile_times.sh: for every example, `vboxc x.py -o x` and `--run` start-up (check, Scene IR,
-# lowering, O3, JIT, then the program's --help exits at once), median of 3, as elapsed and as
-# CPU seconds (user + system: what an idle machine would take, the fairer figure on a shared
-# one); the executable's size and the shared libraries it names (DT_NEEDED; no libLLVM).
+# lowering, O3, JIT, then the program's --help exits at once), median of 3, as elapsed (what
+# an idle machine takes: the kernels compile on every core, docs/compiler.md "Parallel
+# compilation") and as CPU seconds (user + system, summed over the compile threads); the
+# executable's size and the shared libraries it names (DT_NEEDED; no libLLVM).
 # Targets (issue 4): -o under 3 s, --run start-up under 1 s. Usage: compile_times.sh [BUILD_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/../.."

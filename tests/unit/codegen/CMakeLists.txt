@@ -5,7 +5,8 @@ vboxc_embed_bitcode(codegen_fixture_bitcode
 
 add_library(codegen_fixture_host STATIC fixture/HostReport.cpp)
 
-add_executable(codegen_unit_tests CodegenPlumbingTest.cpp fixture/SpringKernel.cpp)
+add_executable(codegen_unit_tests CodegenPlumbingTest.cpp KernelPartitionTest.cpp
+  fixture/SpringKernel.cpp)
 target_compile_options(codegen_unit_tests PRIVATE -ffp-contract=off -fno-math-errno)
 target_include_directories(codegen_unit_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(codegen_unit_tests PRIVATE
