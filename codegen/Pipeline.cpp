@@ -23,12 +23,11 @@
 #include <llvm/IR/Verifier.h>
 #include <llvm/Support/FileSystem.h>
 #include <llvm/Support/SmallVectorMemoryBuffer.h>
+#include <llvm/Support/ThreadPool.h>
 #include <llvm/Support/raw_ostream.h>
 
 #include <algorithm>
-#include <atomic>
 #include <numeric>
-#include <thread>
 
 namespace vbox::codegen {
 namespace {
@@ -119,16 +118,15 @@ llvm::Expected<std::vector<llvm::SmallVector<char, 0>>> objectFiles(CompiledScen
 
   std::vector<llvm::SmallVector<char, 0>> objects(modules.size());
   std::vector<std::string> failures(modules.size());
-  std::atomic<size_t> next{0};
   // Each part has a context and a TargetMachine of its own, so that the threads share no
-  // LLVM state.
-  auto compile = [&] {
-    for (size_t k; (k = next.fetch_add(1)) < order.size();) {
-      const size_t m = order[k];
+  // LLVM state; as many threads as cores, at most one a part.
+  llvm::DefaultThreadPool pool(llvm::optimal_concurrency(static_cast<unsigned>(modules.size())));
+  for (size_t m : order)
+    pool.async([&, m] {
       auto machine = createTargetMachine(compiled.target);
       if (!machine) {
         failures[m] = llvm::toString(machine.takeError());
-        continue;
+        return;
       }
       optimiseModule(*modules[m], **machine, compiled.level);
       auto object = emitObject(*modules[m], **machine);
@@ -136,16 +134,8 @@ llvm::Expected<std::vector<llvm::SmallVector<char, 0>>> objectFiles(CompiledScen
         objects[m] = std::move(*object);
       else
         failures[m] = llvm::toString(object.takeError());
-    }
-  };
-  const size_t threads =
-      std::min<size_t>(modules.size(), std::max(1u, std::thread::hardware_concurrency()));
-  std::vector<std::thread> helpers;
-  for (size_t t = 1; t < threads; ++t)
-    helpers.emplace_back(compile);
-  compile();
-  for (std::thread &helper : helpers)
-    helper.join();
+    });
+  pool.wait();
   for (const std::string &failure : failures)
     if (!failure.empty())
       return llvm::createStringError(llvm::inconvertibleErrorCode(), "%s", failure.c_str());
