@@ -1,6 +1,7 @@
 // KernelPartition: the step kernels split off a scene module, for parallel compilation
 // (docs/compiler.md "Parallel compilation").
 #include "codegen/KernelPartition.h"
+#include "codegen/LowerScene.h"
 
 #include <llvm/ADT/SmallPtrSet.h>
 #include <llvm/ADT/SmallVector.h>
@@ -20,8 +21,8 @@ namespace {
 using Uses = llvm::SmallPtrSet<const llvm::GlobalValue *, 16>;
 
 bool isKernel(const llvm::Function &function) {
-  return !function.isDeclaration() && (function.getName().starts_with("vboxc_forces_") ||
-                                       function.getName().starts_with("vboxc_integrate_"));
+  return !function.isDeclaration() && (function.getName().starts_with(kForcesKernelPrefix) ||
+                                       function.getName().starts_with(kIntegrateKernelPrefix));
 }
 
 // The definitions `kernel` uses, directly or through other definitions and constants (itself

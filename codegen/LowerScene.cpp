@@ -405,7 +405,7 @@ private:
     auto defined = defineFieldBoundEntry(
         *module_, forces ? "vbox_kernel_contact_forces" : "vbox_kernel_integrate",
         sizeof(vbox_kernel_config), alignof(vbox_kernel_config), fields, masked,
-        (forces ? "vboxc_forces_" : "vboxc_integrate_") + std::to_string(count++));
+        (forces ? kForcesKernelPrefix : kIntegrateKernelPrefix) + std::to_string(count++));
     if (!defined) {
       error({}, llvm::toString(defined.takeError()));
       return nullptr;

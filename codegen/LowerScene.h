@@ -16,6 +16,10 @@
 
 namespace vbox::codegen {
 
+/// The step kernels' names in a lowered module: the prefix and a number per kernel.
+inline constexpr const char *kForcesKernelPrefix = "vboxc_forces_";
+inline constexpr const char *kIntegrateKernelPrefix = "vboxc_integrate_";
+
 struct LowerOptions {
   bool specialise = true; ///< false: --no-specialize, every phase on the reference kernels
 };
