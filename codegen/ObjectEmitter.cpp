@@ -20,21 +20,25 @@ llvm::Expected<llvm::SmallVector<char, 0>> emitObject(llvm::Module &module,
   return object;
 }
 
-llvm::Error emitObjectFile(llvm::Module &module, llvm::TargetMachine &machine,
-                           const std::string &path) {
-  auto object = emitObject(module, machine);
-  if (!object)
-    return object.takeError();
+llvm::Error writeObjectFile(const llvm::SmallVector<char, 0> &object, const std::string &path) {
   std::error_code error;
   llvm::raw_fd_ostream out(path, error, llvm::sys::fs::OF_None);
   if (error)
     return llvm::createStringError(error, "cannot write object file '%s': %s", path.c_str(),
                                    error.message().c_str());
-  out.write(object->data(), object->size());
+  out.write(object.data(), object.size());
   out.flush();
   if (out.has_error())
     return llvm::createStringError(out.error(), "cannot write object file '%s'", path.c_str());
   return llvm::Error::success();
+}
+
+llvm::Error emitObjectFile(llvm::Module &module, llvm::TargetMachine &machine,
+                           const std::string &path) {
+  auto object = emitObject(module, machine);
+  if (!object)
+    return object.takeError();
+  return writeObjectFile(*object, path);
 }
 
 } // namespace vbox::codegen

@@ -15,6 +15,9 @@ namespace vbox::codegen {
 llvm::Expected<llvm::SmallVector<char, 0>> emitObject(llvm::Module &module,
                                                        llvm::TargetMachine &machine);
 
+/// Writes an object (emitObject's) to a file at `path`.
+llvm::Error writeObjectFile(const llvm::SmallVector<char, 0> &object, const std::string &path);
+
 /// Emits `module` (already retargeted to `machine`) as an object file at `path`.
 llvm::Error emitObjectFile(llvm::Module &module, llvm::TargetMachine &machine,
                            const std::string &path);

@@ -104,17 +104,14 @@ llvm::Expected<std::vector<llvm::SmallVector<char, 0>>> objectFiles(CompiledScen
   std::vector<llvm::Module *> modules{compiled.module.get()};
   for (ModulePart &part : *parts)
     modules.push_back(part.module.get());
-  // Largest first, so that the last one to start is a small one.
-  auto size = [](const llvm::Module *module) {
-    size_t instructions = 0;
-    for (const llvm::Function &function : *module)
-      instructions += function.getInstructionCount();
-    return instructions;
-  };
+  // Largest first (by instructions), so that the last one to start is a small one.
+  std::vector<size_t> size(modules.size(), 0);
+  for (size_t m = 0; m < modules.size(); ++m)
+    for (const llvm::Function &function : *modules[m])
+      size[m] += function.getInstructionCount();
   std::vector<size_t> order(modules.size());
   std::iota(order.begin(), order.end(), size_t{0});
-  std::stable_sort(order.begin(), order.end(),
-                   [&](size_t a, size_t b) { return size(modules[a]) > size(modules[b]); });
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return size[a] > size[b]; });
 
   std::vector<llvm::SmallVector<char, 0>> objects(modules.size());
   std::vector<std::string> failures(modules.size());
@@ -157,15 +154,11 @@ llvm::Error writeExecutable(CompiledScene &compiled, const std::string &output) 
   link.output = output;
   for (const llvm::SmallVector<char, 0> &object : *objects) {
     llvm::SmallString<128> path;
-    int fd;
-    if (std::error_code error = llvm::sys::fs::createTemporaryFile("vboxc", "o", fd, path))
+    if (std::error_code error = llvm::sys::fs::createTemporaryFile("vboxc", "o", path))
       return llvm::createStringError(error, "cannot create a temporary object file");
     remove.paths.emplace_back(path.str());
-    llvm::raw_fd_ostream out(fd, /*shouldClose=*/true);
-    out.write(object.data(), object.size());
-    out.close();
-    if (out.has_error())
-      return llvm::createStringError(out.error(), "cannot write object file '%s'", path.c_str());
+    if (llvm::Error error = writeObjectFile(object, std::string(path)))
+      return error;
     link.inputs.push_back(std::string(path));
   }
   link.inputs.push_back(VBOXC_RUNTIME_LIBRARY);
