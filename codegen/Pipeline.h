@@ -44,11 +44,13 @@ llvm::Expected<std::unique_ptr<CompiledScene>> compileScene(const ir::Scene &sce
                                                             std::vector<ir::Issue> &issues);
 
 /// The module optimised as one, as LLVM assembly text (`--emit-ir`). The programs' kernels
-/// are optimised in parts of their own (objectFiles), to the same code.
+/// are optimised in parts of their own (objectFiles), to the same code. Each end uses the
+/// scene up: this one optimises its module in place.
 std::string moduleText(CompiledScene &compiled);
 
 /// The module optimised and compiled on the machine's cores: the rest of the scene and each
-/// step kernel as an object of its own (KernelPartition.h), largest first.
+/// step kernel as an object of its own (KernelPartition.h), largest first. Uses the scene up:
+/// its module keeps only declarations of the kernels.
 llvm::Expected<std::vector<llvm::SmallVector<char, 0>>> objectFiles(CompiledScene &compiled);
 
 /// The objects plus the runtime, linked into `output` (`-o`).
