@@ -35,6 +35,7 @@ add_library(vboxrt_engine OBJECT
   integrate/InstabilityGuard.cpp
   engine/World.cpp
   engine/BondTable.cpp
+  engine/MemoryPolicy.cpp
   engine/OutputsApi.cpp
   engine/CApi.cpp)
 target_include_directories(vboxrt_engine PUBLIC

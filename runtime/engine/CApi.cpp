@@ -1,6 +1,7 @@
 // The C ABI of vboxrt.h over vbox::World: selection conversion, status codes, no exceptions out.
 #include "vboxrt.h"
 
+#include "engine/MemoryPolicy.h"
 #include "engine/WorldHandle.h"
 
 #include <exception>
@@ -61,7 +62,12 @@ vbox::Material toMaterial(const vbox_material &m) {
 
 extern "C" {
 
-vbox_world *vbox_create(void) { return new (std::nothrow) vbox_world; }
+// Every program that runs the engine creates a world first: the allocator's policy for its
+// arrays is set here (MemoryPolicy.h).
+vbox_world *vbox_create(void) {
+  vbox::keepFreedMemoryMapped();
+  return new (std::nothrow) vbox_world;
+}
 void vbox_destroy(vbox_world *w) { delete w; }
 const char *vbox_last_error(const vbox_world *w) { return w->world.lastError().c_str(); }
 

@@ -20,6 +20,7 @@ add_executable(vboxrt_engine_tests
   HertzMindlinTest.cpp
   LinearSpringTest.cpp
   LocalDampingTest.cpp
+  MemoryPolicyTest.cpp
   ParallelForTest.cpp
   ParticleStoreTest.cpp
   RestoreTest.cpp
