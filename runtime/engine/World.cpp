@@ -783,6 +783,9 @@ void World::discardSlices() {
 void World::placeChunks() {
   dropSlices();
   const uint64_t n = p_.size(), g = chunkGranule();
+  const uint64_t granules = (n + g - 1) / g;
+  chunkLedger_.assign(granules * VBOX_LEDGER_SLOTS, 0.0);
+  chunkStatus_.assign(granules * 2, 0);
   chunkBegin_.assign(1, 0);
   if (n == 0)
     return;
@@ -790,7 +793,6 @@ void World::placeChunks() {
   // leaves one chunk to one thread after the others: 5 chunks take 3 chunk times, not 2.5).
   uint64_t count = (n + plan_.chunkSize - 1) / plan_.chunkSize;
   count += count > 1 ? count % 2 : 0;
-  const uint64_t granules = (n + g - 1) / g;
   auto workBefore = [&](uint64_t k) { // before granule k's first particle
     const uint64_t i = std::min(k * g, static_cast<uint64_t>(n));
     return kParticleWork * i + kEntryWork * (list_.pairOffset[i] + list_.wallOffset[i]);
@@ -814,6 +816,8 @@ void World::placeChunks() {
       chunkBegin_.push_back(begin);
   }
   chunkBegin_.push_back(n);
+  chunkSpeed2_.assign(chunkBegin_.size() - 1, 0.0);
+  chunkCrossings_.assign(chunkBegin_.size() - 1, ChunkCrossings{});
   // The lowest chunk with a row that reaches into chunk c: the incoming entries of a particle
   // are in pair order, so its first one has its lowest row. A fused step on a thread team
   // integrates chunk c once the forces of chunks chunkNeeds_[c] .. c are done (stepOnce); on
@@ -1073,10 +1077,10 @@ Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
   assert(chunkBegin_.back() == n && "the chunks are placed with every list build");
   const uint64_t nChunks = chunkBegin_.size() - 1;
   // A chunk's slots are those of the granule it starts at (cfg.chunkSize is the granule); the
-  // others stay +0.0 and VBOX_GUARD_OK, which leave every fold and scan below as it is.
+  // others stay +0.0 and VBOX_GUARD_OK (placeChunks), which leave every fold and scan below as
+  // it is.
   const uint64_t granule = chunkGranule(), nSlots = (n + granule - 1) / granule;
-  chunkLedger_.assign(nSlots * VBOX_LEDGER_SLOTS, 0.0);
-  chunkStatus_.assign(nSlots * 2, 0);
+  assert(chunkLedger_.size() == nSlots * VBOX_LEDGER_SLOTS && chunkSpeed2_.size() == nChunks);
 
   KernelView v{};
   v.n = n;
@@ -1162,15 +1166,29 @@ Status World::stepOnce(const KernelConfig &cfg, vbox_chunk_kernel forces,
     slotsStale_ = true;
   }
 
-  auto forcesOf = [&](uint64_t c) { forces(&cfg, &v, chunkBegin_[c], chunkBegin_[c + 1]); };
-  chunkSpeed2_.assign(nChunks, 0.0);
-  chunkCrossings_.assign(nChunks, ChunkCrossings{});
+  // The members read the config and the view at every task: rewritten every step (or, for
+  // the config, next to the caller's locals), their lines would move to this thread's core
+  // and back to the others' at their next task (a line crossing the vCPUs costs about 230 ns
+  // on the Zen host; docs/performance.md "Per-step lines kept where they are written").
+  if (std::memcmp(&config_, &cfg, sizeof cfg) != 0)
+    config_ = cfg;
+  if (std::memcmp(&view_, &v, sizeof v) != 0)
+    view_ = v;
+  // Each chunk clears its own ledger and status slots, where its kernels then add and flag:
+  // this thread clearing all of them would take every other member's lines each step.
+  auto forcesOf = [&](uint64_t c) {
+    const uint64_t slot = chunkBegin_[c] / granule;
+    std::fill_n(chunkLedger_.begin() + slot * VBOX_LEDGER_SLOTS, VBOX_LEDGER_SLOTS, 0.0);
+    chunkStatus_[2 * slot] = VBOX_GUARD_OK;
+    chunkStatus_[2 * slot + 1] = 0;
+    forces(&config_, &view_, chunkBegin_[c], chunkBegin_[c + 1]);
+  };
   movedWalls_.clear();
   for (const WallSegment &w : walls_.segments())
     movedWalls_.push_back(Walls::advanced(w, params_.dt));
   auto integrateOf = [&](uint64_t c) {
-    integrate(&cfg, &v, chunkBegin_[c], chunkBegin_[c + 1]);
-    chunkSpeed2_[c] = largestSpeed2(v.vx, v.vy, chunkBegin_[c], chunkBegin_[c + 1]);
+    integrate(&config_, &view_, chunkBegin_[c], chunkBegin_[c + 1]);
+    chunkSpeed2_[c] = largestSpeed2(view_.vx, view_.vy, chunkBegin_[c], chunkBegin_[c + 1]);
     chunkCrossings_[c] = wallCrossingsIn(chunkBegin_[c], chunkBegin_[c + 1]);
   };
   // Body B's forces on chunk c's particles come from rows i < j, and a row reads only its

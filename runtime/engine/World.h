@@ -309,8 +309,14 @@ private:
   std::string error_;
   std::vector<uint64_t> chunkBegin_; ///< kernel chunk c is [chunkBegin_[c], chunkBegin_[c + 1])
   std::vector<uint64_t> chunkNeeds_; ///< per chunk: the lowest chunk with a row reaching into it
-  std::vector<double> chunkLedger_;   ///< VBOX_LEDGER_SLOTS per granule, written at chunk starts
-  std::vector<int64_t> chunkStatus_;  ///< 2 per granule, as chunkLedger_
+  /// VBOX_LEDGER_SLOTS per granule, written at chunk starts: zeroed by placeChunks, and each
+  /// chunk's slots by its force task before its step's kernels add to them.
+  std::vector<double> chunkLedger_;
+  std::vector<int64_t> chunkStatus_; ///< 2 per granule, as chunkLedger_
+  /// The kernels' arguments, rewritten only when they change (stepOnce): the run's config, and
+  /// the view of the step's arrays.
+  KernelConfig config_{};
+  KernelView view_{};
   double previousKinetic_ = 0.0;
   uint64_t kineticGrowthSteps_ = 0;
   uint64_t deepTracking_ = 0; ///< steps of deep-contact tracking left
@@ -318,8 +324,10 @@ private:
   uint64_t wallCrossings_ = 0;
   double speed2_ = INFINITY;  ///< largest |v|^2 of the particles (NaN if any is NaN), (m/s)^2
   double minRadius_ = 0.0;    ///< smallest radius at the last measureFuseBounds, m
-  std::vector<double> chunkSpeed2_; ///< per kernel chunk: largest |v|^2 after its integration
-  std::vector<ChunkCrossings> chunkCrossings_; ///< per kernel chunk: its step's wall crossings
+  /// Per kernel chunk, written by its integration task every step (sized by placeChunks):
+  /// the largest |v|^2 after it, and the step's wall crossings.
+  std::vector<double> chunkSpeed2_;
+  std::vector<ChunkCrossings> chunkCrossings_;
   std::vector<WallSegment> movedWalls_;        ///< the walls where the current step moves them
   uint64_t fusedSteps_ = 0;
   std::function<void(const std::string &)> warningHook_;
