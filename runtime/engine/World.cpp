@@ -787,6 +787,8 @@ void World::placeChunks() {
   chunkLedger_.assign(granules * VBOX_LEDGER_SLOTS, 0.0);
   chunkStatus_.assign(granules * 2, 0);
   chunkBegin_.assign(1, 0);
+  chunkSpeed2_.clear();
+  chunkCrossings_.clear();
   if (n == 0)
     return;
   // An even count when there are several: two threads take half of them each (an odd count

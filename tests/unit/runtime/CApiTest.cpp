@@ -72,6 +72,26 @@ TEST(CApi, SettleOnFloorThroughTheAbi) {
   vbox_destroy(w);
 }
 
+// The per-chunk arrays follow the chunks (World::placeChunks): a world whose particles were all
+// deleted after a run still cycles, with no chunk left.
+TEST(CApi, AWorldEmptiedAfterARunStillCycles) {
+  vbox_world *w = vbox_create();
+  vbox_material m = disk2500();
+  ASSERT_EQ(vbox_set_default_material(w, &m), VBOX_OK);
+  ASSERT_EQ(vbox_set_param(w, VBOX_PARAM_DT, 1e-4), VBOX_OK);
+  ASSERT_EQ(vbox_set_param(w, VBOX_PARAM_GRAVITY_Y, -9.8), VBOX_OK);
+  ASSERT_EQ(vbox_wall_create(w, 0, 0.0, 0.0, 10.0, 0.0, 1e7, 1e7, 0.3), VBOX_OK);
+  for (int k = 0; k < 10; ++k)
+    ASSERT_EQ(vbox_add_particle(w, 0.5 + k * 1.0, 0.5, 0.5, -1, nullptr), VBOX_OK);
+  ASSERT_EQ(vbox_cycle(w, 100), VBOX_OK) << vbox_last_error(w);
+  vbox_selection all{nullptr, 0, nullptr, nullptr};
+  ASSERT_EQ(vbox_delete(w, &all), VBOX_OK);
+  EXPECT_EQ(vbox_particle_count(w), 0u);
+  ASSERT_EQ(vbox_cycle(w, 10), VBOX_OK) << vbox_last_error(w);
+  EXPECT_EQ(vbox_step(w), 110u);
+  vbox_destroy(w);
+}
+
 TEST(CApi, RunUntilWallMoved) {
   vbox_world *w = vbox_create();
   vbox_material m = disk2500();
