@@ -9,7 +9,8 @@ namespace vbox {
 /// engine frees and reallocates its list, slice and good-state arrays as their sizes change;
 /// by default glibc maps each large block afresh and unmaps it when freed, so every
 /// reallocation touches new pages, one page fault per 4 KiB (14 us each on a paravirtualised
-/// VM). Elsewhere than glibc it does nothing.
+/// VM). The cost: the resident size stays at the run's peak, its temporaries included. Elsewhere
+/// than glibc it does nothing.
 void keepFreedMemoryMapped();
 
 } // namespace vbox
