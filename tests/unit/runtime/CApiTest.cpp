@@ -21,6 +21,24 @@ vbox_material disk2500() {
 
 int rightHalf(void *, double x, double, int32_t) { return x > 5.0; }
 
+// Ten balls of radius 0.5 m of group "sand" in a row just on a floor wall, under gravity, DT
+// 1e-4 s; null if a call of the set-up failed.
+vbox_world *tenBallsOnAFloor(int32_t *group) {
+  vbox_world *w = vbox_create();
+  vbox_material m = disk2500();
+  bool ok = vbox_set_default_material(w, &m) == VBOX_OK &&
+            vbox_set_param(w, VBOX_PARAM_DT, 1e-4) == VBOX_OK &&
+            vbox_set_param(w, VBOX_PARAM_GRAVITY_Y, -9.8) == VBOX_OK &&
+            vbox_wall_create(w, 0, 0.0, 0.0, 10.0, 0.0, 1e7, 1e7, 0.3) == VBOX_OK;
+  *group = vbox_group_index(w, "sand");
+  for (int k = 0; k < 10 && ok; ++k)
+    ok = vbox_add_particle(w, 0.5 + k * 1.0, 0.5, 0.5, *group, nullptr) == VBOX_OK;
+  if (ok)
+    return w;
+  vbox_destroy(w);
+  return nullptr;
+}
+
 TEST(CApi, BadInputIsAnErrorWithMessage) {
   vbox_world *w = vbox_create();
   ASSERT_NE(w, nullptr);
@@ -41,15 +59,9 @@ TEST(CApi, BadInputIsAnErrorWithMessage) {
 }
 
 TEST(CApi, SettleOnFloorThroughTheAbi) {
-  vbox_world *w = vbox_create();
-  vbox_material m = disk2500();
-  ASSERT_EQ(vbox_set_default_material(w, &m), VBOX_OK);
-  ASSERT_EQ(vbox_set_param(w, VBOX_PARAM_DT, 1e-4), VBOX_OK);
-  ASSERT_EQ(vbox_set_param(w, VBOX_PARAM_GRAVITY_Y, -9.8), VBOX_OK);
-  ASSERT_EQ(vbox_wall_create(w, 0, 0.0, 0.0, 10.0, 0.0, 1e7, 1e7, 0.3), VBOX_OK);
-  int32_t g = vbox_group_index(w, "sand");
-  for (int k = 0; k < 10; ++k)
-    ASSERT_EQ(vbox_add_particle(w, 0.5 + k * 1.0, 0.5, 0.5, g, nullptr), VBOX_OK);
+  int32_t g = -1;
+  vbox_world *w = tenBallsOnAFloor(&g);
+  ASSERT_NE(w, nullptr);
   EXPECT_EQ(vbox_particle_count(w), 10u);
   vbox_selection right{nullptr, 0, rightHalf, nullptr};
   ASSERT_EQ(vbox_set_colour(w, &right, 3), VBOX_OK);
@@ -75,14 +87,9 @@ TEST(CApi, SettleOnFloorThroughTheAbi) {
 // The per-chunk arrays follow the chunks (World::placeChunks): a world whose particles were all
 // deleted after a run still cycles, with no chunk left.
 TEST(CApi, AWorldEmptiedAfterARunStillCycles) {
-  vbox_world *w = vbox_create();
-  vbox_material m = disk2500();
-  ASSERT_EQ(vbox_set_default_material(w, &m), VBOX_OK);
-  ASSERT_EQ(vbox_set_param(w, VBOX_PARAM_DT, 1e-4), VBOX_OK);
-  ASSERT_EQ(vbox_set_param(w, VBOX_PARAM_GRAVITY_Y, -9.8), VBOX_OK);
-  ASSERT_EQ(vbox_wall_create(w, 0, 0.0, 0.0, 10.0, 0.0, 1e7, 1e7, 0.3), VBOX_OK);
-  for (int k = 0; k < 10; ++k)
-    ASSERT_EQ(vbox_add_particle(w, 0.5 + k * 1.0, 0.5, 0.5, -1, nullptr), VBOX_OK);
+  int32_t g = -1;
+  vbox_world *w = tenBallsOnAFloor(&g);
+  ASSERT_NE(w, nullptr);
   ASSERT_EQ(vbox_cycle(w, 100), VBOX_OK) << vbox_last_error(w);
   vbox_selection all{nullptr, 0, nullptr, nullptr};
   ASSERT_EQ(vbox_delete(w, &all), VBOX_OK);
