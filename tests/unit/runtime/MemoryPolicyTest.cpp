@@ -6,9 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/mman.h>
 #include <sys/resource.h>
 
 #include <cstddef>
+#include <cstring>
 #include <vector>
 
 namespace {
@@ -32,13 +34,29 @@ long faultsOfAFilledArray() {
   return minorFaults() - before;
 }
 
+// The same size filled in a fresh mapping of its own, which malloc's history cannot have
+// touched: the count sees every page.
+long faultsOfFreshPages() {
+  const long before = minorFaults();
+  void *pages =
+      mmap(nullptr, kArrayBytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (pages == MAP_FAILED)
+    return -1;
+  std::memset(pages, 1, kArrayBytes);
+  munmap(pages, kArrayBytes);
+  return minorFaults() - before;
+}
+
 } // namespace
 
+// Whether the first array faults depends on what the process freed before (other tests in
+// the same process leave room in the heap); fresh pages always do, which shows that the count
+// would see the second array's if it had any.
 TEST(MemoryPolicy, AnArrayAllocatedAgainReusesItsPages) {
   vbox::keepFreedMemoryMapped();
-  const long first = faultsOfAFilledArray();
+  EXPECT_GT(faultsOfFreshPages(), 1000) << "fresh pages fault in";
+  faultsOfAFilledArray();
   const long again = faultsOfAFilledArray();
-  EXPECT_GT(first, 1000) << "the first array's pages are new";
   EXPECT_LT(again, 64) << "the second array faulted in " << again << " pages";
 }
 
